@@ -1,0 +1,26 @@
+cmake_minimum_required(VERSION 3.20)
+project(abrods VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+option(ABRODS_BUILD_TESTS "Build the test suite" ON)
+option(ABRODS_BUILD_SIM "Build the Box2D simulator (theory builds without it)" ON)
+
+# The theory library stands alone: it needs GSL only, never Box2D.
+add_subdirectory(theory)
+
+if(ABRODS_BUILD_SIM)
+  add_subdirectory(src)
+  add_subdirectory(bench)
+endif()
+
+if(ABRODS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,8 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/theory/CMakeLists.txt)
+  add_subdirectory(theory)
+endif()
+if(ABRODS_BUILD_SIM AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/sim/CMakeLists.txt)
+  add_subdirectory(sim)
+endif()
