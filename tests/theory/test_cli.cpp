@@ -1,0 +1,75 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "cli.h"
+#include "commands.h"
+
+using namespace abrods::theory;
+
+namespace {
+Args parse(const std::string& cmd, std::vector<const char*> argv) {
+  argv.insert(argv.begin(), "thetac-predict");
+  for (const auto& c : commands())
+    if (c.name == cmd) return parse_args(c.flags, static_cast<int>(argv.size()), argv.data(), 1);
+  throw std::logic_error("no command " + cmd);
+}
+
+std::string run(const std::string& cmd, std::vector<const char*> argv, Format f) {
+  const Args a = parse(cmd, argv);
+  for (const auto& c : commands())
+    if (c.name == cmd) {
+      std::ostringstream o;
+      render(c.run(a), f, o);
+      return o.str();
+    }
+  return "";
+}
+}  // namespace
+
+TEST(Cli, NumbersAndRanges) {
+  EXPECT_DOUBLE_EQ(parse_number(flag("phi"), "0.25"), 0.25);
+  EXPECT_DOUBLE_EQ(parse_number(flag("theta"), "180"), 180);
+  EXPECT_THROW(parse_number(flag("theta"), "180.0001"), UsageError);
+  EXPECT_THROW(parse_number(flag("theta"), "0"), UsageError);
+  EXPECT_THROW(parse_number(flag("phi"), "0.1x"), UsageError);
+  EXPECT_THROW(parse_number(flag("phi"), "nan"), UsageError);
+  EXPECT_THROW(parse_number(flag("v"), "inf"), UsageError);
+  EXPECT_THROW(parse_number(flag("deff"), "1e999"), UsageError);
+  EXPECT_TRUE(std::isinf(parse_number(flag("arm"), "inf")));
+  try {
+    parse_number(flag("tau"), "-2");
+    FAIL();
+  } catch (const UsageError& e) {
+    EXPECT_NE(std::string(e.what()).find("--tau"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("(0, inf) s"), std::string::npos);
+  }
+}
+
+TEST(Cli, DefaultsAndOverrides) {
+  const Args a = parse("predict", {"--v", "0.5"});
+  EXPECT_DOUBLE_EQ(a.get("v"), 0.5);
+  EXPECT_DOUBLE_EQ(a.get("phi"), 0.1);
+  EXPECT_TRUE(a.has("v"));
+  EXPECT_FALSE(a.has("phi"));
+  EXPECT_THROW(parse("predict", {"--theta", "10"}), UsageError);  // not a predict flag
+}
+
+TEST(Cli, MachineOutputHasNoNonFinite) {
+  for (Format f : {Format::kCsv, Format::kJson, Format::kText}) {
+    const std::string o = run("ode", {"--theta", "30", "--r0", "0"}, f);
+    EXPECT_EQ(o.find("nan"), std::string::npos) << o;
+    EXPECT_EQ(o.find("inf"), std::string::npos) << o;
+  }
+  const std::string csv = run("predict", {"--alpha", "3"}, Format::kCsv);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "alpha,thetac_rad,thetac_deg,ratio,phi_c_mips,capture_width_cm");
+}
+
+TEST(Cli, HelpListsEveryFlagWithDefault) {
+  const std::string h = help_text();
+  for (const auto& c : commands())
+    for (const auto& f : c.flags) EXPECT_NE(h.find("--" + f), std::string::npos) << f;
+  EXPECT_NE(h.find("in DEGREES"), std::string::npos);
+}
