@@ -1,0 +1,1 @@
+# Benchmarks live here (see bench/README.md).

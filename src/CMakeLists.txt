@@ -1,0 +1,37 @@
+find_package(box2d REQUIRED)
+find_package(Boost REQUIRED COMPONENTS program_options)
+find_package(GSL REQUIRED)
+
+configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
+
+# The default scene is models/periodic-19.3l.ini itself, compiled in, so that
+# `abrods` with no flags and `abrods --config models/periodic-19.3l.ini` agree.
+file(READ ${PROJECT_SOURCE_DIR}/models/periodic-19.3l.ini ABRODS_DEFAULT_SCENE)
+configure_file(default_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+             ${PROJECT_SOURCE_DIR}/models/periodic-19.3l.ini)
+
+add_library(abrods_core STATIC
+  atomic_file.cpp
+  placement.cpp
+  recorder.cpp
+  rod_shape.cpp
+  scene.cpp
+  sim.cpp
+  effects/registry.cpp
+  effects/periodic_box.cpp
+  effects/propulsion.cpp
+  effects/rotational_diffusion.cpp
+  effects/translational_diffusion.cpp
+  effects/trap.cpp
+  effects/walls.cpp
+  observables/bulk_order.cpp
+  observables/registry.cpp
+  observables/snapshot_xyz.cpp
+  observables/trap_efficiency.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
+target_include_directories(abrods_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(abrods_core PUBLIC box2d::box2d Boost::program_options GSL::gsl)
+
+add_executable(abrods main.cpp)
+target_link_libraries(abrods PRIVATE abrods_core)

@@ -1,0 +1,35 @@
+#include "atomic_file.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <stdexcept>
+
+namespace abrods {
+
+AtomicFile::AtomicFile(const std::string& path)
+    : path_(path), tmp_(path + ".tmp." + std::to_string(::getpid())) {
+  out_.open(tmp_, std::ios::out | std::ios::trunc);
+  if (!out_) throw std::runtime_error(path_ + ": cannot write (does its directory exist?)");
+  out_.precision(9);
+}
+
+AtomicFile::~AtomicFile() {
+  if (!committed_) {
+    out_.close();
+    std::remove(tmp_.c_str());
+  }
+}
+
+void AtomicFile::commit() {
+  out_.flush();
+  const bool ok = bool(out_);
+  out_.close();
+  if (!ok || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
+    std::remove(tmp_.c_str());
+    throw std::runtime_error(path_ + ": writing failed (disk full or not writable?)");
+  }
+  committed_ = true;
+}
+
+}  // namespace abrods

@@ -1,0 +1,101 @@
+// The V-shaped trap: two straight arms of length L meeting at the apex with
+// opening angle theta, a static Box2D body. The trap region used by the
+// observables is the triangle of the apex and the two arm tips, area
+// A_t = L^2 sin(theta) / 2. The trap sits at the centre of the box with its
+// opening toward +x. The inner faces of the arms lie exactly on the triangle's
+// sides, so a rod against an arm is inside the region.
+#include <cmath>
+#include <sstream>
+
+#include "effect.h"
+#include "effects/registry.h"
+#include "sim.h"
+#include "units.h"
+
+namespace abrods {
+namespace {
+
+class Trap : public Effect {
+ public:
+  explicit Trap(const TrapDef& d) : def_(d) {}
+  const char* name() const override { return "trap"; }
+  int stage() const override { return kGeometry; }
+
+  void setup(Sim& sim) override {
+    const double half = 0.5 * units::deg_to_rad(def_.theta_deg);
+    const double l = units::to_internal(def_.arm);
+    const double t = units::to_internal(def_.thickness);
+    const double depth = l * std::cos(half) + t * std::sin(half);  // along the axis
+    const double span = 2.0 * (l * std::sin(half) + t * std::cos(half));
+
+    const BoxGeometry& box = sim.box();
+    const b2Vec2 c = box.center();
+    std::ostringstream why;
+    if (box.type == "circle") {
+      const double reach = std::hypot(0.5 * depth + t, 0.5 * span);
+      const double room = box.radius - units::to_internal(sim.scene().box.scallop_depth);
+      if (reach >= room)
+        why << "it reaches " << units::to_cm(reach) << " cm from the centre, the cell only "
+            << units::to_cm(room) << " cm";
+    } else if (span >= box.ly || depth >= box.lx) {
+      why << "it spans " << units::to_cm(span) << " cm across and " << units::to_cm(depth)
+          << " cm along its axis, the box side is " << units::to_cm(box.lx) << " cm";
+    }
+    if (!why.str().empty())
+      throw SceneError("trap larger than the box (--trap.theta " + fmt(def_.theta_deg) +
+                       ", --trap.arm " + fmt(def_.arm) + "): " + why.str() +
+                       "; use a larger --box.side or --box.diameter");
+
+    TrapGeometry g;
+    g.apex.Set(float(c.x - 0.5 * l * std::cos(half)), c.y);
+    g.axis.Set(1.0f, 0.0f);
+    g.half_angle = half;
+    g.arm = l;
+    g.area = 0.5 * l * l * std::sin(2.0 * half);
+    g.rest_speed = units::to_internal(def_.rest_speed);
+    sim.set_trap(g);
+
+    b2BodyDef bd;
+    bd.type = b2_staticBody;
+    b2Body* body = sim.world().CreateBody(&bd);
+    for (int side : {-1, 1}) {
+      const double a = side * half;
+      const b2Vec2 dir(float(std::cos(a)), float(std::sin(a)));
+      const b2Vec2 out(float(-std::sin(a) * side), float(std::cos(a) * side));  // away from the axis
+      const b2Vec2 mid = g.apex + float(0.5 * l) * dir + float(0.5 * t) * out;
+      b2PolygonShape arm;
+      arm.SetAsBox(float(0.5 * l), float(0.5 * t), mid, float(a));
+      add(body, arm);
+    }
+    // Close the notch behind the apex between the two arms' outer corners.
+    const b2Vec2 outa(float(-std::sin(half)), float(std::cos(half)));
+    const b2Vec2 outb(float(-std::sin(half)), float(-std::cos(half)));
+    b2Vec2 cap[3] = {g.apex, g.apex + float(t) * outb, g.apex + float(t) * outa};
+    b2PolygonShape notch;
+    notch.Set(cap, 3);
+    add(body, notch);
+  }
+
+ private:
+  static void add(b2Body* body, const b2PolygonShape& shape) {
+    b2FixtureDef fd;
+    fd.shape = &shape;
+    fd.userData.pointer = FixtureTag{Material::Trap, false, -1}.pack();
+    body->CreateFixture(&fd);
+  }
+  static std::string fmt(double x) {
+    std::ostringstream os;
+    os << x;
+    return os.str();
+  }
+  TrapDef def_;
+};
+
+}  // namespace
+
+std::unique_ptr<Effect> make_trap(const Scene& sc) {
+  if (!sc.trap.enabled) return nullptr;
+  return std::make_unique<Trap>(sc.trap);
+}
+
+}  // namespace abrods

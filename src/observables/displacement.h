@@ -1,0 +1,28 @@
+// Speeds from unwrapped displacements between two samples: robust to the
+// periodic wrap and to the one-step velocity spikes of contact resolution.
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "sim.h"
+
+namespace abrods {
+
+class DisplacementTracker {
+ public:
+  void remember(const Sim& sim) {
+    last_.resize(sim.rods().size());
+    for (size_t i = 0; i < last_.size(); ++i) last_[i] = sim.unwrapped_position(int(i));
+  }
+  // Rod i's mean speed since the last remember() (internal units/s).
+  double speed(const Sim& sim, size_t i, double interval) const {
+    const b2Vec2 p = sim.unwrapped_position(int(i));
+    return std::hypot(p.x - last_[i].x, p.y - last_[i].y) / interval;
+  }
+
+ private:
+  std::vector<b2Vec2> last_;
+};
+
+}  // namespace abrods

@@ -1,0 +1,26 @@
+// An observable is a set of columns of the time series, computed from the
+// state at each sample time only; it costs nothing between samples.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace abrods {
+
+class Sim;
+
+class Observable {
+ public:
+  virtual ~Observable() = default;
+  // Column names with their unit in brackets, e.g. "eta[1]", "n_trap_A[rods]".
+  virtual std::vector<std::string> columns(const Sim&) const = 0;
+  virtual void start(const Sim&) {}
+  // Appends one value per column.
+  virtual void sample(const Sim&, double interval, std::vector<double>& out) = 0;
+};
+
+// Every observable the scene calls for (observables/registry.cpp).
+std::vector<std::unique_ptr<Observable>> make_observables(const Sim& sim);
+
+}  // namespace abrods

@@ -1,0 +1,75 @@
+// Snapshots in extended XYZ (read by OVITO and ASE), in cm: one frame every
+// output.snapshot-every seconds and always the last one. Per rod: species,
+// centre of mass, orientation as a quaternion (x, y, z, w) about the z axis,
+// the unit dipole along the axis toward the pointed end, velocity (cm/s), and
+// the periodic image counts. The file is committed atomically at the end.
+#include <cmath>
+
+#include "atomic_file.h"
+#include "effect.h"
+#include "effects/registry.h"
+#include "sim.h"
+#include "units.h"
+
+namespace abrods {
+namespace {
+
+class Snapshots : public Effect {
+ public:
+  explicit Snapshots(const OutputDef& o) : def_(o) {}
+  const char* name() const override { return "snapshots"; }
+  int stage() const override { return kObserve; }
+  bool acts_after_step() const override { return every_ > 0; }
+
+  void rods_created(Sim& sim) override {
+    file_ = std::make_unique<AtomicFile>(def_.snapshot);
+    every_ = def_.snapshot_every > 0 ? std::max(1L, std::lround(def_.snapshot_every / sim.dt())) : 0;
+    write_frame(sim);
+  }
+  void after_step(Sim& sim) override {
+    if (sim.steps() % every_ == 0) write_frame(sim);
+  }
+  void finish(Sim& sim) override {
+    if (sim.steps() != last_frame_step_) write_frame(sim);
+    file_->commit();
+  }
+
+ private:
+  void write_frame(const Sim& sim) {
+    std::ostream& o = file_->out();
+    const BoxGeometry& box = sim.box();
+    const bool circle = box.type == "circle";
+    const double lx = units::to_cm(circle ? 2 * box.radius : box.lx);
+    const double ly = units::to_cm(circle ? 2 * box.radius : box.ly);
+    const double lz = units::to_cm(sim.species().empty() ? 1.0 : sim.species()[0].shape.width);
+    o << sim.rods().size() << "\n";
+    o << "Lattice=\"" << lx << " 0 0 0 " << ly << " 0 0 0 " << lz << "\"";
+    if (circle) o << " Origin=\"" << -0.5 * lx << " " << -0.5 * ly << " 0\"";
+    o << " Properties=species:S:1:pos:R:3:orientation:R:4:dipole:R:3:velo:R:3:image:I:2"
+      << " Time=" << sim.time() << " pbc=\"" << (box.periodic() ? "T T F" : "F F F") << "\"\n";
+    for (const auto& r : sim.rods()) {
+      const b2Vec2 c = r.body->GetWorldCenter();
+      const b2Vec2 v = r.body->GetLinearVelocity();
+      const double a = r.body->GetAngle();
+      o << sim.species()[size_t(r.species)].def.name << " " << units::to_cm(c.x) << " "
+        << units::to_cm(c.y) << " 0 0 0 " << std::sin(0.5 * a) << " " << std::cos(0.5 * a) << " "
+        << std::cos(a) << " " << std::sin(a) << " 0 " << units::to_cm(v.x) << " "
+        << units::to_cm(v.y) << " 0 " << r.image[0] << " " << r.image[1] << "\n";
+    }
+    last_frame_step_ = sim.steps();
+  }
+
+  OutputDef def_;
+  std::unique_ptr<AtomicFile> file_;
+  long every_ = 0;
+  long last_frame_step_ = -1;
+};
+
+}  // namespace
+
+std::unique_ptr<Effect> make_snapshots(const Scene& sc) {
+  if (sc.output.snapshot.empty()) return nullptr;
+  return std::make_unique<Snapshots>(sc.output);
+}
+
+}  // namespace abrods

@@ -1,0 +1,154 @@
+#include "placement.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "sim.h"
+#include "units.h"
+
+namespace abrods {
+namespace {
+
+// Does a rod of species s at (p, a) overlap anything already in the world?
+// In a periodic box its images near the edges are tested too.
+class OverlapQuery : public b2QueryCallback {
+ public:
+  OverlapQuery(const Sim& sim, int species, b2Vec2 p, float a, bool rods_too)
+      : sim_(sim), shape_(sim.species()[size_t(species)].shape), rods_too_(rods_too) {
+    xf_.Set(p, a);
+  }
+  bool ReportFixture(b2Fixture* f) override {
+    if (!rods_too_ && FixtureTag::of(f).material == Material::Rod) return true;
+    for (const auto& piece : shape_.pieces) {
+      b2PolygonShape poly;
+      b2Vec2 v[b2_maxPolygonVertices];
+      for (size_t k = 0; k < piece.size(); ++k) v[k].Set(float(piece[k].x), float(piece[k].y));
+      poly.Set(v, int(piece.size()));
+      if (b2TestOverlap(&poly, 0, f->GetShape(), 0, xf_, f->GetBody()->GetTransform())) {
+        hit = true;
+        return false;
+      }
+    }
+    return true;
+  }
+  bool hit = false;
+
+ private:
+  [[maybe_unused]] const Sim& sim_;
+  const RodShape& shape_;
+  b2Transform xf_;
+  bool rods_too_;
+};
+
+bool overlaps(Sim& sim, int species, b2Vec2 p, float a, bool rods_too) {
+  const double r = sim.species()[size_t(species)].shape.radius + 0.05;
+  const BoxGeometry& box = sim.box();
+  const int images = box.periodic() ? 1 : 0;
+  for (int ix = -images; ix <= images; ++ix)
+    for (int iy = -images; iy <= images; ++iy) {
+      b2Vec2 q(float(p.x + ix * box.lx), float(p.y + iy * box.ly));
+      if (box.periodic() && (q.x < -r || q.x > box.lx + r || q.y < -r || q.y > box.ly + r))
+        continue;
+      OverlapQuery cb(sim, species, q, a, rods_too);
+      b2AABB aabb;
+      aabb.lowerBound.Set(float(q.x - r), float(q.y - r));
+      aabb.upperBound.Set(float(q.x + r), float(q.y + r));
+      sim.world().QueryAABB(&cb, aabb);
+      if (cb.hit) return true;
+    }
+  return false;
+}
+
+// Whether p is somewhere a rod's centre may start: inside the box or cell,
+// out of the trap (so eta starts from zero).
+bool allowed(const Sim& sim, int species, b2Vec2 p) {
+  const BoxGeometry& box = sim.box();
+  const double r = sim.species()[size_t(species)].shape.radius;
+  if (sim.trap() && sim.trap()->contains(p)) return false;
+  if (box.type == "circle") return std::hypot(p.x, p.y) < box.radius - r;
+  if (box.type == "square") return p.x > r && p.x < box.lx - r && p.y > r && p.y < box.ly - r;
+  return true;
+}
+
+b2Vec2 uniform_point(const BoxGeometry& box, Rng& rng) {
+  if (box.type == "circle") {
+    const double rr = box.radius * std::sqrt(rng.uniform());
+    const double ph = 2.0 * units::kPi * rng.uniform();
+    return {float(rr * std::cos(ph)), float(rr * std::sin(ph))};
+  }
+  return {float(rng.uniform() * box.lx), float(rng.uniform() * box.ly)};
+}
+
+[[noreturn]] void cannot_place(int placed, int total, const char* why) {
+  std::ostringstream os;
+  os << "cannot place the rods: " << placed << " of " << total << " placed before " << why
+     << "; lower the count, fill or area-fraction, or use --placement lattice or overlapping";
+  throw SceneError(os.str());
+}
+
+}  // namespace
+
+void place_rods(Sim& sim) {
+  Rng rng = sim.make_rng("placement");
+  const std::string& how = sim.scene().placement;
+  auto& rods = sim.rods();
+  int total = 0;
+  for (const auto& s : sim.species()) total += s.count;
+  rods.reserve(size_t(total));
+
+  std::vector<int> order;  // species of each rod, interleaved at random for mixtures
+  for (int s = 0; s < int(sim.species().size()); ++s)
+    order.insert(order.end(), size_t(sim.species()[size_t(s)].count), s);
+  for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[size_t(rng.uniform() * double(i))]);
+
+  std::vector<b2Vec2> sites;
+  if (how == "lattice") {
+    // Rows along x; spacing from the largest rod of the scene.
+    double l = 0.0, w = 0.0;
+    for (const auto& s : sim.species()) {
+      l = std::max(l, s.shape.length);
+      w = std::max(w, s.shape.width);
+    }
+    const BoxGeometry& box = sim.box();
+    const double x0 = box.type == "circle" ? -box.radius : 0.0;
+    const double y0 = x0;
+    const double ex = box.type == "circle" ? 2 * box.radius : box.lx;
+    const double ey = box.type == "circle" ? 2 * box.radius : box.ly;
+    const int nx = int(ex / (1.04 * l)), ny = int(ey / (1.08 * w));
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        sites.push_back({float(x0 + (i + 0.5) * ex / nx), float(y0 + (j + 0.5) * ey / ny)});
+    for (size_t i = sites.size(); i > 1; --i)
+      std::swap(sites[i - 1], sites[size_t(rng.uniform() * double(i))]);
+  }
+
+  size_t next_site = 0;
+  for (int k = 0; k < total; ++k) {
+    const int s = order[size_t(k)];
+    b2Vec2 p;
+    float a = 0.0f;
+    bool ok = false;
+    if (how == "lattice") {
+      while (next_site < sites.size() && !ok) {
+        p = sites[next_site++];
+        a = rng.uniform() < 0.5 ? 0.0f : float(units::kPi);
+        ok = allowed(sim, s, p) && !overlaps(sim, s, p, a, true);
+      }
+      if (!ok) cannot_place(k, total, "the lattice ran out of free sites");
+    } else {
+      const bool avoid_rods = how == "random";
+      for (int attempt = 0; attempt < 20000 && !ok; ++attempt) {
+        p = uniform_point(sim.box(), rng);
+        a = float(2.0 * units::kPi * rng.uniform() - units::kPi);
+        ok = allowed(sim, s, p) && !overlaps(sim, s, p, a, avoid_rods);
+      }
+      if (!ok) cannot_place(k, total, "20000 attempts found no free spot");
+    }
+    Rod rod;
+    rod.species = s;
+    rod.body = sim.create_rod_body(s, p, a, FixtureTag{Material::Rod, false, k});
+    rods.push_back(rod);
+  }
+}
+
+}  // namespace abrods

@@ -1,0 +1,65 @@
+#include "recorder.h"
+
+#include <cmath>
+
+#include "atomic_file.h"
+#include "sim.h"
+
+namespace abrods {
+
+void Recorder::start(const Sim& sim) {
+  observables_ = make_observables(sim);
+  columns_ = {"time[s]"};
+  for (const auto& o : observables_) {
+    auto c = o->columns(sim);
+    columns_.insert(columns_.end(), c.begin(), c.end());
+    o->start(sim);
+  }
+  every_ = std::max(1L, std::lround(sim.scene().output.sample_every / sim.dt()));
+  interval_ = double(every_) * sim.dt();
+}
+
+void Recorder::sample(const Sim& sim) {
+  std::vector<double> row{sim.time()};
+  row.reserve(columns_.size());
+  for (const auto& o : observables_) o->sample(sim, interval_, row);
+  rows_.push_back(std::move(row));
+}
+
+int Recorder::column(const std::string& name) const {
+  for (size_t k = 0; k < columns_.size(); ++k)
+    if (columns_[k] == name || columns_[k].substr(0, columns_[k].find('[')) == name) return int(k);
+  return -1;
+}
+
+ColumnStats Recorder::stats(int c, double from_time) const {
+  ColumnStats s;
+  s.from_time = from_time;
+  double sum = 0.0, sum2 = 0.0;
+  for (const auto& r : rows_) {
+    if (r[0] < from_time - 1e-9) continue;
+    sum += r[size_t(c)];
+    sum2 += r[size_t(c)] * r[size_t(c)];
+    ++s.samples;
+  }
+  if (s.samples > 0) {
+    s.mean = sum / s.samples;
+    s.std = s.samples > 1 ? std::sqrt(std::max(0.0, (sum2 - s.samples * s.mean * s.mean) /
+                                                        (s.samples - 1)))
+                          : 0.0;
+  }
+  return s;
+}
+
+void Recorder::write_csv(const std::string& path) const {
+  AtomicFile f(path);
+  for (size_t k = 0; k < columns_.size(); ++k) f.out() << (k ? "," : "") << columns_[k];
+  f.out() << "\n";
+  for (const auto& r : rows_) {
+    for (size_t k = 0; k < r.size(); ++k) f.out() << (k ? "," : "") << r[k];
+    f.out() << "\n";
+  }
+  f.commit();
+}
+
+}  // namespace abrods

@@ -1,0 +1,43 @@
+// The time series: at every `output.sample-every` seconds, one row of every
+// observable the scene calls for. Kept in memory (a row is a few doubles) and
+// written atomically at the end, so an interrupted run leaves no partial CSV.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "observables/observable.h"
+
+namespace abrods {
+
+class Sim;
+
+struct ColumnStats {
+  double mean = 0.0, std = 0.0;
+  int samples = 0;
+  double from_time = 0.0;
+};
+
+class Recorder {
+ public:
+  void start(const Sim& sim);
+  bool due(long step) const { return every_ > 0 && step % every_ == 0; }
+  void sample(const Sim& sim);
+  void write_csv(const std::string& path) const;
+
+  const std::vector<std::string>& columns() const { return columns_; }
+  const std::vector<std::vector<double>>& rows() const { return rows_; }
+  int column(const std::string& name) const;  // -1 if absent
+  // Mean and standard deviation of a column over rows with time >= from_time.
+  ColumnStats stats(int column, double from_time) const;
+
+ private:
+  std::vector<std::unique_ptr<Observable>> observables_;
+  std::vector<std::string> columns_;
+  std::vector<std::vector<double>> rows_;
+  long every_ = 0;
+  double interval_ = 0.0;
+};
+
+}  // namespace abrods

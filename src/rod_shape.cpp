@@ -1,0 +1,102 @@
+#include "rod_shape.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "units.h"
+
+namespace abrods {
+
+RodShapeDef default_rod_shape() { return {}; }
+
+RodShapeDef rt_rod_shape() {
+  RodShapeDef d;
+  d.kind = "stepped";
+  d.length_cm = 0.35;
+  d.width_cm = 0.11;
+  d.tip_width_cm = 0.06;
+  d.step_fraction = 0.5;
+  return d;
+}
+
+namespace {
+
+double polygon_area(const std::vector<Vec2d>& p, Vec2d* centroid) {
+  double a = 0.0, cx = 0.0, cy = 0.0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const Vec2d& u = p[i];
+    const Vec2d& v = p[(i + 1) % p.size()];
+    const double cr = u.x * v.y - v.x * u.y;
+    a += cr;
+    cx += (u.x + v.x) * cr;
+    cy += (u.y + v.y) * cr;
+  }
+  a *= 0.5;
+  if (centroid) *centroid = {cx / (6.0 * a), cy / (6.0 * a)};
+  return a;
+}
+
+[[noreturn]] void bad(const std::string& key, const std::string& range, double value) {
+  std::ostringstream os;
+  os << "--" << key << " = " << value << " is out of range: " << range;
+  throw std::invalid_argument(os.str());
+}
+
+}  // namespace
+
+RodShape make_rod_shape(const RodShapeDef& def, const std::string& prefix) {
+  if (!(def.length_cm >= 0.01 && def.length_cm <= 10.0))
+    bad(prefix + "length", "0.01 to 10 cm", def.length_cm);
+  if (!(def.width_cm >= 0.005 && def.width_cm <= def.length_cm))
+    bad(prefix + "width", "0.005 cm up to the rod's length", def.width_cm);
+  if (!(def.tip_width_cm >= 0.005 && def.tip_width_cm <= def.width_cm))
+    bad(prefix + "tip-width", "0.005 cm up to the rod's width", def.tip_width_cm);
+
+  const double l = units::to_internal(def.length_cm);
+  const double w = units::to_internal(def.width_cm);
+  const double t = units::to_internal(def.tip_width_cm);
+  const double x0 = -0.5 * l, x1 = 0.5 * l;
+
+  RodShape s;
+  s.length = l;
+  s.width = w;
+  s.min_width = t;
+  if (def.kind == "tapered") {
+    s.pieces.push_back({{x0, -0.5 * w}, {x1, -0.5 * t}, {x1, 0.5 * t}, {x0, 0.5 * w}});
+  } else if (def.kind == "stepped") {
+    if (!(def.step_fraction > 0.05 && def.step_fraction < 0.95))
+      bad(prefix + "step", "0.05 < step < 0.95 (thick part's share of the length)",
+          def.step_fraction);
+    const double xs = x0 + def.step_fraction * l;
+    s.pieces.push_back({{x0, -0.5 * w}, {xs, -0.5 * w}, {xs, 0.5 * w}, {x0, 0.5 * w}});
+    s.pieces.push_back({{xs, -0.5 * t}, {x1, -0.5 * t}, {x1, 0.5 * t}, {xs, 0.5 * t}});
+  } else {
+    throw std::invalid_argument("--" + prefix + "shape = " + def.kind +
+                                " is not a shape: use tapered or stepped");
+  }
+
+  // Recentre on the centroid so that Box2D rotates the rod about its own
+  // centre of mass and the body origin is the rod's position.
+  double area = 0.0, cx = 0.0, cy = 0.0;
+  for (const auto& p : s.pieces) {
+    Vec2d c;
+    const double a = polygon_area(p, &c);
+    area += a;
+    cx += a * c.x;
+    cy += a * c.y;
+  }
+  cx /= area;
+  cy /= area;
+  for (auto& p : s.pieces)
+    for (auto& v : p) {
+      v.x -= cx;
+      v.y -= cy;
+      s.radius = std::max(s.radius, std::hypot(v.x, v.y));
+    }
+  s.area = area;
+  return s;
+}
+
+}  // namespace abrods

@@ -1,0 +1,40 @@
+// The 2D outline of one rod: one or more convex pieces, in internal units,
+// with the centroid at the origin and the pointed (leading) end toward +x.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace abrods {
+
+struct Vec2d {
+  double x = 0.0, y = 0.0;
+};
+
+struct RodShapeDef {
+  // "tapered": blunt end of full width narrowing linearly to tip_width (type-A
+  // rods). "stepped": a thick part of full width, then a thin part of
+  // tip_width, tapered in a single step (the run-and-tumble rods).
+  std::string kind = "tapered";
+  double length_cm = 0.45;
+  double width_cm = 0.11;
+  double tip_width_cm = 0.035;
+  double step_fraction = 0.5;  // stepped only: the thick part's share of the length
+};
+
+RodShapeDef default_rod_shape();  // type-A: 4.5 mm, 1.1 mm blunt end
+RodShapeDef rt_rod_shape();       // R&T: 3.5 mm, 1.1 mm thick end, one step
+
+struct RodShape {
+  std::vector<std::vector<Vec2d>> pieces;  // convex, counter-clockwise
+  double area = 0.0;                       // internal units^2
+  double length = 0.0;
+  double width = 0.0;
+  double min_width = 0.0;
+  double radius = 0.0;  // largest distance of any vertex from the centroid
+};
+
+// Throws std::invalid_argument naming `flag_prefix` keys when out of range.
+RodShape make_rod_shape(const RodShapeDef& def, const std::string& flag_prefix);
+
+}  // namespace abrods

@@ -1,0 +1,327 @@
+#include "scene.h"
+
+#include <boost/program_options.hpp>
+#include <boost/version.hpp>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <box2d/b2_common.h>
+#include <gsl/gsl_version.h>
+
+#include "version.h"
+
+namespace po = boost::program_options;
+
+namespace abrods {
+namespace {
+
+// Keys every species has. At the top level they are defaults for every
+// species; inside a [NAME] section (or as --NAME.key) they set that species.
+void add_species_options(po::options_description& d, const std::string& p) {
+  // clang-format off
+  d.add_options()
+    ((p + "v").c_str(), po::value<double>(), "free speed along the rod axis (cm/s) [0.34]")
+    ((p + "tau").c_str(), po::value<std::string>(), "persistence time, D_r = 1/tau (s; 'inf' = no rotational noise) [0.16]")
+    ((p + "diffusion").c_str(), po::value<double>(), "translational diffusion coefficient (cm^2/s) [0 = off]")
+    ((p + "count").c_str(), po::value<int>(), "number of rods")
+    ((p + "fill").c_str(), po::value<double>(), "total rod area / trap area, phi_r/F [1.2 when there is a trap]")
+    ((p + "area-fraction").c_str(), po::value<double>(), "total rod area / box area [0.1 without a trap]")
+    ((p + "shape").c_str(), po::value<std::string>(), "rod outline: tapered | stepped [tapered]")
+    ((p + "length").c_str(), po::value<double>(), "rod length (cm) [0.45]")
+    ((p + "width").c_str(), po::value<double>(), "width at the blunt end (cm) [0.11]")
+    ((p + "tip-width").c_str(), po::value<double>(), "width at the pointed end (cm) [0.035]")
+    ((p + "step").c_str(), po::value<double>(), "stepped: the thick part's share of the length [0.5]");
+  // clang-format on
+}
+
+po::options_description scene_options() {
+  po::options_description d("Scene keys (INI key = flag without the dashes; [sec] key = --sec.key)");
+  // clang-format off
+  d.add_options()
+    ("dt", po::value<double>()->default_value(0.005), "time step (s)")
+    ("duration", po::value<double>()->default_value(300.0), "simulated time (s)")
+    ("seed", po::value<uint64_t>()->default_value(1), "random seed")
+    ("dynamics", po::value<std::string>()->default_value("overdamped"), "overdamped | inertial")
+    ("momentum-time", po::value<double>()->default_value(0.01), "inertial: momentum relaxation time (s)")
+    ("velocity-iterations", po::value<int>()->default_value(8), "Box2D velocity iterations (1-100)")
+    ("position-iterations", po::value<int>()->default_value(3), "Box2D position iterations (1-100)")
+    ("continuous", po::value<bool>()->default_value(true), "Box2D time of impact against trap and walls (true|false)")
+    ("placement", po::value<std::string>()->default_value("random"), "initial rods: random (no overlaps) | lattice | overlapping")
+    ("species", po::value<std::string>()->default_value("A"), "comma-separated species names; each may have a [NAME] section")
+    ("box.type", po::value<std::string>()->default_value("periodic"), "periodic | square (walled) | circle (walled)")
+    ("box.side", po::value<double>()->default_value(19.3 * 0.45), "periodic or square box side (cm) [19.3 rod lengths]")
+    ("box.diameter", po::value<double>()->default_value(13.0), "circle: cell diameter (cm)")
+    ("box.scallops", po::value<int>()->default_value(0), "circle: number of scallops in the rim (0 = smooth)")
+    ("box.scallop-depth", po::value<double>()->default_value(0.3), "circle: depth of each scallop (cm)")
+    ("trap.theta", po::value<double>(), "V-trap opening angle (degrees, 0-180); no trap unless given")
+    ("trap.arm", po::value<double>()->default_value(4.5), "trap arm length L (cm) [10 rod lengths]")
+    ("trap.thickness", po::value<double>()->default_value(0.1), "trap arm thickness (cm)")
+    ("trap.rest-speed", po::value<double>()->default_value(0.05), "rods in the trap slower than this count as trapped, N0 (cm/s)")
+    ("contact.rod-rod-friction", po::value<double>()->default_value(0.05), "friction coefficient mu")
+    ("contact.rod-rod-restitution", po::value<double>()->default_value(0.3), "restitution e")
+    ("contact.rod-trap-friction", po::value<double>()->default_value(0.03), "friction coefficient mu")
+    ("contact.rod-trap-restitution", po::value<double>()->default_value(0.65), "restitution e")
+    ("contact.rod-wall-friction", po::value<double>()->default_value(0.03), "friction coefficient mu")
+    ("contact.rod-wall-restitution", po::value<double>()->default_value(0.65), "restitution e")
+    ("contact.restitution-threshold", po::value<double>()->default_value(0.1), "impacts slower than this are inelastic (cm/s)")
+    ("output.timeseries", po::value<std::string>()->default_value(""), "time-series CSV path (empty = none)")
+    ("output.snapshot", po::value<std::string>()->default_value(""), "extended-XYZ trajectory path (empty = none)")
+    ("output.sample-every", po::value<double>()->default_value(1.0), "time-series interval (s)")
+    ("output.snapshot-every", po::value<double>()->default_value(0.0), "snapshot interval (s; 0 = last frame only)")
+    ("output.average-last", po::value<double>()->default_value(0.5), "share of the run the summary averages over (0-1]");
+  // clang-format on
+  add_species_options(d, "");
+  return d;
+}
+
+std::vector<std::string> split_names(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    const auto b = item.find_first_not_of(" \t");
+    const auto e = item.find_last_not_of(" \t");
+    if (b == std::string::npos) continue;
+    out.push_back(item.substr(b, e - b + 1));
+  }
+  return out;
+}
+
+[[noreturn]] void fail(const std::string& msg) { throw SceneError(msg); }
+
+void check(bool ok, const std::string& flag, double value, const std::string& range) {
+  if (ok) return;
+  std::ostringstream os;
+  os << "--" << flag << " = " << value << " is out of range: " << range;
+  fail(os.str());
+}
+
+double parse_tau(const std::string& flag, const std::string& text) {
+  if (text == "inf" || text == "infinity") return INFINITY;
+  try {
+    size_t used = 0;
+    const double t = std::stod(text, &used);
+    if (used != text.size()) throw std::invalid_argument(text);
+    return t;
+  } catch (const std::exception&) {
+    fail("--" + flag + " = '" + text + "' is not a number: give seconds > 0, or inf");
+  }
+}
+
+template <class T>
+void take(const po::variables_map& vm, const std::string& key, T& out) {
+  if (vm.count(key)) out = vm[key].as<T>();
+}
+
+SpeciesDef read_species(const po::variables_map& vm, const std::string& name) {
+  SpeciesDef s;
+  s.name = name;
+  if (name == "RT" || name == "rt") s.shape = rt_rod_shape();
+  for (const std::string p : {std::string(), name + "."}) {
+    take(vm, p + "v", s.v);
+    if (vm.count(p + "tau")) s.tau = parse_tau(p + "tau", vm[p + "tau"].as<std::string>());
+    take(vm, p + "diffusion", s.diffusion);
+    if (vm.count(p + "count")) s.count = vm[p + "count"].as<int>();
+    if (vm.count(p + "fill")) s.fill = vm[p + "fill"].as<double>();
+    if (vm.count(p + "area-fraction")) s.area_fraction = vm[p + "area-fraction"].as<double>();
+    take(vm, p + "shape", s.shape.kind);
+    take(vm, p + "length", s.shape.length_cm);
+    take(vm, p + "width", s.shape.width_cm);
+    take(vm, p + "tip-width", s.shape.tip_width_cm);
+    take(vm, p + "step", s.shape.step_fraction);
+  }
+  const std::string p = name + ".";
+  check(std::isfinite(s.v) && s.v >= 0.0 && s.v <= 100.0, p + "v", s.v, "0 to 100 cm/s");
+  check(s.tau > 0.0, p + "tau", s.tau, "tau > 0 s (or inf)");
+  check(std::isfinite(s.diffusion) && s.diffusion >= 0.0 && s.diffusion <= 1.0, p + "diffusion",
+        s.diffusion, "0 to 1 cm^2/s");
+  const int given = int(s.count.has_value()) + int(s.fill.has_value()) +
+                    int(s.area_fraction.has_value());
+  if (given > 1)
+    fail("species " + name + ": give only one of --" + p + "count, --" + p + "fill, --" + p +
+         "area-fraction");
+  if (s.count) check(*s.count >= 0 && *s.count <= 2000000, p + "count", *s.count, "0 to 2e6");
+  if (s.fill) check(*s.fill > 0.0 && *s.fill <= 50.0, p + "fill", *s.fill, "0 < fill <= 50");
+  if (s.area_fraction)
+    check(*s.area_fraction > 0.0 && *s.area_fraction <= 0.9, p + "area-fraction",
+          *s.area_fraction, "0 < area-fraction <= 0.9");
+  return s;
+}
+
+Scene read_scene(const po::variables_map& vm) {
+  Scene sc;
+  sc.dt = vm["dt"].as<double>();
+  sc.duration = vm["duration"].as<double>();
+  sc.seed = vm["seed"].as<uint64_t>();
+  sc.dynamics = vm["dynamics"].as<std::string>();
+  sc.momentum_time = vm["momentum-time"].as<double>();
+  sc.velocity_iterations = vm["velocity-iterations"].as<int>();
+  sc.position_iterations = vm["position-iterations"].as<int>();
+  sc.continuous = vm["continuous"].as<bool>();
+  sc.placement = vm["placement"].as<std::string>();
+  check(sc.dt > 0.0 && sc.dt <= 0.1, "dt", sc.dt, "0 < dt <= 0.1 s");
+  check(sc.duration >= 0.0 && sc.duration <= 1e7, "duration", sc.duration, "0 to 1e7 s");
+  if (sc.dynamics != "overdamped" && sc.dynamics != "inertial")
+    fail("--dynamics = " + sc.dynamics + " is not a dynamics: use overdamped or inertial");
+  check(sc.momentum_time >= sc.dt && sc.momentum_time <= 1e3, "momentum-time", sc.momentum_time,
+        "dt to 1000 s");
+  check(sc.velocity_iterations >= 1 && sc.velocity_iterations <= 100, "velocity-iterations",
+        sc.velocity_iterations, "1 to 100");
+  check(sc.position_iterations >= 1 && sc.position_iterations <= 100, "position-iterations",
+        sc.position_iterations, "1 to 100");
+  if (sc.placement != "random" && sc.placement != "lattice" && sc.placement != "overlapping")
+    fail("--placement = " + sc.placement + " is not a placement: use random, lattice or overlapping");
+
+  auto& b = sc.box;
+  b.type = vm["box.type"].as<std::string>();
+  b.side = vm["box.side"].as<double>();
+  b.diameter = vm["box.diameter"].as<double>();
+  b.scallops = vm["box.scallops"].as<int>();
+  b.scallop_depth = vm["box.scallop-depth"].as<double>();
+  if (b.type != "periodic" && b.type != "square" && b.type != "circle")
+    fail("--box.type = " + b.type + " is not a box: use periodic, square or circle");
+  check(b.side >= 0.2 && b.side <= 1000.0, "box.side", b.side, "0.2 to 1000 cm");
+  check(b.diameter >= 0.2 && b.diameter <= 1000.0, "box.diameter", b.diameter, "0.2 to 1000 cm");
+  check(b.scallops == 0 || (b.scallops >= 6 && b.scallops <= 2000), "box.scallops", b.scallops,
+        "0, or 6 to 2000");
+  check(b.scallop_depth > 0.0 && b.scallop_depth < 0.25 * b.diameter, "box.scallop-depth",
+        b.scallop_depth, "0 < depth < diameter/4");
+
+  auto& t = sc.trap;
+  t.enabled = vm.count("trap.theta") > 0;
+  if (t.enabled) t.theta_deg = vm["trap.theta"].as<double>();
+  t.arm = vm["trap.arm"].as<double>();
+  t.thickness = vm["trap.thickness"].as<double>();
+  t.rest_speed = vm["trap.rest-speed"].as<double>();
+  check(t.theta_deg > 0.0 && t.theta_deg < 180.0, "trap.theta", t.theta_deg,
+        "0 < theta < 180 degrees");
+  check(t.arm > 0.0 && t.arm <= 1000.0, "trap.arm", t.arm, "0 < arm <= 1000 cm");
+  check(t.thickness >= 0.02 && t.thickness <= t.arm, "trap.thickness", t.thickness,
+        "0.02 cm up to the arm length");
+  check(t.rest_speed > 0.0 && t.rest_speed <= 100.0, "trap.rest-speed", t.rest_speed,
+        "0 < rest-speed <= 100 cm/s");
+
+  auto& c = sc.contact;
+  const std::pair<const char*, double*> mats[] = {
+      {"contact.rod-rod-friction", &c.rod_rod_friction},
+      {"contact.rod-rod-restitution", &c.rod_rod_restitution},
+      {"contact.rod-trap-friction", &c.rod_trap_friction},
+      {"contact.rod-trap-restitution", &c.rod_trap_restitution},
+      {"contact.rod-wall-friction", &c.rod_wall_friction},
+      {"contact.rod-wall-restitution", &c.rod_wall_restitution}};
+  for (const auto& [key, dst] : mats) {
+    *dst = vm[key].as<double>();
+    const bool restitution = std::string(key).find("restitution") != std::string::npos;
+    check(*dst >= 0.0 && *dst <= (restitution ? 1.0 : 10.0), key, *dst,
+          restitution ? "0 to 1" : "0 to 10");
+  }
+  c.restitution_threshold = vm["contact.restitution-threshold"].as<double>();
+  check(c.restitution_threshold >= 0.0 && c.restitution_threshold <= 1e3,
+        "contact.restitution-threshold", c.restitution_threshold, "0 to 1000 cm/s");
+
+  auto& o = sc.output;
+  o.timeseries = vm["output.timeseries"].as<std::string>();
+  o.snapshot = vm["output.snapshot"].as<std::string>();
+  o.sample_every = vm["output.sample-every"].as<double>();
+  o.snapshot_every = vm["output.snapshot-every"].as<double>();
+  o.average_last = vm["output.average-last"].as<double>();
+  o.quiet = vm.count("quiet") > 0;
+  check(o.sample_every >= sc.dt && o.sample_every <= 1e6, "output.sample-every", o.sample_every,
+        "dt to 1e6 s");
+  check(o.snapshot_every == 0.0 || (o.snapshot_every >= sc.dt && o.snapshot_every <= 1e6),
+        "output.snapshot-every", o.snapshot_every, "0, or dt to 1e6 s");
+  check(o.average_last > 0.0 && o.average_last <= 1.0, "output.average-last", o.average_last,
+        "0 < share <= 1");
+
+  for (const auto& name : split_names(vm["species"].as<std::string>()))
+    sc.species.push_back(read_species(vm, name));
+  if (sc.species.empty()) fail("--species names no species: give e.g. --species A");
+  return sc;
+}
+
+void print_version() {
+  std::cout << "abrods " << kAbrodsVersion << "\n"
+            << "  Box2D " << b2_version.major << "." << b2_version.minor << "." << b2_version.revision
+            << ", GSL " << gsl_version << ", Boost " << BOOST_VERSION / 100000 << "."
+            << BOOST_VERSION / 100 % 1000 << "." << BOOST_VERSION % 100 << "\n";
+}
+
+}  // namespace
+
+std::optional<Scene> parse_scene(int argc, const char* const argv[]) {
+  po::options_description generic("General");
+  // clang-format off
+  generic.add_options()
+    ("help,h", "print this help and exit")
+    ("version", "print the version and the linked libraries' versions")
+    ("config,c", po::value<std::string>(), "scene INI file (default: the built-in models/periodic-19.3l.ini)")
+    ("quiet,q", "no progress display");
+  // clang-format on
+  po::options_description keys = scene_options();
+
+  try {
+    // First pass: which species exist, so that their sections can be declared.
+    po::options_description all;
+    all.add(generic).add(keys);
+    po::variables_map pre;
+    auto cli = po::command_line_parser(argc, argv).options(all).allow_unregistered().run();
+    po::store(cli, pre);
+    if (pre.count("help")) {
+      std::cout << "abrods: self-propelled polar rods and V-shaped traps (units: cm, s, degrees)\n"
+                   "usage: abrods [--config scene.ini] [--key value ...]\n\n"
+                << all
+                << "\nA species NAME takes the same keys as the species defaults above, as\n"
+                   "--NAME.v, --NAME.tau, ... or in an INI section [NAME].\n";
+      return std::nullopt;
+    }
+    if (pre.count("version")) {
+      print_version();
+      return std::nullopt;
+    }
+    std::string ini = kDefaultSceneIni;
+    std::string source = "<built-in default>";
+    if (pre.count("config")) {
+      source = pre["config"].as<std::string>();
+      std::ifstream f(source);
+      if (!f) fail("--config " + source + ": cannot open the scene file");
+      std::stringstream ss;
+      ss << f.rdbuf();
+      ini = ss.str();
+    }
+    std::istringstream ini_stream(ini);
+    po::store(po::parse_config_file(ini_stream, all, true), pre);
+    std::vector<std::string> names = split_names(pre["species"].as<std::string>());
+
+    for (const auto& n : names) {
+      if (n.find_first_of(".= []") != std::string::npos || n.empty())
+        fail("--species: '" + n + "' is not a valid species name (letters, digits, - or _)");
+      po::options_description sp("species " + n);
+      add_species_options(sp, n + ".");
+      all.add(sp);
+    }
+
+    // Second pass, strict: an unknown key is an error, named with its source.
+    po::variables_map vm;
+    try {
+      po::store(po::command_line_parser(argc, argv).options(all).run(), vm);
+    } catch (const po::error& e) {
+      fail(std::string("command line: ") + e.what());
+    }
+    try {
+      std::istringstream again(ini);
+      po::store(po::parse_config_file(again, all, false), vm);
+    } catch (const po::error& e) {
+      fail(source + ": " + e.what());
+    }
+    po::notify(vm);
+    Scene sc = read_scene(vm);
+    sc.source = source;
+    return sc;
+  } catch (const po::error& e) {
+    fail(e.what());
+  }
+}
+
+}  // namespace abrods

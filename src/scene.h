@@ -1,0 +1,90 @@
+// A scene: everything a run needs, in the user's units (cm, s, degrees).
+// Read from an INI file and the command line (flags win); see scene.cpp for
+// every key, its unit, default and valid range.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rod_shape.h"
+
+namespace abrods {
+
+struct SpeciesDef {
+  std::string name = "A";
+  RodShapeDef shape;
+  // Exactly one way of giving the number of rods; none means the scene default.
+  std::optional<int> count;
+  std::optional<double> fill;           // phi_r / F: total rod area over trap area
+  std::optional<double> area_fraction;  // total rod area over box area
+  double v = 0.34;                      // cm/s, free speed along the axis
+  double tau = 0.16;                    // s, persistence time; D_r = 1/tau; inf = none
+  double diffusion = 0.0;               // cm^2/s, translational diffusion
+};
+
+struct BoxDef {
+  std::string type = "periodic";  // periodic | square | circle
+  double side = 19.3 * 0.45;      // cm (periodic, square)
+  double diameter = 13.0;         // cm (circle)
+  int scallops = 0;               // circle: number of scallops in the rim (0 = smooth)
+  double scallop_depth = 0.3;     // cm
+};
+
+struct TrapDef {
+  bool enabled = false;
+  double theta_deg = 90.0;  // opening angle
+  double arm = 4.5;         // cm, arm length L
+  double thickness = 0.1;   // cm
+  double rest_speed = 0.05; // cm/s: a rod in the trap slower than this counts in N0
+};
+
+struct ContactDef {
+  double rod_rod_friction = 0.05, rod_rod_restitution = 0.3;
+  double rod_trap_friction = 0.03, rod_trap_restitution = 0.65;
+  double rod_wall_friction = 0.03, rod_wall_restitution = 0.65;
+  double restitution_threshold = 0.1;  // cm/s: slower impacts are perfectly inelastic
+};
+
+struct OutputDef {
+  std::string timeseries;       // CSV path; empty = none
+  std::string snapshot;         // extended-XYZ path; empty = none
+  double sample_every = 1.0;    // s
+  double snapshot_every = 0.0;  // s; 0 = final frame only
+  double average_last = 0.5;    // share of the run the summary averages over
+  bool quiet = false;
+};
+
+struct Scene {
+  std::string source = "<built-in default>";
+  double dt = 0.005;        // s
+  double duration = 300.0;  // s
+  uint64_t seed = 1;
+  std::string dynamics = "overdamped";  // overdamped | inertial
+  double momentum_time = 0.01;          // s, inertial only
+  int velocity_iterations = 8;
+  int position_iterations = 3;
+  bool continuous = true;               // Box2D time of impact against static bodies
+  std::string placement = "random";     // random | lattice | overlapping
+  std::vector<SpeciesDef> species;
+  BoxDef box;
+  TrapDef trap;
+  ContactDef contact;
+  OutputDef output;
+};
+
+// The scene in models/ that runs when no --config is given.
+extern const char* const kDefaultSceneIni;
+
+// Parses argv (and the --config file or the built-in default scene). Throws
+// SceneError with one line naming the flag or file and the valid range.
+// Returns std::nullopt after printing --help or --version.
+std::optional<Scene> parse_scene(int argc, const char* const argv[]);
+
+struct SceneError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace abrods
