@@ -7,6 +7,9 @@ add_library(abrods_theory STATIC
   steppers.cpp
   area_integrator.cpp
   aggregate_ode.cpp
+  finite_trap.cpp
+  wedge_energy.cpp
+  threshold_fit.cpp
 )
 target_include_directories(abrods_theory PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(abrods_theory PUBLIC GSL::gsl GSL::gslcblas)
@@ -19,6 +22,9 @@ add_library(abrods_theory_cli STATIC
   command_params.cpp
   cmd_predict.cpp
   cmd_ode.cpp
+  cmd_trap.cpp
+  cmd_energy.cpp
+  cmd_fit.cpp
 )
 target_link_libraries(abrods_theory_cli PUBLIC abrods_theory Boost::program_options)
 

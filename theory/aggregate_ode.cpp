@@ -35,10 +35,7 @@ AggregateSolution solve_aggregate(const Params& p, double theta, double r0,
                                         std::numeric_limits<double>::infinity(), times, opt);
   AggregateSolution s;
   s.t = a.t;
-  s.outcome = a.outcome;
-  s.t_event = a.t_event;
-  s.t_event_err = a.t_event_err;
-  s.rhs_evals = a.rhs_evals;
+  static_cast<SolveSummary&>(s) = a;
   for (size_t i = 0; i < a.u.size(); ++i) {
     const double r = std::sqrt(a.u[i]);
     s.r.push_back(r);

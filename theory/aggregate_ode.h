@@ -24,12 +24,9 @@ double exact_radius(const Params& p, double theta, double r0, double t);
 // Exact collapse time r0^2 / (-2c) when the rate is negative, else +inf.
 double exact_collapse_time(const Params& p, double theta, double r0);
 
-struct AggregateSolution {
+struct AggregateSolution : SolveSummary {
   std::vector<double> t, r;
   std::vector<double> drdt;  // NaN where undefined (r = 0 with a nonzero rate)
-  Outcome outcome = Outcome::kGrows;
-  double t_event, t_event_err;  // collapse time (s) and its error estimate; NaN if none
-  long rhs_evals = 0;
 };
 
 // r(t) at the given times (s), starting from r0 (cm).

@@ -29,14 +29,18 @@ enum class Outcome {
 };
 const char* outcome_name(Outcome o);
 
-struct AreaSolution {
-  std::vector<double> t;  // the requested times
-  std::vector<double> u;  // r^2 at those times, within [0, u_cap]
+// What happened during an integration, shared by every model's solution.
+struct SolveSummary {
   Outcome outcome = Outcome::kGrows;
-  double t_event = std::numeric_limits<double>::quiet_NaN();  // collapse or filling time
+  double t_event = std::numeric_limits<double>::quiet_NaN();  // collapse or filling time, s
   double t_event_err = std::numeric_limits<double>::quiet_NaN();
   long rhs_evals = 0;
   long steps = 0;
+};
+
+struct AreaSolution : SolveSummary {
+  std::vector<double> t;  // the requested times
+  std::vector<double> u;  // r^2 at those times, within [0, u_cap]
 };
 
 // times must be non-decreasing and start at 0; u_cap may be +inf. A rate whose magnitude is

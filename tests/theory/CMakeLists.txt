@@ -2,6 +2,9 @@ add_executable(theory_tests
   test_closed_form.cpp
   test_aggregate_ode.cpp
   test_cli.cpp
+  test_wedge_energy.cpp
+  test_finite_trap.cpp
+  test_threshold_fit.cpp
 )
 target_link_libraries(theory_tests PRIVATE abrods_theory_cli GTest::gtest_main)
 gtest_discover_tests(theory_tests TEST_PREFIX "theory." PROPERTIES LABELS theory)

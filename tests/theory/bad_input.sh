@@ -32,6 +32,14 @@ check r0 ode --theta 50 --r0 -1
 check points ode --theta 50 --points 2.5
 check stepper ode --theta 50 --stepper euler
 check format --format xml
+check supply trap --theta 50 --supply -1
+check supply trap --theta 50 --supply 0.05
+check r0 trap --theta 50 --r0 100
+check B energy --theta 50 --B -1
+check K energy --theta 50 --K 0
+check csv fit --csv /nonexistent/file.csv
+check csv fit
+check theta energy --theta 1e400
 # Valid edge values are accepted.
 "$bin" ode --theta 180 >/dev/null || { echo "FAIL: --theta 180 rejected"; fail=1; }
 "$bin" --arm inf >/dev/null || { echo "FAIL: --arm inf rejected"; fail=1; }

@@ -72,4 +72,10 @@ TEST(Cli, HelpListsEveryFlagWithDefault) {
   for (const auto& c : commands())
     for (const auto& f : c.flags) EXPECT_NE(h.find("--" + f), std::string::npos) << f;
   EXPECT_NE(h.find("in DEGREES"), std::string::npos);
+  for (const auto& f : all_flags()) {
+    bool used = false;
+    for (const auto& c : commands())
+      for (const auto& n : c.flags) used = used || n == f.name;
+    EXPECT_TRUE(used) << "--" << f.name << " belongs to no subcommand";
+  }
 }

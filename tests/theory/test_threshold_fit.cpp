@@ -1,0 +1,105 @@
+#include <gsl/gsl_randist.h>
+#include <gsl/gsl_rng.h>
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "threshold_fit.h"
+
+using namespace abrods::theory;
+
+namespace {
+// Synthetic sweep from known D_eff and alpha with Gaussian errors of sigma degrees.
+std::string synthetic(const char* param, const std::vector<double>& values, double deff,
+                      double alpha, double sigma, unsigned long seed, bool bounds = true) {
+  Params p;
+  p.deff = deff;
+  p.alpha = alpha;
+  gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+  gsl_rng_set(rng, seed);
+  std::ostringstream o;
+  o << "param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg,extra\n";
+  for (double v : values) {
+    const double th = model_thetac_deg(p,
+                                       param == std::string("tau")   ? SweepParam::kTau
+                                       : param == std::string("v")   ? SweepParam::kV
+                                       : param == std::string("phi") ? SweepParam::kPhi
+                                                                     : SweepParam::kNoise,
+                                       v, {}) +
+                      gsl_ran_gaussian(rng, sigma);
+    o << param << "," << v << "," << th << ",";
+    if (bounds)
+      o << th - sigma << "," << th + sigma;
+    else
+      o << ",";
+    o << ",ignored\n";
+  }
+  gsl_rng_free(rng);
+  return o.str();
+}
+}  // namespace
+
+TEST(ThresholdFit, ReadsTheAgreedColumns) {
+  std::istringstream in(
+      "param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg\n"
+      "tau,0.1,60,55,65\n"
+      "tau,0.2,,,\n"
+      "tau,0.3,80,78,82\n");
+  const auto d = read_thresholds(in);
+  EXPECT_EQ(d.param, SweepParam::kTau);
+  ASSERT_EQ(d.points.size(), 2u);
+  EXPECT_EQ(d.skipped, 1);
+  EXPECT_DOUBLE_EQ(d.points[1].sigma_deg, 2.0);
+  std::istringstream mixed("param,value,thetac_deg\ntau,1,50\nv,1,50\n");
+  EXPECT_THROW(read_thresholds(mixed), std::runtime_error);
+  std::istringstream bad("value,thetac_deg\n1,50\n");
+  EXPECT_THROW(read_thresholds(bad), std::runtime_error);
+}
+
+TEST(ThresholdFit, RecoversDeffAndAlphaFromATauSweep) {
+  const double deff = 2.5e-3, alpha = 2.6, sigma = 0.5;
+  int within = 0;
+  const int trials = 20;
+  for (int seed = 1; seed <= trials; ++seed) {
+    std::istringstream in(
+        synthetic("tau", {0.02, 0.05, 0.1, 0.2, 0.4, 0.8, 1.6, 3.2}, deff, alpha, sigma, seed));
+    const auto d = read_thresholds(in);
+    Params start;  // deff = 1e-3, alpha = 2: both wrong on purpose
+    const auto f = fit_thresholds(d, start, true, {});
+    EXPECT_NEAR(f.deff, deff, 5 * f.deff_err) << seed;
+    EXPECT_NEAR(f.alpha, alpha, 5 * f.alpha_err) << seed;
+    EXPECT_LT(f.deff_err, 0.5 * deff);
+    if (std::fabs(f.deff - deff) < f.deff_err && std::fabs(f.alpha - alpha) < f.alpha_err) ++within;
+  }
+  // 1-sigma intervals hold about 68% each; both together well over a quarter of the time.
+  EXPECT_GE(within, trials / 4);
+}
+
+TEST(ThresholdFit, FixedAlphaAndUnweightedData) {
+  const double deff = 4e-4;
+  std::istringstream in(synthetic("v", {0.1, 0.2, 0.34, 0.5, 0.8}, deff, 3.0, 0.3, 7, false));
+  Params start;
+  start.alpha = 3.0;
+  const auto f = fit_thresholds(read_thresholds(in), start, false, {});
+  EXPECT_FALSE(f.weighted);
+  EXPECT_EQ(f.alpha, 3.0);
+  EXPECT_EQ(f.alpha_err, 0.0);
+  EXPECT_NEAR(f.deff, deff, 4 * f.deff_err);
+  EXPECT_EQ(f.dof, 4);
+}
+
+TEST(ThresholdFit, NoiseShortensPersistence) {
+  Params p;
+  const double quiet = model_thetac_deg(p, SweepParam::kNoise, 0.0, {});
+  Params q = p;
+  EXPECT_NEAR(quiet, model_thetac_deg(q, SweepParam::kTau, p.tau, {}), 1e-12);
+  EXPECT_LT(model_thetac_deg(p, SweepParam::kNoise, 5.0, {}), quiet);
+  // D_r = 2 * 0.1^2 with coef 2 and power 2 equals D_r = 0.02 given directly.
+  EXPECT_NEAR(model_thetac_deg(p, SweepParam::kNoise, 0.1, {2.0, 2.0}),
+              model_thetac_deg(p, SweepParam::kNoise, 0.02, {}), 1e-12);
+}
+
+TEST(ThresholdFit, TooFewPoints) {
+  std::istringstream in("param,value,thetac_deg\nphi,0.1,70\n");
+  EXPECT_THROW(fit_thresholds(read_thresholds(in), Params{}, false, {}), std::runtime_error);
+}

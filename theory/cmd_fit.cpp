@@ -1,0 +1,51 @@
+// thetac-predict fit: D_eff (and alpha) from simulated thresholds.
+#include <fstream>
+
+#include "closed_form.h"
+#include "command_params.h"
+#include "commands.h"
+#include "threshold_fit.h"
+
+namespace abrods::theory {
+
+Report run_fit(const Args& a) {
+  const std::string path = a.get_str("csv");
+  if (path.empty())
+    throw UsageError(
+        "--csv: required; valid: a CSV file with header "
+        "param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg");
+  std::ifstream in(path);
+  if (!in) throw UsageError("--csv: cannot read '" + path + "'; valid: a readable CSV file");
+  ThresholdData data;
+  try {
+    data = read_thresholds(in);
+  } catch (const std::runtime_error& e) {
+    throw UsageError("--csv: " + path + ": " + e.what());
+  }
+  Params p = params_from(a);
+  const NoiseModel nm{a.get("noise-coef"), a.get("noise-power")};
+  const bool fit_alpha = a.has("fit-alpha");
+  const FitResult f = fit_thresholds(data, p, fit_alpha, nm);
+
+  Report r;
+  r.title = "fit of theta_c = (phi v^2 tau / D_eff)^(1/(1+alpha)) to " + path;
+  r.add_text("param", data.param_name);
+  r.add("deff", f.deff, "cm^2/s");
+  r.add("deff_err", f.deff_err, "cm^2/s (1 sigma)", 3);
+  r.add("alpha", f.alpha, fit_alpha ? "" : "(fixed)");
+  r.add("alpha_err", f.alpha_err, "(1 sigma)", 3);
+  r.add("chi2", f.chi2);
+  r.add("dof", f.dof);
+  r.add_text("errors", f.weighted ? "from thetac_lo/hi (half-width = 1 sigma)"
+                                  : "no bounds given: scaled by the residual scatter");
+  r.add("skipped_rows", data.skipped, "(no measured threshold)");
+  r.columns = {"value", "measured_deg", "sigma_deg", "predicted_deg", "residual_deg"};
+  for (size_t i = 0; i < data.points.size(); ++i) {
+    const auto& pt = data.points[i];
+    r.rows.push_back({pt.value, pt.thetac_deg, pt.sigma_deg, f.predicted_deg[i],
+                      f.predicted_deg[i] - pt.thetac_deg});
+  }
+  return r;
+}
+
+}  // namespace abrods::theory

@@ -1,0 +1,204 @@
+#include "threshold_fit.h"
+
+#include <gsl/gsl_blas.h>
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_multifit_nlinear.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+
+#include "closed_form.h"
+
+namespace abrods::theory {
+
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream ss(line);
+  std::string c;
+  while (std::getline(ss, c, ',')) {
+    while (!c.empty() && (c.back() == '\r' || c.back() == ' ')) c.pop_back();
+    while (!c.empty() && c.front() == ' ') c.erase(c.begin());
+    cells.push_back(c);
+  }
+  if (!line.empty() && line.back() == ',') cells.push_back("");
+  return cells;
+}
+
+bool to_number(const std::string& s, double& x) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  x = std::strtod(s.c_str(), &end);
+  return *end == '\0' && std::isfinite(x);
+}
+
+SweepParam param_from(const std::string& s, int line) {
+  if (s == "tau") return SweepParam::kTau;
+  if (s == "v") return SweepParam::kV;
+  if (s == "phi") return SweepParam::kPhi;
+  if (s == "noise") return SweepParam::kNoise;
+  throw std::runtime_error("line " + std::to_string(line) + ": param '" + s +
+                           "' is not one of tau, v, phi, noise");
+}
+
+}  // namespace
+
+ThresholdData read_thresholds(std::istream& in) {
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error("empty file: no header line");
+  const auto header = split(line);
+  auto col = [&header](const std::string& name) {
+    for (size_t j = 0; j < header.size(); ++j)
+      if (header[j] == name) return static_cast<int>(j);
+    return -1;
+  };
+  const int c_param = col("param"), c_value = col("value"), c_th = col("thetac_deg");
+  const int c_lo = col("thetac_lo_deg"), c_hi = col("thetac_hi_deg");
+  if (c_param < 0 || c_value < 0 || c_th < 0)
+    throw std::runtime_error("header must name the columns param, value and thetac_deg");
+  ThresholdData d;
+  int n = 1;
+  bool all_bounded = true;
+  while (std::getline(in, line)) {
+    ++n;
+    if (line.find_first_not_of(" \r") == std::string::npos) continue;
+    const auto cells = split(line);
+    auto cell = [&cells](int j) { return (j >= 0 && j < (int)cells.size()) ? cells[j] : ""; };
+    const SweepParam sp = param_from(cell(c_param), n);
+    if (d.param_name.empty()) {
+      d.param = sp;
+      d.param_name = cell(c_param);
+    } else if (cell(c_param) != d.param_name) {
+      throw std::runtime_error("line " + std::to_string(n) + ": param '" + cell(c_param) +
+                               "' differs from '" + d.param_name + "' (one sweep per file)");
+    }
+    ThresholdPoint pt{0, 0, 0};
+    if (!to_number(cell(c_value), pt.value))
+      throw std::runtime_error("line " + std::to_string(n) + ": value is not a number");
+    if (!to_number(cell(c_th), pt.thetac_deg)) {
+      ++d.skipped;
+      continue;
+    }
+    double lo, hi;
+    if (to_number(cell(c_lo), lo) && to_number(cell(c_hi), hi) && hi > lo)
+      pt.sigma_deg = 0.5 * (hi - lo);
+    else
+      all_bounded = false;
+    d.points.push_back(pt);
+  }
+  if (!all_bounded)
+    for (auto& p : d.points) p.sigma_deg = 0;
+  return d;
+}
+
+double model_thetac_deg(const Params& p, SweepParam param, double value, const NoiseModel& nm) {
+  Params q = p;
+  switch (param) {
+    case SweepParam::kTau:
+      q.tau = value;
+      break;
+    case SweepParam::kV:
+      q.v = value;
+      break;
+    case SweepParam::kPhi:
+      q.phi = value;
+      break;
+    case SweepParam::kNoise:
+      q.tau = 1.0 / (1.0 / p.tau + nm.coef * std::pow(value, nm.power));
+      break;
+  }
+  return rad_to_deg(theta_c(q));
+}
+
+namespace {
+
+struct FitData {
+  const ThresholdData* data;
+  Params p;
+  bool fit_alpha;
+  NoiseModel nm;
+};
+
+// Parameters: x0 = ln D_eff (keeps D_eff positive, and the fit well scaled over decades),
+// x1 = alpha when fitted.
+int residuals(const gsl_vector* x, void* params, gsl_vector* f) {
+  const auto* fd = static_cast<const FitData*>(params);
+  Params q = fd->p;
+  q.deff = std::exp(gsl_vector_get(x, 0));
+  if (fd->fit_alpha) q.alpha = gsl_vector_get(x, 1);
+  if (!(q.alpha > -0.99) || !std::isfinite(q.deff)) return GSL_EDOM;
+  const auto& pts = fd->data->points;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const double s = pts[i].sigma_deg > 0 ? pts[i].sigma_deg : 1.0;
+    const double m = model_thetac_deg(q, fd->data->param, pts[i].value, fd->nm);
+    gsl_vector_set(f, i, (m - pts[i].thetac_deg) / s);
+  }
+  return GSL_SUCCESS;
+}
+
+}  // namespace
+
+FitResult fit_thresholds(const ThresholdData& data, const Params& p, bool fit_alpha,
+                         const NoiseModel& nm) {
+  gsl_set_error_handler_off();
+  const size_t n = data.points.size();
+  const size_t k = fit_alpha ? 2 : 1;
+  if (n < k + 1)
+    throw std::runtime_error("need at least " + std::to_string(k + 1) +
+                             " measured thresholds to fit " + std::to_string(k) +
+                             " parameter(s) with an error; have " + std::to_string(n));
+  FitData fd{&data, p, fit_alpha, nm};
+  gsl_multifit_nlinear_fdf fdf;
+  fdf.f = residuals;
+  fdf.df = nullptr;  // finite-difference Jacobian: the model is cheap
+  fdf.fvv = nullptr;
+  fdf.n = n;
+  fdf.p = k;
+  fdf.params = &fd;
+  gsl_multifit_nlinear_parameters fp = gsl_multifit_nlinear_default_parameters();
+  gsl_multifit_nlinear_workspace* w =
+      gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &fp, n, k);
+  gsl_vector* x = gsl_vector_alloc(k);
+  gsl_vector_set(x, 0, std::log(p.deff));
+  if (fit_alpha) gsl_vector_set(x, 1, p.alpha);
+  gsl_multifit_nlinear_init(x, &fdf, w);
+  int info = 0;
+  const int status =
+      gsl_multifit_nlinear_driver(200, 1e-10, 1e-10, 1e-10, nullptr, nullptr, &info, w);
+  FitResult r{};
+  if (status != GSL_SUCCESS) {
+    gsl_vector_free(x);
+    gsl_multifit_nlinear_free(w);
+    throw std::runtime_error(std::string("the fit did not converge: ") + gsl_strerror(status));
+  }
+  gsl_matrix* cov = gsl_matrix_alloc(k, k);
+  gsl_multifit_nlinear_covar(gsl_multifit_nlinear_jac(w), 0.0, cov);
+  const gsl_vector* f = gsl_multifit_nlinear_residual(w);
+  double chi2;
+  gsl_blas_ddot(f, f, &chi2);
+  r.chi2 = chi2;
+  r.dof = static_cast<int>(n - k);
+  r.weighted = n > 0 && data.points[0].sigma_deg > 0;
+  // Without given errors the residual scatter estimates them (the usual s^2 scaling).
+  const double scale = r.weighted ? 1.0 : std::sqrt(chi2 / r.dof);
+  const gsl_vector* best = gsl_multifit_nlinear_position(w);
+  r.deff = std::exp(gsl_vector_get(best, 0));
+  r.deff_err = r.deff * scale * std::sqrt(gsl_matrix_get(cov, 0, 0));
+  r.alpha = fit_alpha ? gsl_vector_get(best, 1) : p.alpha;
+  r.alpha_err = fit_alpha ? scale * std::sqrt(gsl_matrix_get(cov, 1, 1)) : 0.0;
+  r.iterations = static_cast<int>(gsl_multifit_nlinear_niter(w));
+  Params q = p;
+  q.deff = r.deff;
+  q.alpha = r.alpha;
+  for (const auto& pt : data.points)
+    r.predicted_deg.push_back(model_thetac_deg(q, data.param, pt.value, nm));
+  gsl_matrix_free(cov);
+  gsl_vector_free(x);
+  gsl_multifit_nlinear_free(w);
+  return r;
+}
+
+}  // namespace abrods::theory

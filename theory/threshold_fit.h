@@ -1,0 +1,61 @@
+// Fits D_eff (and optionally alpha) of theta_c = (phi v^2 tau / D_eff)^(1/(1+alpha)) to
+// simulated thresholds by nonlinear least squares (GSL multifit_nlinear, trust region).
+//
+// CSV, one header line, columns found by name (extra columns ignored):
+//   param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg
+// param is the swept parameter (tau in s, v in cm/s, phi, or noise); all rows share it.
+// lo/hi bound the threshold (e.g. the last trapping and first non-trapping angle); their
+// half-difference is the standard error. Rows with an empty thetac_deg are skipped.
+#pragma once
+
+#include <istream>
+#include <string>
+#include <vector>
+
+#include "params.h"
+
+namespace abrods::theory {
+
+enum class SweepParam { kTau, kV, kPhi, kNoise };
+
+struct ThresholdPoint {
+  double value;  // the swept parameter
+  double thetac_deg;
+  double sigma_deg;  // 0 if the file gave no bounds
+};
+
+struct ThresholdData {
+  SweepParam param = SweepParam::kTau;
+  std::string param_name;
+  std::vector<ThresholdPoint> points;
+  int skipped = 0;  // rows without a measured threshold
+};
+
+// Throws std::runtime_error naming the line on malformed input.
+ThresholdData read_thresholds(std::istream& in);
+
+// How a noise strength enters: an extra rotational diffusion D_r = coef * value^power (1/s)
+// shortens the persistence time to 1 / (1/tau + D_r).
+struct NoiseModel {
+  double coef = 1.0;
+  double power = 1.0;
+};
+
+// theta_c (degrees) at one value of the swept parameter, the others from p.
+double model_thetac_deg(const Params& p, SweepParam param, double value, const NoiseModel& nm);
+
+struct FitResult {
+  double deff, deff_err;
+  double alpha, alpha_err;  // alpha_err = 0 if alpha was held fixed
+  double chi2;
+  int dof;
+  bool weighted;  // false: no bounds in the file, errors scaled by the residual scatter
+  int iterations;
+  std::vector<double> predicted_deg;
+};
+
+// p.deff and p.alpha are the starting guesses (p.alpha is kept if !fit_alpha).
+FitResult fit_thresholds(const ThresholdData& data, const Params& p, bool fit_alpha,
+                         const NoiseModel& nm);
+
+}  // namespace abrods::theory
