@@ -15,3 +15,9 @@ add_test(NAME theory.cli.paper_estimate
 add_test(NAME theory.cli.bad_input
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh $<TARGET_FILE:thetac-predict>)
 set_tests_properties(theory.cli.paper_estimate theory.cli.bad_input PROPERTIES LABELS theory)
+
+# Keeps the work-precision benchmark (bench/theory) from rotting.
+add_test(NAME theory.bench.work_precision_quick
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench_quick.sh $<TARGET_FILE:ode-work-precision>
+                 ${PROJECT_SOURCE_DIR}/bench/theory/plot_work_precision.py)
+set_tests_properties(theory.bench.work_precision_quick PROPERTIES LABELS theory)
