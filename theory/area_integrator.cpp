@@ -111,10 +111,10 @@ Crossing locate(gsl_odeiv2_driver* d, const std::function<double(double)>& g, do
   }
   // Each accepted step keeps its local error within u_tol, so the error in u at the crossing is
   // at most steps * u_tol; it maps to time through the crossing speed |g(level)|.
+  // The bracket only measures the root finding; the integration error needs the bound.
   const double speed = std::fabs(g(level));
-  double err = last_dt;
   const double bound = speed > 0 ? std::max<long>(steps, 1) * u_tol / speed : hi - lo;
-  err += std::min(bound, std::max(hi - lo, last_dt));
+  const double err = last_dt + bound;
   return {t, err};
 }
 

@@ -104,7 +104,8 @@ TEST(FiniteTrap, FillsBelowTheFillAngleCollapsesAboveThreshold) {
   EXPECT_NEAR(s.eta.back(), 1.0, 1e-12);
   for (double r : s.r) EXPECT_LE(r, fill.full_radius());
   const double t_fill = time_to_reach(fill, 0.01, fill.full_radius() * fill.full_radius());
-  EXPECT_NEAR(s.t_event, t_fill, 1e-6 * t_fill + s.t_event_err);
+  EXPECT_NEAR(s.t_event, t_fill, s.t_event_err + 1e-9 * t_fill);
+  EXPECT_LT(s.t_event_err, 1e-6 * t_fill);
 
   FiniteTrap gone = make(120, 4.5, 1.2);
   EXPECT_EQ(gone.saturation_efficiency(), 0.0);
