@@ -40,14 +40,14 @@ po::options_description scene_options() {
   po::options_description d("Scene keys (INI key = flag without the dashes; [sec] key = --sec.key)");
   // clang-format off
   d.add_options()
-    ("dt", po::value<double>()->default_value(0.005), "time step (s)")
+    ("dt", po::value<double>()->default_value(0.01), "time step (s)")
     ("duration", po::value<double>()->default_value(300.0), "simulated time (s)")
     ("seed", po::value<uint64_t>()->default_value(1), "random seed")
     ("dynamics", po::value<std::string>()->default_value("overdamped"), "overdamped | inertial")
     ("momentum-time", po::value<double>()->default_value(0.01), "inertial: momentum relaxation time (s)")
     ("velocity-iterations", po::value<int>()->default_value(8), "Box2D velocity iterations (1-100)")
     ("position-iterations", po::value<int>()->default_value(3), "Box2D position iterations (1-100)")
-    ("continuous", po::value<bool>()->default_value(true), "Box2D time of impact against trap and walls (true|false)")
+    ("continuous", po::value<bool>()->default_value(false), "Box2D time of impact against trap and walls (true|false); off: dt is bounded instead")
     ("placement", po::value<std::string>()->default_value("random"), "initial rods: random (no overlaps) | lattice | overlapping")
     ("species", po::value<std::string>()->default_value("A"), "comma-separated species names; each may have a [NAME] section")
     ("box.type", po::value<std::string>()->default_value("periodic"), "periodic | square (walled) | circle (walled)")
@@ -57,7 +57,7 @@ po::options_description scene_options() {
     ("box.scallop-depth", po::value<double>()->default_value(0.3), "circle: depth of each scallop (cm)")
     ("trap.theta", po::value<double>(), "V-trap opening angle (degrees, 0-180); no trap unless given")
     ("trap.arm", po::value<double>()->default_value(4.5), "trap arm length L (cm) [10 rod lengths]")
-    ("trap.thickness", po::value<double>()->default_value(0.1), "trap arm thickness (cm)")
+    ("trap.thickness", po::value<double>()->default_value(0.2), "trap arm thickness (cm)")
     ("trap.rest-speed", po::value<double>()->default_value(0.05), "rods in the trap slower than this count as trapped, N0 (cm/s)")
     ("contact.rod-rod-friction", po::value<double>()->default_value(0.05), "friction coefficient mu")
     ("contact.rod-rod-restitution", po::value<double>()->default_value(0.3), "restitution e")
@@ -119,7 +119,7 @@ SpeciesDef read_species(const po::variables_map& vm, const std::string& name) {
   SpeciesDef s;
   s.name = name;
   if (name == "RT" || name == "rt") s.shape = rt_rod_shape();
-  for (const std::string p : {std::string(), name + "."}) {
+  for (const std::string& p : {std::string(), name + "."}) {
     take(vm, p + "v", s.v);
     if (vm.count(p + "tau")) s.tau = parse_tau(p + "tau", vm[p + "tau"].as<std::string>());
     take(vm, p + "diffusion", s.diffusion);

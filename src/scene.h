@@ -37,7 +37,7 @@ struct TrapDef {
   bool enabled = false;
   double theta_deg = 90.0;  // opening angle
   double arm = 4.5;         // cm, arm length L
-  double thickness = 0.1;   // cm
+  double thickness = 0.2;   // cm
   double rest_speed = 0.05; // cm/s: a rod in the trap slower than this counts in N0
 };
 
@@ -59,14 +59,14 @@ struct OutputDef {
 
 struct Scene {
   std::string source = "<built-in default>";
-  double dt = 0.005;        // s
+  double dt = 0.01;         // s
   double duration = 300.0;  // s
   uint64_t seed = 1;
   std::string dynamics = "overdamped";  // overdamped | inertial
   double momentum_time = 0.01;          // s, inertial only
   int velocity_iterations = 8;
   int position_iterations = 3;
-  bool continuous = true;               // Box2D time of impact against static bodies
+  bool continuous = false;              // Box2D time of impact against static bodies
   std::string placement = "random";     // random | lattice | overlapping
   std::vector<SpeciesDef> species;
   BoxDef box;
