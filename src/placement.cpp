@@ -88,7 +88,43 @@ b2Vec2 uniform_point(const BoxGeometry& box, Rng& rng) {
 
 }  // namespace
 
+namespace {
+
+// Rods given one by one: checked, never moved. Overlaps are allowed (Box2D
+// separates them), a centre outside the box is not.
+void place_given(Sim& sim) {
+  const auto& given = sim.scene().initial_rods;
+  const BoxGeometry& box = sim.box();
+  for (size_t k = 0; k < given.size(); ++k) {
+    const InitialRod& g = given[k];
+    if (g.species < 0 || g.species >= int(sim.species().size()))
+      throw SceneError("initial rod " + std::to_string(k) + ": no species " +
+                       std::to_string(g.species));
+    b2Vec2 p(float(units::to_internal(g.x)), float(units::to_internal(g.y)));
+    const bool inside = box.type == "circle" ? std::hypot(p.x, p.y) < box.radius
+                                             : p.x >= 0 && p.x <= box.lx && p.y >= 0 && p.y <= box.ly;
+    if (!inside)
+      throw SceneError("initial rod " + std::to_string(k) + " at (" + std::to_string(g.x) + ", " +
+                       std::to_string(g.y) + ") cm is outside the box");
+    if (box.periodic()) {  // the seam itself belongs to the low side
+      if (p.x >= box.lx) p.x -= float(box.lx);
+      if (p.y >= box.ly) p.y -= float(box.ly);
+    }
+    Rod rod;
+    rod.species = g.species;
+    rod.body = sim.create_rod_body(g.species, p, float(g.angle),
+                                   FixtureTag{Material::Rod, false, int(k)});
+    sim.rods().push_back(rod);
+  }
+}
+
+}  // namespace
+
 void place_rods(Sim& sim) {
+  if (!sim.scene().initial_rods.empty()) {
+    place_given(sim);
+    return;
+  }
   Rng rng = sim.make_rng("placement");
   const std::string& how = sim.scene().placement;
   auto& rods = sim.rods();
@@ -104,17 +140,22 @@ void place_rods(Sim& sim) {
   std::vector<b2Vec2> sites;
   if (how == "lattice") {
     // Rows along x; spacing from the largest rod of the scene.
+    // Pitch from the farthest reach of any rod about its centre of mass, so
+    // that neighbours of opposite polarity (centroids off-centre) still fit.
     double l = 0.0, w = 0.0;
     for (const auto& s : sim.species()) {
-      l = std::max(l, s.shape.length);
-      w = std::max(w, s.shape.width);
+      for (const auto& piece : s.shape.pieces)
+        for (const auto& v : piece) {
+          l = std::max(l, 2.0 * std::fabs(v.x));
+          w = std::max(w, 2.0 * std::fabs(v.y));
+        }
     }
     const BoxGeometry& box = sim.box();
     const double x0 = box.type == "circle" ? -box.radius : 0.0;
     const double y0 = x0;
     const double ex = box.type == "circle" ? 2 * box.radius : box.lx;
     const double ey = box.type == "circle" ? 2 * box.radius : box.ly;
-    const int nx = int(ex / (1.04 * l)), ny = int(ey / (1.08 * w));
+    const int nx = int(ex / (1.02 * l)), ny = int(ey / (1.05 * w));
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i)
         sites.push_back({float(x0 + (i + 0.5) * ex / nx), float(y0 + (j + 0.5) * ey / ny)});

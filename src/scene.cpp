@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <sstream>
 
 #include <box2d/b2_common.h>
@@ -48,7 +49,8 @@ po::options_description scene_options() {
     ("velocity-iterations", po::value<int>()->default_value(8), "Box2D velocity iterations (1-100)")
     ("position-iterations", po::value<int>()->default_value(3), "Box2D position iterations (1-100)")
     ("continuous", po::value<bool>()->default_value(false), "Box2D time of impact against trap and walls (true|false); off: dt is bounded instead")
-    ("placement", po::value<std::string>()->default_value("random"), "initial rods: random (no overlaps) | lattice | overlapping")
+    ("placement", po::value<std::string>()->default_value("random"), "initial rods: random (no overlaps) | lattice | overlapping | file")
+    ("placement-file", po::value<std::string>()->default_value(""), "placement = file: CSV with a header and rows species,x,y,angle (species name, cm, cm, rad)")
     ("species", po::value<std::string>()->default_value("A"), "comma-separated species names; each may have a [NAME] section")
     ("box.type", po::value<std::string>()->default_value("periodic"), "periodic | square (walled) | circle (walled)")
     ("box.side", po::value<double>()->default_value(19.3 * 0.45), "periodic or square box side (cm) [19.3 rod lengths]")
@@ -56,6 +58,7 @@ po::options_description scene_options() {
     ("box.scallops", po::value<int>()->default_value(0), "circle: number of scallops in the rim (0 = smooth)")
     ("box.scallop-depth", po::value<double>()->default_value(0.3), "circle: depth of each scallop (cm)")
     ("trap.theta", po::value<double>(), "V-trap opening angle (degrees, 0-180); no trap unless given")
+    ("trap.enabled", po::value<bool>()->default_value(true), "false: drop the scene's trap")
     ("trap.arm", po::value<double>()->default_value(4.5), "trap arm length L (cm) [10 rod lengths]")
     ("trap.thickness", po::value<double>()->default_value(0.2), "trap arm thickness (cm)")
     ("trap.rest-speed", po::value<double>()->default_value(0.05), "rods in the trap slower than this count as trapped, N0 (cm/s)")
@@ -65,6 +68,7 @@ po::options_description scene_options() {
     ("contact.rod-trap-restitution", po::value<double>()->default_value(0.65), "restitution e")
     ("contact.rod-wall-friction", po::value<double>()->default_value(0.03), "friction coefficient mu")
     ("contact.rod-wall-restitution", po::value<double>()->default_value(0.65), "restitution e")
+    ("contact.rods-collide", po::value<bool>()->default_value(true), "false: rods pass through each other (ideal active Brownian rods)")
     ("contact.restitution-threshold", po::value<double>()->default_value(0.1), "impacts slower than this are inelastic (cm/s)")
     ("output.timeseries", po::value<std::string>()->default_value(""), "time-series CSV path (empty = none)")
     ("output.snapshot", po::value<std::string>()->default_value(""), "extended-XYZ trajectory path (empty = none)")
@@ -115,7 +119,12 @@ void take(const po::variables_map& vm, const std::string& key, T& out) {
   if (vm.count(key)) out = vm[key].as<T>();
 }
 
-SpeciesDef read_species(const po::variables_map& vm, const std::string& name) {
+// count, fill and area-fraction are three ways of saying one thing: one given
+// on the command line replaces whichever the scene file gave.
+const char* const kAmountKeys[] = {"count", "fill", "area-fraction"};
+
+SpeciesDef read_species(const po::variables_map& vm, const std::set<std::string>& cli,
+                        const std::string& name) {
   SpeciesDef s;
   s.name = name;
   if (name == "RT" || name == "rt") s.shape = rt_rod_shape();
@@ -123,9 +132,17 @@ SpeciesDef read_species(const po::variables_map& vm, const std::string& name) {
     take(vm, p + "v", s.v);
     if (vm.count(p + "tau")) s.tau = parse_tau(p + "tau", vm[p + "tau"].as<std::string>());
     take(vm, p + "diffusion", s.diffusion);
-    if (vm.count(p + "count")) s.count = vm[p + "count"].as<int>();
-    if (vm.count(p + "fill")) s.fill = vm[p + "fill"].as<double>();
-    if (vm.count(p + "area-fraction")) s.area_fraction = vm[p + "area-fraction"].as<double>();
+    bool cli_amount = false;
+    for (const char* k : kAmountKeys) cli_amount |= cli.count(p + k) > 0;
+    if (cli_amount) {
+      s.count.reset();
+      s.fill.reset();
+      s.area_fraction.reset();
+    }
+    auto from = [&](const std::string& key) { return vm.count(key) && (!cli_amount || cli.count(key)); };
+    if (from(p + "count")) s.count = vm[p + "count"].as<int>();
+    if (from(p + "fill")) s.fill = vm[p + "fill"].as<double>();
+    if (from(p + "area-fraction")) s.area_fraction = vm[p + "area-fraction"].as<double>();
     take(vm, p + "shape", s.shape.kind);
     take(vm, p + "length", s.shape.length_cm);
     take(vm, p + "width", s.shape.width_cm);
@@ -150,7 +167,44 @@ SpeciesDef read_species(const po::variables_map& vm, const std::string& name) {
   return s;
 }
 
-Scene read_scene(const po::variables_map& vm) {
+std::vector<InitialRod> read_placement_file(const Scene& sc) {
+  std::ifstream f(sc.placement_file);
+  if (!f) fail("--placement-file " + sc.placement_file + ": cannot open the file");
+  std::vector<InitialRod> out;
+  std::string line;
+  int lineno = 0;
+  while (std::getline(f, line)) {
+    ++lineno;
+    if (lineno == 1 || line.empty() || line[0] == '#') continue;
+    std::stringstream ss(line);
+    std::string name, x, y, a;
+    if (!std::getline(ss, name, ',') || !std::getline(ss, x, ',') || !std::getline(ss, y, ',') ||
+        !std::getline(ss, a, ','))
+      fail(sc.placement_file + ":" + std::to_string(lineno) +
+           ": expected species,x,y,angle (4 columns)");
+    InitialRod r;
+    r.species = -1;
+    for (size_t k = 0; k < sc.species.size(); ++k)
+      if (sc.species[k].name == name) r.species = int(k);
+    if (r.species < 0)
+      fail(sc.placement_file + ":" + std::to_string(lineno) + ": species '" + name +
+           "' is not in --species");
+    try {
+      r.x = std::stod(x);
+      r.y = std::stod(y);
+      r.angle = std::stod(a);
+    } catch (const std::exception&) {
+      fail(sc.placement_file + ":" + std::to_string(lineno) + ": x, y and angle must be numbers");
+    }
+    if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.angle))
+      fail(sc.placement_file + ":" + std::to_string(lineno) + ": x, y and angle must be finite");
+    out.push_back(r);
+  }
+  if (out.empty()) fail(sc.placement_file + ": no rods in the file");
+  return out;
+}
+
+Scene read_scene(const po::variables_map& vm, const std::set<std::string>& cli) {
   Scene sc;
   sc.dt = vm["dt"].as<double>();
   sc.duration = vm["duration"].as<double>();
@@ -165,14 +219,20 @@ Scene read_scene(const po::variables_map& vm) {
   check(sc.duration >= 0.0 && sc.duration <= 1e7, "duration", sc.duration, "0 to 1e7 s");
   if (sc.dynamics != "overdamped" && sc.dynamics != "inertial")
     fail("--dynamics = " + sc.dynamics + " is not a dynamics: use overdamped or inertial");
-  check(sc.momentum_time >= sc.dt && sc.momentum_time <= 1e3, "momentum-time", sc.momentum_time,
-        "dt to 1000 s");
+  if (sc.dynamics == "inertial")
+    check(sc.momentum_time >= sc.dt && sc.momentum_time <= 1e3, "momentum-time",
+          sc.momentum_time, "dt to 1000 s");
   check(sc.velocity_iterations >= 1 && sc.velocity_iterations <= 100, "velocity-iterations",
         sc.velocity_iterations, "1 to 100");
   check(sc.position_iterations >= 1 && sc.position_iterations <= 100, "position-iterations",
         sc.position_iterations, "1 to 100");
-  if (sc.placement != "random" && sc.placement != "lattice" && sc.placement != "overlapping")
-    fail("--placement = " + sc.placement + " is not a placement: use random, lattice or overlapping");
+  if (sc.placement != "random" && sc.placement != "lattice" && sc.placement != "overlapping" &&
+      sc.placement != "file")
+    fail("--placement = " + sc.placement +
+         " is not a placement: use random, lattice, overlapping or file");
+  sc.placement_file = vm["placement-file"].as<std::string>();
+  if (sc.placement == "file" && sc.placement_file.empty())
+    fail("--placement file needs --placement-file PATH");
 
   auto& b = sc.box;
   b.type = vm["box.type"].as<std::string>();
@@ -190,7 +250,7 @@ Scene read_scene(const po::variables_map& vm) {
         b.scallop_depth, "0 < depth < diameter/4");
 
   auto& t = sc.trap;
-  t.enabled = vm.count("trap.theta") > 0;
+  t.enabled = vm.count("trap.theta") > 0 && vm["trap.enabled"].as<bool>();
   if (t.enabled) t.theta_deg = vm["trap.theta"].as<double>();
   t.arm = vm["trap.arm"].as<double>();
   t.thickness = vm["trap.thickness"].as<double>();
@@ -217,6 +277,7 @@ Scene read_scene(const po::variables_map& vm) {
     check(*dst >= 0.0 && *dst <= (restitution ? 1.0 : 10.0), key, *dst,
           restitution ? "0 to 1" : "0 to 10");
   }
+  c.rods_collide = vm["contact.rods-collide"].as<bool>();
   c.restitution_threshold = vm["contact.restitution-threshold"].as<double>();
   check(c.restitution_threshold >= 0.0 && c.restitution_threshold <= 1e3,
         "contact.restitution-threshold", c.restitution_threshold, "0 to 1000 cm/s");
@@ -236,8 +297,9 @@ Scene read_scene(const po::variables_map& vm) {
         "0 < share <= 1");
 
   for (const auto& name : split_names(vm["species"].as<std::string>()))
-    sc.species.push_back(read_species(vm, name));
+    sc.species.push_back(read_species(vm, cli, name));
   if (sc.species.empty()) fail("--species names no species: give e.g. --species A");
+  if (sc.placement == "file") sc.initial_rods = read_placement_file(sc);
   return sc;
 }
 
@@ -304,8 +366,11 @@ std::optional<Scene> parse_scene(int argc, const char* const argv[]) {
 
     // Second pass, strict: an unknown key is an error, named with its source.
     po::variables_map vm;
+    std::set<std::string> cli_keys;
     try {
-      po::store(po::command_line_parser(argc, argv).options(all).run(), vm);
+      const auto parsed = po::command_line_parser(argc, argv).options(all).run();
+      for (const auto& o : parsed.options) cli_keys.insert(o.string_key);
+      po::store(parsed, vm);
     } catch (const po::error& e) {
       fail(std::string("command line: ") + e.what());
     }
@@ -316,7 +381,7 @@ std::optional<Scene> parse_scene(int argc, const char* const argv[]) {
       fail(source + ": " + e.what());
     }
     po::notify(vm);
-    Scene sc = read_scene(vm);
+    Scene sc = read_scene(vm, cli_keys);
     sc.source = source;
     return sc;
   } catch (const po::error& e) {

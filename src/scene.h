@@ -46,6 +46,7 @@ struct ContactDef {
   double rod_trap_friction = 0.03, rod_trap_restitution = 0.65;
   double rod_wall_friction = 0.03, rod_wall_restitution = 0.65;
   double restitution_threshold = 0.1;  // cm/s: slower impacts are perfectly inelastic
+  bool rods_collide = true;            // false: ideal (non-interacting) rods
 };
 
 struct OutputDef {
@@ -55,6 +56,13 @@ struct OutputDef {
   double snapshot_every = 0.0;  // s; 0 = final frame only
   double average_last = 0.5;    // share of the run the summary averages over
   bool quiet = false;
+};
+
+// A rod given explicitly (placement = file, or set by a program): species
+// index, centre of mass in cm, orientation in radians (0 = pointed end to +x).
+struct InitialRod {
+  int species = 0;
+  double x = 0.0, y = 0.0, angle = 0.0;
 };
 
 struct Scene {
@@ -67,7 +75,9 @@ struct Scene {
   int velocity_iterations = 8;
   int position_iterations = 3;
   bool continuous = false;              // Box2D time of impact against static bodies
-  std::string placement = "random";     // random | lattice | overlapping
+  std::string placement = "random";     // random | lattice | overlapping | file
+  std::string placement_file;           // CSV: species,x,y,angle (cm, rad)
+  std::vector<InitialRod> initial_rods; // used when non-empty, whatever `placement` says
   std::vector<SpeciesDef> species;
   BoxDef box;
   TrapDef trap;

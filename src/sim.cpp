@@ -99,7 +99,10 @@ void Sim::build_species() {
     s.rot_diff = std::isfinite(def.tau) ? 1.0 / def.tau : 0.0;
     s.trans_diff = units::area_to_internal(def.diffusion);
     const double rod_area_cm2 = units::area_to_cm2(s.shape.area);
-    if (def.count) {
+    if (!scene_.initial_rods.empty()) {
+      s.count = 0;
+      for (const auto& r : scene_.initial_rods) s.count += r.species == int(species_.size());
+    } else if (def.count) {
       s.count = *def.count;
     } else if (def.fill || trap_) {
       if (!trap_)
@@ -162,6 +165,11 @@ b2Body* Sim::create_rod_body(int species, b2Vec2 pos, float angle, FixtureTag ta
     fd.restitution = float(scene_.contact.rod_rod_restitution);
     fd.restitutionThreshold = float(units::to_internal(scene_.contact.restitution_threshold));
     fd.userData.pointer = tag.pack();
+    if (!scene_.contact.rods_collide) {
+      // Rods (category 2) then meet only the trap and walls (category 1).
+      fd.filter.categoryBits = 0x2;
+      fd.filter.maskBits = 0x1;
+    }
     body->CreateFixture(&fd);
   }
   return body;

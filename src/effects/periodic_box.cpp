@@ -64,6 +64,7 @@ class PeriodicBox : public Effect, public b2ContactFilter {
   }
 
   bool ShouldCollide(b2Fixture* fa, b2Fixture* fb) override {
+    if (!b2ContactFilter::ShouldCollide(fa, fb)) return false;  // the scene's own filter bits
     const FixtureTag a = FixtureTag::of(fa), b = FixtureTag::of(fb);
     if (a.material != Material::Rod || b.material != Material::Rod) return true;
     if (a.ghost && b.ghost) return false;

@@ -1,0 +1,98 @@
+// A free rod is a 2D active Brownian particle: for orientation a and centre r,
+//   <cos(a(t) - a(0))> = exp(-t/tau),
+//   MSD(t) = 4 D_t t + 2 v^2 tau [t - tau (1 - exp(-t/tau))].
+// Many independent (non-interacting) rods with a fixed seed; each mean is
+// compared with the exact value within 4 standard errors of the sample mean,
+// plus the Euler scheme's own bias, which is computed exactly and must itself
+// stay below 1 % at the documented dt <= tau/20.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scene_args.h"
+#include "sim.h"
+#include "units.h"
+
+using abrods::Sim;
+using abrods::testing::scene_from;
+
+namespace {
+
+struct Moments {
+  double mean = 0.0, se = 0.0;
+};
+
+Moments moments(const std::vector<double>& x) {
+  double s = 0.0, s2 = 0.0;
+  for (double v : x) {
+    s += v;
+    s2 += v * v;
+  }
+  const double n = double(x.size());
+  Moments m;
+  m.mean = s / n;
+  m.se = std::sqrt(std::max(0.0, s2 / n - m.mean * m.mean) / (n - 1.0));
+  return m;
+}
+
+double msd_exact(double t, double v, double tau, double dt_diff) {
+  return 4.0 * dt_diff * t + 2.0 * v * v * tau * (t - tau * (1.0 - std::exp(-t / tau)));
+}
+
+// Exact mean of the Euler scheme x += v dt e(a_n) with Gaussian angle steps:
+// <e_i . e_j> = q^|i-j|, q = exp(-dt/tau).
+double msd_euler(int n, double dt, double v, double tau, double dt_diff) {
+  const double q = std::exp(-dt / tau);
+  double s = double(n);
+  for (int k = 1; k < n; ++k) s += 2.0 * double(n - k) * std::pow(q, k);
+  return 4.0 * dt_diff * n * dt + v * v * dt * dt * s;
+}
+
+void check_free_rods(double tau, double diffusion_cm2) {
+  const double dt = std::min(tau / 20.0, 0.04);
+  const int rods = 2000;
+  const int steps = int(std::lround(10.0 * tau / dt));
+  auto sc = scene_from({"--trap.enabled", "false", "--box.side", "10", "--count",
+                        std::to_string(rods), "--tau", std::to_string(tau), "--dt",
+                        std::to_string(dt), "--diffusion", std::to_string(diffusion_cm2),
+                        "--contact.rods-collide", "false", "--placement", "overlapping",
+                        "--seed", "7"});
+  Sim sim(sc);
+  std::vector<b2Vec2> r0;
+  std::vector<double> a0;
+  for (int i = 0; i < rods; ++i) {
+    r0.push_back(sim.unwrapped_position(i));
+    a0.push_back(sim.rods()[size_t(i)].body->GetAngle());
+  }
+  const double v = 0.34;
+  const std::vector<int> lags = {2, 5, steps / 20, steps / 10, steps / 4, steps / 2, steps};
+  int done = 0;
+  for (int lag : lags) {
+    sim.run_for((lag - done) * dt);
+    done = lag;
+    std::vector<double> sq, co;
+    for (int i = 0; i < rods; ++i) {
+      const b2Vec2 p = sim.unwrapped_position(i);
+      const double dx = abrods::units::to_cm(p.x - r0[size_t(i)].x);
+      const double dy = abrods::units::to_cm(p.y - r0[size_t(i)].y);
+      sq.push_back(dx * dx + dy * dy);
+      co.push_back(std::cos(sim.rods()[size_t(i)].body->GetAngle() - a0[size_t(i)]));
+    }
+    const double t = lag * dt;
+    const Moments m = moments(sq), c = moments(co);
+    const double exact = msd_exact(t, v, tau, diffusion_cm2);
+    const double bias = msd_euler(lag, dt, v, tau, diffusion_cm2) - exact;
+    EXPECT_LT(std::fabs(bias), 0.01 * exact) << "Euler bias at t = " << t;
+    EXPECT_NEAR(m.mean, exact, 4.0 * m.se + std::fabs(bias))
+        << "MSD at t = " << t << " s, tau = " << tau;
+    EXPECT_NEAR(c.mean, std::exp(-t / tau), 4.0 * c.se + 1e-12)
+        << "orientation correlation at t = " << t << " s, tau = " << tau;
+  }
+}
+
+}  // namespace
+
+TEST(ActiveBrownian, FreeRodsTauShort) { check_free_rods(0.016, 0.0); }
+TEST(ActiveBrownian, FreeRodsTauPaper) { check_free_rods(0.16, 0.0); }
+TEST(ActiveBrownian, FreeRodsTauLong) { check_free_rods(1.6, 0.0); }
+TEST(ActiveBrownian, FreeRodsWithTranslationalDiffusion) { check_free_rods(0.16, 1e-4); }

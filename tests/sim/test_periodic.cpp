@@ -1,0 +1,127 @@
+// Periodic boundaries: a collision across a seam is the same collision as in
+// the interior; rods are never lost; unwrapped positions are continuous.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "overlaps.h"
+#include "scene_args.h"
+#include "sim.h"
+#include "units.h"
+
+using abrods::InitialRod;
+using abrods::Scene;
+using abrods::Sim;
+using abrods::testing::scene_from;
+
+namespace {
+
+// Two persistent rods meeting nearly head-on, slightly offset so that the
+// collision also turns them, in a 4 cm periodic box.
+Scene two_rods(double shift_x_cm, double shift_y_cm) {
+  Scene sc = scene_from({"--box.side", "4", "--tau", "inf", "--count", "2", "--dt", "0.01"});
+  sc.trap.enabled = false;
+  auto wrap = [](double x) { return std::fmod(x + 8.0, 4.0); };
+  sc.initial_rods = {InitialRod{0, wrap(1.5 + shift_x_cm), wrap(2.0 + shift_y_cm), 0.0},
+                     InitialRod{0, wrap(2.5 + shift_x_cm), wrap(2.03 + shift_y_cm), M_PI}};
+  return sc;
+}
+
+struct Pose {
+  double x, y, a;
+};
+
+std::vector<std::vector<Pose>> trajectory(Scene sc, int steps) {
+  Sim sim(sc);
+  std::vector<std::vector<Pose>> out;
+  for (int k = 0; k < steps; ++k) {
+    sim.step();
+    std::vector<Pose> frame;
+    for (int i = 0; i < 2; ++i) {
+      const b2Vec2 p = sim.unwrapped_position(i);
+      frame.push_back({p.x, p.y, sim.rods()[size_t(i)].body->GetAngle()});
+    }
+    out.push_back(frame);
+  }
+  return out;
+}
+
+void expect_same_motion(double sx, double sy) {
+  const int steps = 300;  // 3 s: the rods meet at ~0.8 s, then slide apart
+  const auto interior = trajectory(two_rods(0.0, 0.0), steps);
+  const auto seam = trajectory(two_rods(sx, sy), steps);
+  const double dx = abrods::units::to_internal(sx), dy = abrods::units::to_internal(sy);
+  double turned = 0.0;
+  for (int k = 0; k < steps; ++k)
+    for (int i = 0; i < 2; ++i) {
+      const Pose& a = interior[size_t(k)][size_t(i)];
+      const Pose& b = seam[size_t(k)][size_t(i)];
+      // Positions differ only by the shift and by float rounding (positions
+      // of ~40 units carry ~4e-6 units of rounding per operation).
+      double ex = b.x - a.x - dx, ey = b.y - a.y - dy;
+      ex -= 40.0 * std::round(ex / 40.0);
+      ey -= 40.0 * std::round(ey / 40.0);
+      ASSERT_NEAR(ex, 0.0, 2e-3) << "step " << k << " rod " << i;
+      ASSERT_NEAR(ey, 0.0, 2e-3) << "step " << k << " rod " << i;
+      ASSERT_NEAR(b.a, a.a, 2e-4) << "step " << k << " rod " << i;
+      turned = std::max(turned, std::fabs(a.a - (i == 0 ? 0.0 : M_PI)));
+    }
+  // The collision must really have happened and turned the rods.
+  EXPECT_GT(turned, 0.05);
+}
+
+}  // namespace
+
+TEST(Periodic, CollisionAcrossVerticalSeamMatchesInterior) { expect_same_motion(2.0, 0.0); }
+TEST(Periodic, CollisionAcrossHorizontalSeamMatchesInterior) {
+  // Rotate the picture: meet across y = 0 by shifting the pair onto the seam.
+  expect_same_motion(0.0, 2.0 - 0.015);
+}
+TEST(Periodic, CollisionAtCornerMatchesInterior) { expect_same_motion(2.0, 2.0 - 0.015); }
+
+TEST(Periodic, UnwrappedPositionOfAFreeRodIsContinuous) {
+  Scene sc = scene_from({"--trap.enabled", "false", "--box.side", "2", "--tau", "inf", "--count", "1", "--dt", "0.01"});
+  sc.initial_rods = {InitialRod{0, 1.0, 1.0, 0.3}};
+  Sim sim(sc);
+  const b2Vec2 p0 = sim.unwrapped_position(0);
+  sim.run_for(30.0);  // 10.2 cm: five passes through the box in x
+  const b2Vec2 p = sim.unwrapped_position(0);
+  const double travelled = abrods::units::to_internal(0.34 * 30.0);
+  EXPECT_NEAR(p.x - p0.x, travelled * std::cos(0.3), 1e-2);
+  EXPECT_NEAR(p.y - p0.y, travelled * std::sin(0.3), 1e-2);
+  const b2Vec2 c = sim.rods()[0].body->GetWorldCenter();
+  EXPECT_GE(c.x, 0.0f);
+  EXPECT_LT(c.x, 20.0f);
+  EXPECT_LE(std::abs(sim.rods()[0].image[0]), 6);
+  EXPECT_NE(sim.rods()[0].image[0], 0);
+}
+
+TEST(Periodic, DenseRunKeepsEveryRodAndOverlapsBounded) {
+  // Area fraction 0.5 in a 5 cm box, 20 s of noisy motion across the seams.
+  Scene sc = scene_from({"--trap.enabled", "false", "--box.side", "5", "--area-fraction", "0.5", "--tau", "1",
+                         "--placement", "lattice", "--duration", "20"});
+  Sim sim(sc);
+  const size_t n = sim.rods().size();
+  ASSERT_GT(n, 350u);
+  int crossed = 0;
+  sim.run_for(20.0);
+  EXPECT_EQ(sim.rods().size(), n);
+  for (const auto& r : sim.rods()) {
+    const b2Vec2 c = r.body->GetWorldCenter();
+    ASSERT_TRUE(std::isfinite(c.x) && std::isfinite(c.y));
+    ASSERT_GE(c.x, 0.0f);
+    ASSERT_LT(c.x, 50.0f);
+    ASSERT_GE(c.y, 0.0f);
+    ASSERT_LT(c.y, 50.0f);
+    crossed += r.image[0] != 0 || r.image[1] != 0;
+  }
+  EXPECT_GT(crossed, 10) << "the run must exercise the seams";
+  // Jammed active rods push each other harder than Box2D's iterative solver
+  // removes within one step; docs/model.md states the measured overlaps and
+  // these bounds: 90 % of contacts within a third of a rod width, none deeper
+  // than a full width (no rod passes through another).
+  const auto depth = abrods::testing::overlap_depths(sim);
+  ASSERT_GT(depth.size(), 100u);
+  EXPECT_LT(depth[depth.size() * 9 / 10], 0.37) << "90th percentile overlap (mm)";
+  EXPECT_LT(depth.back(), 1.1) << "deepest overlap (mm)";
+}
