@@ -128,42 +128,54 @@ SpeciesDef read_species(const po::variables_map& vm, const std::set<std::string>
   SpeciesDef s;
   s.name = name;
   if (name == "RT" || name == "rt") s.shape = rt_rod_shape();
+  // Each value is checked as it is read, so that the message names the flag
+  // the user actually gave (--v, or --A.v).
   for (const std::string& p : {std::string(), name + "."}) {
-    take(vm, p + "v", s.v);
-    if (vm.count(p + "tau")) s.tau = parse_tau(p + "tau", vm[p + "tau"].as<std::string>());
-    take(vm, p + "diffusion", s.diffusion);
+    auto key = [&](const char* k) { return p + k; };
+    if (vm.count(key("v"))) {
+      s.v = vm[key("v")].as<double>();
+      check(std::isfinite(s.v) && s.v >= 0.0 && s.v <= 100.0, key("v"), s.v, "0 to 100 cm/s");
+    }
+    if (vm.count(key("tau"))) {
+      s.tau = parse_tau(key("tau"), vm[key("tau")].as<std::string>());
+      check(s.tau > 0.0, key("tau"), s.tau, "tau > 0 s (or inf)");
+    }
+    if (vm.count(key("diffusion"))) {
+      s.diffusion = vm[key("diffusion")].as<double>();
+      check(std::isfinite(s.diffusion) && s.diffusion >= 0.0 && s.diffusion <= 1.0,
+            key("diffusion"), s.diffusion, "0 to 1 cm^2/s");
+    }
     bool cli_amount = false;
-    for (const char* k : kAmountKeys) cli_amount |= cli.count(p + k) > 0;
+    for (const char* k : kAmountKeys) cli_amount |= cli.count(key(k)) > 0;
     if (cli_amount) {
       s.count.reset();
       s.fill.reset();
       s.area_fraction.reset();
     }
-    auto from = [&](const std::string& key) { return vm.count(key) && (!cli_amount || cli.count(key)); };
-    if (from(p + "count")) s.count = vm[p + "count"].as<int>();
-    if (from(p + "fill")) s.fill = vm[p + "fill"].as<double>();
-    if (from(p + "area-fraction")) s.area_fraction = vm[p + "area-fraction"].as<double>();
-    take(vm, p + "shape", s.shape.kind);
-    take(vm, p + "length", s.shape.length_cm);
-    take(vm, p + "width", s.shape.width_cm);
-    take(vm, p + "tip-width", s.shape.tip_width_cm);
-    take(vm, p + "step", s.shape.step_fraction);
+    auto given = [&](const char* k) { return vm.count(key(k)) && (!cli_amount || cli.count(key(k))); };
+    if (given("count")) {
+      s.count = vm[key("count")].as<int>();
+      check(*s.count >= 0 && *s.count <= 2000000, key("count"), *s.count, "0 to 2e6");
+    }
+    if (given("fill")) {
+      s.fill = vm[key("fill")].as<double>();
+      check(*s.fill > 0.0 && *s.fill <= 50.0, key("fill"), *s.fill, "0 < fill <= 50");
+    }
+    if (given("area-fraction")) {
+      s.area_fraction = vm[key("area-fraction")].as<double>();
+      check(*s.area_fraction > 0.0 && *s.area_fraction <= 0.9, key("area-fraction"),
+            *s.area_fraction, "0 < area-fraction <= 0.9");
+    }
+    take(vm, key("shape"), s.shape.kind);
+    take(vm, key("length"), s.shape.length_cm);
+    take(vm, key("width"), s.shape.width_cm);
+    take(vm, key("tip-width"), s.shape.tip_width_cm);
+    take(vm, key("step"), s.shape.step_fraction);
   }
-  const std::string p = name + ".";
-  check(std::isfinite(s.v) && s.v >= 0.0 && s.v <= 100.0, p + "v", s.v, "0 to 100 cm/s");
-  check(s.tau > 0.0, p + "tau", s.tau, "tau > 0 s (or inf)");
-  check(std::isfinite(s.diffusion) && s.diffusion >= 0.0 && s.diffusion <= 1.0, p + "diffusion",
-        s.diffusion, "0 to 1 cm^2/s");
-  const int given = int(s.count.has_value()) + int(s.fill.has_value()) +
-                    int(s.area_fraction.has_value());
-  if (given > 1)
-    fail("species " + name + ": give only one of --" + p + "count, --" + p + "fill, --" + p +
-         "area-fraction");
-  if (s.count) check(*s.count >= 0 && *s.count <= 2000000, p + "count", *s.count, "0 to 2e6");
-  if (s.fill) check(*s.fill > 0.0 && *s.fill <= 50.0, p + "fill", *s.fill, "0 < fill <= 50");
-  if (s.area_fraction)
-    check(*s.area_fraction > 0.0 && *s.area_fraction <= 0.9, p + "area-fraction",
-          *s.area_fraction, "0 < area-fraction <= 0.9");
+  const int amounts = int(s.count.has_value()) + int(s.fill.has_value()) +
+                      int(s.area_fraction.has_value());
+  if (amounts > 1)
+    fail("species " + name + ": give only one of count, fill and area-fraction");
   return s;
 }
 

@@ -89,7 +89,7 @@ Sim::~Sim() {
 }
 
 void Sim::build_species() {
-  const double max_step = 0.5;  // fraction of the narrowest rod width one step may cross
+  const double max_step = 0.25;  // fraction of the narrowest rod width one step may cross
   int total = 0;
   for (const auto& def : scene_.species) {
     Species s;
@@ -121,7 +121,7 @@ void Sim::build_species() {
       std::ostringstream os;
       os << "--dt = " << scene_.dt << " s is too large for species " << def.name << ": a rod at "
          << units::to_cm(speed) << " cm/s would move " << units::to_cm(speed * scene_.dt)
-         << " cm per step, more than half its narrowest width ("
+         << " cm per step, more than a quarter of its narrowest width ("
          << units::to_cm(s.shape.min_width) << " cm); use dt <= "
          << max_step * s.shape.min_width / speed << " s";
       throw SceneError(os.str());

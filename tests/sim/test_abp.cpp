@@ -49,7 +49,7 @@ double msd_euler(int n, double dt, double v, double tau, double dt_diff) {
 }
 
 void check_free_rods(double tau, double diffusion_cm2) {
-  const double dt = std::min(tau / 20.0, 0.04);
+  const double dt = std::min(tau / 20.0, 0.025);
   const int rods = 2000;
   const int steps = int(std::lround(10.0 * tau / dt));
   auto sc = scene_from({"--trap.enabled", "false", "--box.side", "10", "--count",

@@ -1,0 +1,165 @@
+// Hard cases run to their end with every rod accounted for, nothing
+// non-finite, no rod through a trap arm, and overlaps bounded: no contact
+// deeper than a rod's full width (1.1 mm), i.e. no rod passes through another.
+// Inputs that would break the physics are refused instead (test_bad_input).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "overlaps.h"
+#include "scene_args.h"
+#include "sim.h"
+#include "units.h"
+
+using abrods::InitialRod;
+using abrods::Sim;
+using abrods::testing::scene_from;
+
+namespace {
+
+// Watches each rod's side of each trap arm while the rod is alongside it;
+// a change of side there means the rod went through the arm.
+class ArmWatch {
+ public:
+  explicit ArmWatch(const Sim& sim) {
+    if (!sim.trap()) return;
+    const auto& t = *sim.trap();
+    for (int s : {-1, 1}) {
+      const double a = s * t.half_angle;
+      arms_.push_back({t.apex, b2Vec2(float(std::cos(a)), float(std::sin(a))), t.arm, double(s)});
+    }
+    side_.assign(sim.rods().size() * 2, 0);
+    thickness_ = abrods::units::to_internal(sim.scene().trap.thickness);
+  }
+  int crossings(const Sim& sim) {
+    for (size_t i = 0; i < sim.rods().size(); ++i)
+      for (size_t k = 0; k < arms_.size(); ++k) {
+        const b2Vec2 d = sim.rods()[i].body->GetWorldCenter() - arms_[k].apex;
+        const double along = d.x * arms_[k].dir.x + d.y * arms_[k].dir.y;
+        // Distance from the arm's inner face, positive outward (into the arm).
+        const double across = arms_[k].out * (d.x * -arms_[k].dir.y + d.y * arms_[k].dir.x);
+        int& last = side_[2 * i + k];
+        // Passing round the apex or a tip is allowed; so is wrapping round the
+        // periodic box far from the arm: only a rod beside the arm is watched.
+        if (along < 0.5 || along > arms_[k].length - 0.5 || std::fabs(across) > 5.0) {
+          last = 0;
+          continue;
+        }
+        // Inner side, outer side, or (0) a centre inside the arm's own width,
+        // pressed in but not through: only inner <-> outer is a crossing.
+        const int now = across < 0 ? -1 : (across > thickness_ ? 1 : 0);
+        if (now == 0) continue;
+        if (last != 0 && now != last) ++crossed_;
+        last = now;
+      }
+    return crossed_;
+  }
+
+ private:
+  struct Arm {
+    b2Vec2 apex, dir;
+    double length;
+    double out;  // +1 if the arm lies to the left of dir, -1 to the right
+  };
+  std::vector<Arm> arms_;
+  std::vector<int> side_;
+  double thickness_ = 0.0;
+  int crossed_ = 0;
+};
+
+void run_stable(abrods::Scene sc, double seconds, double max_overlap_mm = 1.1) {
+  Sim sim(sc);
+  const size_t n = sim.rods().size();
+  ArmWatch watch(sim);
+  const long steps = std::lround(seconds / sim.dt());
+  for (long k = 0; k < steps; ++k) {
+    sim.step();
+    ASSERT_EQ(watch.crossings(sim), 0) << "a rod went through a trap arm by step " << k;
+  }
+  ASSERT_EQ(sim.rods().size(), n);
+  for (const auto& r : sim.rods()) {
+    const b2Vec2 c = r.body->GetWorldCenter();
+    ASSERT_TRUE(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(r.body->GetAngle()));
+    const b2Vec2 v = r.body->GetLinearVelocity();
+    ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y));
+    if (sim.box().periodic()) {
+      ASSERT_GE(c.x, 0.0f);
+      ASSERT_LT(c.x, float(sim.box().lx));
+    } else if (sim.box().type == "square") {
+      ASSERT_GT(c.x, 0.0f);
+      ASSERT_LT(c.x, float(sim.box().lx));
+    }
+  }
+  for (const auto& row : sim.recorder().rows())
+    for (double x : row) ASSERT_TRUE(std::isfinite(x));
+  const auto d = abrods::testing::overlap_depths(sim);
+  if (!d.empty()) {
+    EXPECT_LT(d.back(), max_overlap_mm) << "deepest overlap (mm)";
+  }
+}
+
+}  // namespace
+
+TEST(HardCases, NarrowTrapJamsAtTheApex) {
+  run_stable(scene_from({"--trap.theta", "20", "--tau", "20"}), 40.0);
+}
+
+TEST(HardCases, NearlyFlatTrap) {
+  run_stable(scene_from({"--trap.theta", "170", "--box.side", "17.55", "--tau", "20"}), 20.0);
+}
+
+TEST(HardCases, DenseOverlappingStart) {
+  // Area fraction 0.6, rods dropped on top of each other: Box2D must pull
+  // them apart without blowing up.
+  run_stable(scene_from({"--trap.enabled", "false", "--box.side", "4", "--area-fraction", "0.6",
+                         "--placement", "overlapping", "--tau", "1"}),
+             10.0, 4.5);
+}
+
+TEST(HardCases, HundredTimesTheSpeedAtTheLargestAllowedStep) {
+  // dt = 0.25 x tip width / v = 0.25 x 0.035 / 34 s, the largest that is accepted.
+  run_stable(scene_from({"--trap.theta", "60", "--v", "34", "--dt", "0.000257", "--tau", "20"}),
+             1.0);
+}
+
+TEST(HardCases, HugeRotationalKicks) {
+  run_stable(scene_from({"--trap.theta", "90", "--tau", "1e-4"}), 10.0);
+}
+
+TEST(HardCases, NoRotationalNoise) {
+  run_stable(scene_from({"--trap.theta", "90", "--tau", "1e6"}), 20.0);
+}
+
+TEST(HardCases, LargestDocumentedTimeStep) {
+  // dt = 0.025 s: 0.0085 cm per step at v = 0.34 cm/s, just under a quarter
+  // of the tip width, the largest step accepted at this speed.
+  run_stable(scene_from({"--trap.theta", "90", "--dt", "0.025", "--tau", "20"}), 100.0);
+}
+
+TEST(HardCases, RodOnACornerAndOnASeam) {
+  auto sc = scene_from({"--trap.enabled", "false", "--box.side", "4", "--tau", "0.5"});
+  sc.initial_rods = {InitialRod{0, 0.0, 0.0, 0.7}, InitialRod{0, 4.0, 2.0, 3.0},
+                     InitialRod{0, 2.0, 4.0, -1.0}, InitialRod{0, 4.0, 4.0, 2.0}};
+  run_stable(sc, 30.0);
+}
+
+TEST(HardCases, OneRod) { run_stable(scene_from({"--trap.theta", "90", "--count", "1"}), 20.0); }
+
+TEST(HardCases, ZeroRods) {
+  auto sc = scene_from({"--trap.theta", "90", "--count", "0"});
+  Sim sim(sc);
+  sim.run_for(5.0);
+  EXPECT_EQ(sim.rods().size(), 0u);
+  const int eta = sim.recorder().column("eta");
+  ASSERT_GE(eta, 0);
+  for (const auto& row : sim.recorder().rows()) EXPECT_EQ(row[size_t(eta)], 0.0);
+}
+
+TEST(HardCases, WalledSquareAndScallopedCell) {
+  run_stable(scene_from({"--trap.enabled", "false", "--box.type", "square", "--box.side", "5",
+                         "--area-fraction", "0.3", "--tau", "5"}),
+             20.0);
+  run_stable(scene_from({"--trap.theta", "90", "--box.type", "circle", "--box.scallops", "40",
+                         "--count", "150", "--tau", "20"}),
+             20.0);
+}

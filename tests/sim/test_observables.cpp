@@ -1,0 +1,93 @@
+// The observables against states whose answer is known, and reproducibility.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scene_args.h"
+#include "sim.h"
+#include "units.h"
+
+using abrods::InitialRod;
+using abrods::Sim;
+using abrods::testing::scene_from;
+
+TEST(TrapEfficiency, CountsRodsAtRestInsideTheTrapOnly) {
+  // Passive rods (v = 0, no noise) placed by hand: 6 in the trap, 3 outside.
+  auto sc = scene_from({"--trap.theta", "60", "--v", "0", "--tau", "inf", "--output.sample-every",
+                        "1"});
+  const double cx = 8.685 / 2, l = 4.5, half = M_PI / 6;
+  const double apex_x = cx - 0.5 * l * std::cos(half);
+  sc.initial_rods.clear();
+  for (int k = 0; k < 6; ++k)  // along the bisector, well inside the arms
+    sc.initial_rods.push_back(InitialRod{0, apex_x + 1.2 + 0.5 * k, cx, 0.0});
+  for (int k = 0; k < 3; ++k)  // behind the apex
+    sc.initial_rods.push_back(InitialRod{0, 0.5 + 0.6 * k, 1.0, M_PI / 2});
+  Sim sim(sc);
+  sim.run_for(3.0);
+  const auto& rec = sim.recorder();
+  const int eta = rec.column("eta"), in = rec.column("n_trap_A"), rest = rec.column("n_rest_A");
+  ASSERT_GE(eta, 0);
+  const auto& last = rec.rows().back();
+  EXPECT_EQ(last[size_t(in)], 6.0);
+  EXPECT_EQ(last[size_t(rest)], 6.0);
+  const double a = sim.species()[0].shape.area;
+  const double at = 0.5 * abrods::units::to_internal(l) * abrods::units::to_internal(l) *
+                    std::sin(2 * half);
+  EXPECT_NEAR(last[size_t(eta)], 6.0 * a / at, 1e-12);
+  // The rod area is the tapered outline's: 4.5 mm x (1.1 + 0.35)/2 mm.
+  EXPECT_NEAR(a, 4.5 * 0.725, 1e-9);
+}
+
+TEST(TrapEfficiency, MovingRodsInTheTrapAreNotAtRest) {
+  auto sc = scene_from({"--trap.theta", "60", "--tau", "inf", "--output.sample-every", "0.5"});
+  const double cx = 8.685 / 2, l = 4.5, half = M_PI / 6;
+  const double apex_x = cx - 0.5 * l * std::cos(half);
+  // One rod inside, swimming out of the trap's mouth at 0.34 cm/s.
+  sc.initial_rods = {InitialRod{0, apex_x + 2.0, cx, 0.0}};
+  Sim sim(sc);
+  sim.run_for(1.0);
+  const auto& rec = sim.recorder();
+  const auto& last = rec.rows().back();
+  EXPECT_EQ(last[size_t(rec.column("n_trap_A"))], 1.0);
+  EXPECT_EQ(last[size_t(rec.column("n_rest_A"))], 0.0);
+  EXPECT_EQ(last[size_t(rec.column("eta"))], 0.0);
+  EXPECT_NEAR(last[size_t(rec.column("mean_speed"))], 0.34, 0.01);
+}
+
+TEST(Reproducibility, SameSeedSameRunOtherSeedOtherRun) {
+  auto run = [](const char* seed) {
+    Sim sim(scene_from({"--seed", seed, "--tau", "2", "--duration", "10"}));
+    sim.run_for(10.0);
+    std::vector<double> state;
+    for (const auto& r : sim.rods()) {
+      state.push_back(r.body->GetWorldCenter().x);
+      state.push_back(r.body->GetAngle());
+    }
+    return state;
+  };
+  const auto a = run("5"), b = run("5"), c = run("6");
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+TEST(Effects, OnlyWhatTheSceneNames) {
+  // The default scene: no walls, no translational noise, no snapshots.
+  Sim plain(scene_from({}));
+  const auto names = plain.effect_names();
+  auto has = [&](const std::vector<std::string>& v, const char* n) {
+    return std::find(v.begin(), v.end(), n) != v.end();
+  };
+  EXPECT_TRUE(has(names, "trap"));
+  EXPECT_TRUE(has(names, "periodic-box"));
+  EXPECT_TRUE(has(names, "propulsion"));
+  EXPECT_TRUE(has(names, "rotational-diffusion"));
+  EXPECT_FALSE(has(names, "translational-diffusion"));
+  EXPECT_FALSE(has(names, "square-wall"));
+  EXPECT_FALSE(has(names, "snapshots"));
+  Sim walled(scene_from({"--box.type", "square", "--tau", "inf", "--diffusion", "1e-5"}));
+  const auto w = walled.effect_names();
+  EXPECT_TRUE(has(w, "square-wall"));
+  EXPECT_TRUE(has(w, "translational-diffusion"));
+  EXPECT_FALSE(has(w, "periodic-box"));
+  EXPECT_FALSE(has(w, "rotational-diffusion"));
+}
