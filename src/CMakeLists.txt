@@ -1,6 +1,8 @@
 find_package(box2d REQUIRED)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(GSL REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/version.h @ONLY)
 
@@ -15,6 +17,7 @@ add_library(abrods_core STATIC
   atomic_file.cpp
   placement.cpp
   recorder.cpp
+  render/png_render.cpp
   rod_shape.cpp
   scene.cpp
   sim.cpp
@@ -27,11 +30,12 @@ add_library(abrods_core STATIC
   effects/walls.cpp
   observables/bulk_order.cpp
   observables/registry.cpp
+  observables/png_frames.cpp
   observables/snapshot_xyz.cpp
   observables/trap_efficiency.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
 target_include_directories(abrods_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(abrods_core PUBLIC box2d::box2d Boost::program_options GSL::gsl)
+target_link_libraries(abrods_core PUBLIC box2d::box2d Boost::program_options GSL::gsl PkgConfig::CAIRO)
 
 add_executable(abrods main.cpp)
 target_link_libraries(abrods PRIVATE abrods_core)

@@ -2,6 +2,7 @@
 
 #include <boost/program_options.hpp>
 #include <boost/version.hpp>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -70,7 +71,11 @@ po::options_description scene_options() {
     ("output.snapshot", po::value<std::string>()->default_value(""), "extended-XYZ trajectory path (empty = none)")
     ("output.sample-every", po::value<double>()->default_value(1.0), "time-series interval (s)")
     ("output.snapshot-every", po::value<double>()->default_value(0.0), "snapshot interval (s; 0 = last frame only)")
-    ("output.average-last", po::value<double>()->default_value(0.5), "share of the run the summary averages over (0-1]");
+    ("output.average-last", po::value<double>()->default_value(0.5), "share of the run the summary averages over (0-1]")
+    ("output.png", po::value<std::string>()->default_value(""), "PNG frames: path with one %d or %05d for the frame number (empty = none)")
+    ("output.png-every", po::value<double>()->default_value(0.0), "PNG frame interval (s; 0 = last frame only)")
+    ("output.png-color", po::value<std::string>()->default_value("species"), "colour rods by species | orientation")
+    ("output.png-size", po::value<int>()->default_value(800), "PNG width in pixels (100-8000)");
   // clang-format on
   add_species_options(d, "");
   return d;
@@ -148,6 +153,36 @@ SpeciesDef read_species(const po::variables_map& vm, const std::string& name) {
     check(*s.area_fraction > 0.0 && *s.area_fraction <= 0.9, p + "area-fraction",
           *s.area_fraction, "0 < area-fraction <= 0.9");
   return s;
+}
+
+// The frame pattern goes to snprintf: allow exactly one %d (with an optional
+// zero-padded width) and no other conversion, or none when there is one frame.
+bool valid_frame_pattern(const std::string& p, bool many) {
+  int conversions = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (p[i] != '%') continue;
+    size_t j = i + 1;
+    while (j < p.size() && std::isdigit(static_cast<unsigned char>(p[j]))) ++j;
+    if (j >= p.size() || p[j] != 'd' || j - i > 4) return false;
+    ++conversions;
+    i = j;
+  }
+  return conversions == 1 || (conversions == 0 && !many);
+}
+
+void read_png_output(const po::variables_map& vm, double dt, OutputDef& o) {
+  o.png = vm["output.png"].as<std::string>();
+  o.png_every = vm["output.png-every"].as<double>();
+  o.png_color = vm["output.png-color"].as<std::string>();
+  o.png_size = vm["output.png-size"].as<int>();
+  check(o.png_every == 0.0 || (o.png_every >= dt && o.png_every <= 1e6), "output.png-every",
+        o.png_every, "0, or dt to 1e6 s");
+  if (o.png_color != "species" && o.png_color != "orientation")
+    fail("--output.png-color = " + o.png_color + " is not a colouring: use species or orientation");
+  check(o.png_size >= 100 && o.png_size <= 8000, "output.png-size", o.png_size, "100 to 8000 px");
+  if (!o.png.empty() && !valid_frame_pattern(o.png, o.png_every > 0))
+    fail("--output.png = '" + o.png + "' is not a frame pattern: give one %d or %05d (up to 3 "
+         "digits of width) for the frame number, and no other %");
 }
 
 Scene read_scene(const po::variables_map& vm) {
@@ -234,6 +269,7 @@ Scene read_scene(const po::variables_map& vm) {
         "output.snapshot-every", o.snapshot_every, "0, or dt to 1e6 s");
   check(o.average_last > 0.0 && o.average_last <= 1.0, "output.average-last", o.average_last,
         "0 < share <= 1");
+  read_png_output(vm, sc.dt, o);
 
   for (const auto& name : split_names(vm["species"].as<std::string>()))
     sc.species.push_back(read_species(vm, name));

@@ -14,4 +14,5 @@ std::unique_ptr<Effect> make_rotational_diffusion(const Scene&);
 std::unique_ptr<Effect> make_translational_diffusion(const Scene&);
 std::unique_ptr<Effect> make_periodic_box(const Scene&);
 std::unique_ptr<Effect> make_snapshots(const Scene&);
+std::unique_ptr<Effect> make_png_frames(const Scene&);
 }  // namespace abrods
