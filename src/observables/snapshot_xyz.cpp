@@ -3,6 +3,10 @@
 // centre of mass, orientation as a quaternion (x, y, z, w) about the z axis,
 // the unit dipole along the axis toward the pointed end, velocity (cm/s), and
 // the periodic image counts. The file is committed atomically at the end.
+//
+// The species name is the column `type`, not `species`: OVITO reads either as
+// the particle type, but ASE takes `species` for chemical elements and fails
+// on a rod species called A or RT.
 #include <cmath>
 
 #include "atomic_file.h"
@@ -24,7 +28,7 @@ class Snapshots : public Effect {
   void rods_created(Sim& sim) override {
     file_ = std::make_unique<AtomicFile>(def_.snapshot);
     every_ = def_.snapshot_every > 0 ? std::max(1L, std::lround(def_.snapshot_every / sim.dt())) : 0;
-    write_frame(sim);
+    if (every_ > 0) write_frame(sim);  // every = 0 promises the last frame only
   }
   void after_step(Sim& sim) override {
     if (sim.steps() % every_ == 0) write_frame(sim);
@@ -45,7 +49,7 @@ class Snapshots : public Effect {
     o << sim.rods().size() << "\n";
     o << "Lattice=\"" << lx << " 0 0 0 " << ly << " 0 0 0 " << lz << "\"";
     if (circle) o << " Origin=\"" << -0.5 * lx << " " << -0.5 * ly << " 0\"";
-    o << " Properties=species:S:1:pos:R:3:orientation:R:4:dipole:R:3:velo:R:3:image:I:2"
+    o << " Properties=type:S:1:pos:R:3:orientation:R:4:dipole:R:3:velo:R:3:image:I:2"
       << " Time=" << sim.time() << " pbc=\"" << (box.periodic() ? "T T F" : "F F F") << "\"\n";
     for (const auto& r : sim.rods()) {
       const b2Vec2 c = r.body->GetWorldCenter();

@@ -1,0 +1,19 @@
+# Outputs checked by the programs users open them with: ASE for the XYZ
+# trajectory, matplotlib's PNG reader for the rendered frames, LAMMPS for the
+# export. Each test exits 77 (skipped, with the reason) when its reader is
+# not installed; `scripts/deps --test` installs them all.
+add_executable(xyz_reference xyz_reference.cpp)
+target_link_libraries(xyz_reference PRIVATE abrods_core)
+
+set(PY /usr/bin/python3)  # Debian's, which sees python3-ase; not a pyenv one
+set(WORK ${CMAKE_CURRENT_BINARY_DIR})
+
+add_test(NAME viz.xyz_ase.periodic_trap
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_xyz_ase.py $<TARGET_FILE:xyz_reference>
+                 ${WORK}/xyz_periodic 4 --duration 3 --output.snapshot-every 1 --seed 7)
+add_test(NAME viz.xyz_ase.circle_two_species
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_xyz_ase.py $<TARGET_FILE:xyz_reference>
+                 ${WORK}/xyz_circle 1 --config /dev/null --box.type circle --box.diameter 6
+                 --species A,RT --A.count 40 --RT.count 30 --duration 2 --seed 3)
+set_tests_properties(viz.xyz_ase.periodic_trap viz.xyz_ase.circle_two_species
+                     PROPERTIES LABELS viz SKIP_RETURN_CODE 77)
