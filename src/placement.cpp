@@ -65,7 +65,17 @@ bool allowed(const Sim& sim, int species, b2Vec2 p) {
   const BoxGeometry& box = sim.box();
   const double r = sim.species()[size_t(species)].shape.radius;
   if (sim.trap() && sim.trap()->contains(p)) return false;
-  if (box.type == "circle") return std::hypot(p.x, p.y) < box.radius - r;
+  if (box.type == "circle") {
+    // Inside the rim itself, not only the circle through the scallops' crests:
+    // between two cusps a rod could otherwise start behind the wall, where no
+    // edge of the rim crosses it and the overlap query cannot see it.
+    const BoxDef& def = sim.scene().box;
+    double rim = box.radius;
+    if (def.scallops > 0)
+      rim -= units::to_internal(def.scallop_depth) *
+             (1.0 - std::fabs(std::sin(0.5 * def.scallops * std::atan2(p.y, p.x))));
+    return std::hypot(p.x, p.y) < rim - r;
+  }
   if (box.type == "square") return p.x > r && p.x < box.lx - r && p.y > r && p.y < box.ly - r;
   return true;
 }
