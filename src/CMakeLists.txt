@@ -15,6 +15,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 
 add_library(abrods_core STATIC
   atomic_file.cpp
+  export_lammps.cpp
   placement.cpp
   recorder.cpp
   render/png_render.cpp

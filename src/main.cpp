@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "export_lammps.h"
 #include "scene.h"
 #include "sim.h"
 #include "units.h"
@@ -68,6 +69,14 @@ int main(int argc, char** argv) {
   try {
     const auto scene = abrods::parse_scene(argc, argv);
     if (!scene) return 0;
+    if (!scene->export_lammps.empty()) {
+      const abrods::Sim placed(*scene);  // the deck starts from abrods' own placement
+      const auto n = abrods::export_lammps(placed, scene->export_lammps);
+      std::cout << "abrods: wrote " << scene->export_lammps << "/in.abrods and data.abrods: "
+                << n.rods << " rods as " << n.beads << " beads, " << n.wall_beads
+                << " frozen wall beads\n";
+      return 0;
+    }
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     abrods::Sim sim(*scene);

@@ -293,7 +293,8 @@ std::optional<Scene> parse_scene(int argc, const char* const argv[]) {
     ("help,h", "print this help and exit")
     ("version", "print the version and the linked libraries' versions")
     ("config,c", po::value<std::string>(), "scene INI file (default: the built-in models/periodic-19.3l.ini)")
-    ("quiet,q", "no progress display");
+    ("quiet,q", "no progress display")
+    ("export-lammps", po::value<std::string>(), "write a LAMMPS deck and data file for this scene into DIR and exit (docs/visualization.md)");
   // clang-format on
   po::options_description keys = scene_options();
 
@@ -354,6 +355,7 @@ std::optional<Scene> parse_scene(int argc, const char* const argv[]) {
     po::notify(vm);
     Scene sc = read_scene(vm);
     sc.source = source;
+    if (vm.count("export-lammps")) sc.export_lammps = vm["export-lammps"].as<std::string>();
     return sc;
   } catch (const po::error& e) {
     fail(e.what());

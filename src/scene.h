@@ -63,6 +63,7 @@ struct OutputDef {
 
 struct Scene {
   std::string source = "<built-in default>";
+  std::string export_lammps;  // --export-lammps DIR: write a LAMMPS deck instead of running
   double dt = 0.01;         // s
   double duration = 300.0;  // s
   uint64_t seed = 1;

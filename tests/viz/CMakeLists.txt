@@ -17,3 +17,23 @@ add_test(NAME viz.xyz_ase.circle_two_species
                  --species A,RT --A.count 40 --RT.count 30 --duration 2 --seed 3)
 set_tests_properties(viz.xyz_ase.periodic_trap viz.xyz_ase.circle_two_species
                      PROPERTIES LABELS viz SKIP_RETURN_CODE 77)
+
+add_test(NAME viz.lammps_export.periodic_trap
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_lammps_export.py $<TARGET_FILE:abrods>
+                 ${WORK}/lammps_periodic 400)
+add_test(NAME viz.lammps_export.scalloped_cell_two_species
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_lammps_export.py $<TARGET_FILE:abrods>
+                 ${WORK}/lammps_circle 400 --config /dev/null --box.type circle --box.diameter 6
+                 --box.scallops 20 --species A,RT --A.count 40 --RT.count 30 --trap.theta 60
+                 --trap.arm 2)
+set_tests_properties(viz.lammps_export.periodic_trap viz.lammps_export.scalloped_cell_two_species
+                     PROPERTIES LABELS viz SKIP_RETURN_CODE 77)
+
+# A sparse walled box: no periodic images, few contacts over rod centres.
+set(SPARSE --config /dev/null --box.type square --box.side 4 --species A,RT --A.count 15
+    --RT.count 15 --duration 1 --seed 5)
+add_test(NAME viz.png.species COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_png.py
+         $<TARGET_FILE:abrods> ${WORK}/png_species species ${SPARSE})
+add_test(NAME viz.png.orientation COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_png.py
+         $<TARGET_FILE:abrods> ${WORK}/png_orientation orientation ${SPARSE})
+set_tests_properties(viz.png.species viz.png.orientation PROPERTIES LABELS viz)

@@ -1,0 +1,276 @@
+// Mapping to LAMMPS (units lj, read as: length 1 = 1 mm, time 1 = 1 s, mass 1
+// = 1 mm^2 of rod at unit areal density):
+// - A rod is a rigid chain of overlapping beads along its axis, each as wide
+//   as the outline at that point (so the taper is kept), one fix rigid/small
+//   per species. Each bead type is one bead position of one species.
+// - Beads repel with shifted LJ cut at 2^(1/6) sigma (WCA), sigma_ij the mean
+//   of the two diameters; beads of one rod do not interact.
+// - Overdamped motion becomes strongly damped Langevin dynamics: fix
+//   rigid/small's langevin gives a body drag M / t_d and rotational drag
+//   I / t_d with t_d = the scene's momentum-time, and a force m_bead v / t_d
+//   on each bead along the per-atom dipole (the rod axis, rotated with the
+//   body) gives the free speed v. Its temperature T = D_r I / t_d gives the
+//   scene's rotational diffusion D_r = 1/tau; the same bath adds translational
+//   diffusion D_r I / M that the Box2D scene does not have.
+// - Every static body (trap arms, walls of a square or circular box) is a
+//   ring of frozen beads just inside its outline; a periodic box stays
+//   periodic, a closed box becomes non-periodic around its walls.
+#include "export_lammps.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+#include "atomic_file.h"
+#include "sim.h"
+#include "units.h"
+
+namespace abrods {
+namespace {
+
+constexpr double kWallBead = 1.0;  // mm
+const double kWca = std::pow(2.0, 1.0 / 6.0);
+
+struct Bead {
+  double x, d;  // along the axis from the centroid, diameter (mm)
+};
+
+// Width of the outline across the axis at abscissa x: the largest vertical
+// extent over the convex pieces that straddle x.
+double width_at(const RodShape& shape, double x) {
+  double w = 0.0;
+  for (const auto& p : shape.pieces) {
+    double lo = INFINITY, hi = -INFINITY;
+    for (size_t k = 0; k < p.size(); ++k) {
+      const Vec2d a = p[k], b = p[(k + 1) % p.size()];
+      if ((a.x - x) * (b.x - x) > 0 || a.x == b.x) continue;
+      const double y = a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x);
+      lo = std::min(lo, y);
+      hi = std::max(hi, y);
+    }
+    if (hi > lo) w = std::max(w, hi - lo);
+  }
+  return w;
+}
+
+// Beads from the blunt end to the tip, each as wide as the rod at its centre,
+// spaced half a diameter, so that the chain's outline follows the taper.
+std::vector<Bead> bead_chain(const RodShape& shape) {
+  double xmin = INFINITY, xmax = -INFINITY;
+  for (const auto& p : shape.pieces)
+    for (const Vec2d& v : p) xmin = std::min(xmin, v.x), xmax = std::max(xmax, v.x);
+  std::vector<Bead> out;
+  double x = xmin + 0.5 * width_at(shape, xmin + 1e-6);
+  while (true) {
+    const double d = std::max(width_at(shape, x), shape.min_width);
+    if (!out.empty() && x + 0.5 * d > xmax) break;
+    out.push_back({x, d});
+    x += 0.5 * d;
+  }
+  // The last bead touches the tip, so the rod keeps its length.
+  const double d = std::max(width_at(shape, xmax - 0.5 * shape.min_width), shape.min_width);
+  out.push_back({xmax - 0.5 * d, d});
+  return out;
+}
+
+struct Point {
+  double x, y;
+};
+
+// Frozen beads along every edge of every static fixture, set in by half a
+// bead on the solid side, so that a rod stops where it stops in Box2D.
+std::vector<Point> wall_beads(const b2World& world) {
+  std::vector<Point> out;
+  auto edge = [&](b2Vec2 a, b2Vec2 b, double side) {
+    const b2Vec2 t = b - a;
+    const double len = t.Length();
+    if (len <= 0) return;
+    const double nx = -t.y / len * side, ny = t.x / len * side;  // toward the solid
+    const int n = std::max(1, int(std::ceil(len / (0.5 * kWallBead))));
+    for (int k = 0; k < n; ++k) {
+      const double s = double(k) / n;
+      out.push_back({a.x + s * t.x + 0.5 * kWallBead * nx, a.y + s * t.y + 0.5 * kWallBead * ny});
+    }
+  };
+  for (const b2Body* b = world.GetBodyList(); b; b = b->GetNext()) {
+    if (b->GetType() != b2_staticBody) continue;
+    const b2Transform& xf = b->GetTransform();
+    for (const b2Fixture* f = b->GetFixtureList(); f; f = f->GetNext()) {
+      if (f->GetType() == b2Shape::e_polygon) {
+        const auto* p = static_cast<const b2PolygonShape*>(f->GetShape());
+        for (int k = 0; k < p->m_count; ++k)  // counter-clockwise: the solid is on the left
+          edge(b2Mul(xf, p->m_vertices[k]), b2Mul(xf, p->m_vertices[(k + 1) % p->m_count]), 1.0);
+      } else if (f->GetType() == b2Shape::e_chain) {
+        const auto* c = static_cast<const b2ChainShape*>(f->GetShape());
+        for (int k = 0; k + 1 < c->m_count; ++k)  // the cell's rim, rods inside: solid outside
+          edge(b2Mul(xf, c->m_vertices[k]), b2Mul(xf, c->m_vertices[k + 1]), -1.0);
+        edge(b2Mul(xf, c->m_vertices[c->m_count - 1]), b2Mul(xf, c->m_vertices[0]), -1.0);
+      }
+    }
+  }
+  return out;
+}
+
+struct SpeciesBeads {
+  std::vector<Bead> chain;
+  int first_type = 0;  // LAMMPS type of chain[0]
+  double mass = 0.0, inertia = 0.0;
+};
+
+double bead_mass(double d) { return 0.25 * units::kPi * d * d; }
+
+}  // namespace
+
+LammpsExport export_lammps(const Sim& sim, const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(dir + ": cannot create the directory (" + ec.message() + ")");
+
+  const Scene& sc = sim.scene();
+  const double td = sc.momentum_time;
+  std::vector<SpeciesBeads> sp;
+  int types = 0;
+  double max_force = 0.0, max_temp = 0.0, min_d = INFINITY, min_mass = INFINITY, max_len = 0.0;
+  for (const Species& s : sim.species()) {
+    SpeciesBeads b;
+    b.chain = bead_chain(s.shape);
+    b.first_type = types + 1;
+    types += int(b.chain.size());
+    double cx = 0.0;
+    for (const Bead& k : b.chain) b.mass += bead_mass(k.d), cx += bead_mass(k.d) * k.x;
+    cx /= b.mass;
+    for (const Bead& k : b.chain) b.inertia += bead_mass(k.d) * (k.x - cx) * (k.x - cx);
+    max_force = std::max(max_force, b.mass * s.v / td);
+    max_temp = std::max(max_temp, s.rot_diff * b.inertia / td);
+    min_mass = std::min(min_mass, b.mass);
+    for (const Bead& k : b.chain) min_d = std::min(min_d, k.d);
+    max_len = std::max(max_len, s.shape.length);
+    sp.push_back(b);
+  }
+  const int wall_type = types + 1;
+  const std::vector<Point> walls = wall_beads(sim.world());
+
+  // Stiff enough that a rod's whole drive (or the bath) squeezes a contact by
+  // a few per cent of the smallest bead; the step then resolves the contact's
+  // vibration (curvature ~300 eps / sigma^2 there, on a third of a rod's
+  // mass at its tip) and the damping time.
+  const double eps = std::max({0.1 * max_force * min_d, 10.0 * max_temp, 1e-3});
+  const double omega = std::sqrt(300.0 * eps / (min_d * min_d) / (min_mass / 3.0));
+  const double dt_lmp = std::min(td / 20.0, 0.3 / omega);
+
+  const BoxGeometry& box = sim.box();
+  const bool periodic = box.periodic();
+  double xlo = 0, xhi = box.lx, ylo = 0, yhi = box.ly;
+  if (!periodic) {
+    xlo = ylo = INFINITY, xhi = yhi = -INFINITY;
+    for (const Point& p : walls)
+      xlo = std::min(xlo, p.x), xhi = std::max(xhi, p.x), ylo = std::min(ylo, p.y),
+      yhi = std::max(yhi, p.y);
+    xlo -= 2 * kWallBead, ylo -= 2 * kWallBead, xhi += 2 * kWallBead, yhi += 2 * kWallBead;
+  }
+
+  LammpsExport result;
+  result.rods = int(sim.rods().size());
+  result.wall_beads = int(walls.size());
+  for (const Rod& r : sim.rods()) result.beads += int(sp[size_t(r.species)].chain.size());
+
+  AtomicFile data(dir + "/data.abrods");
+  std::ostream& o = data.out();
+  o << "LAMMPS data file from abrods (" << sc.source << "): " << result.rods << " rods, "
+    << result.wall_beads << " frozen wall beads; units: mm, s\n\n"
+    << result.beads + result.wall_beads << " atoms\n"
+    << wall_type << " atom types\n\n"
+    << xlo << " " << xhi << " xlo xhi\n"
+    << ylo << " " << yhi << " ylo yhi\n-0.5 0.5 zlo zhi\n\nMasses\n\n";
+  for (size_t s = 0; s < sp.size(); ++s)
+    for (size_t k = 0; k < sp[s].chain.size(); ++k)
+      o << sp[s].first_type + int(k) << " " << bead_mass(sp[s].chain[k].d) << "\n";
+  o << wall_type << " " << bead_mass(kWallBead) << "\n\n";
+  o << "Atoms # hybrid (id type x y z molecule q mux muy muz)\n\n";
+  int id = 0;
+  for (size_t i = 0; i < sim.rods().size(); ++i) {
+    const Rod& r = sim.rods()[i];
+    const b2Transform& xf = r.body->GetTransform();
+    const SpeciesBeads& b = sp[size_t(r.species)];
+    for (size_t k = 0; k < b.chain.size(); ++k) {
+      const b2Vec2 p = b2Mul(xf, b2Vec2(float(b.chain[k].x), 0.0f));
+      o << ++id << " " << b.first_type + int(k) << " " << p.x << " " << p.y << " 0 " << i + 1
+        << " 0 " << xf.q.c << " " << xf.q.s << " 0\n";
+    }
+  }
+  for (const Point& p : walls)
+    o << ++id << " " << wall_type << " " << p.x << " " << p.y << " 0 0 0 0 0 0\n";
+  data.commit();
+
+  AtomicFile deck(dir + "/in.abrods");
+  std::ostream& in = deck.out();
+  in << "# LAMMPS deck from abrods (" << sc.source << ")\n"
+     << "# units lj read as: length 1 = 1 mm, time 1 = 1 s, mass 1 = 1 mm^2 of rod.\n"
+     << "# Kept: rod outlines (bead chains), counts, placement, speeds v, rotational\n"
+     << "# diffusion 1/tau, trap and walls (frozen beads), periodic box.\n"
+     << "# Approximated: hard Box2D contacts -> WCA beads (soft, frictionless, no\n"
+     << "# restitution); overdamped -> Langevin with damping time t_d; the bath adds\n"
+     << "# translational diffusion D_r I/M; the scene's own translational diffusion\n"
+     << "# is not exported. See docs/visualization.md.\n"
+     << "# Run: lmp -in in.abrods [-var steps N]   (mpirun -np 8 lmp ... on a cluster)\n\n"
+     << "variable steps index " << std::lround(sc.duration / dt_lmp) << "\n"
+     << "variable seed index " << sc.seed % 900000000 + 1 << "\n"
+     << "variable every index "
+     << std::max(1L, std::lround((sc.output.snapshot_every > 0 ? sc.output.snapshot_every : 1.0) /
+                                 dt_lmp))
+     << "\n\n"
+     << "units lj\ndimension 2\natom_style hybrid molecular dipole\n"
+     << "boundary " << (periodic ? "p p p" : "f f p") << "\n"
+     << "read_data data.abrods\n\n"
+     << "pair_style lj/cut " << kWca * kWallBead << "\npair_modify shift yes\n";
+  auto diameter = [&](int type) {
+    for (const auto& b : sp)
+      if (type >= b.first_type && type < b.first_type + int(b.chain.size()))
+        return b.chain[size_t(type - b.first_type)].d;
+    return kWallBead;
+  };
+  for (int i = 1; i <= wall_type; ++i)
+    for (int j = i; j <= wall_type; ++j) {
+      const double sigma = 0.5 * (diameter(i) + diameter(j));
+      in << "pair_coeff " << i << " " << j << " " << (i == wall_type && j == wall_type ? 0.0 : eps)
+         << " " << sigma << " " << kWca * sigma << "\n";
+    }
+  in << "\ngroup wall type " << wall_type << "\ngroup rods subtract all wall\n"
+     << "neighbor 0.3 bin\nneigh_modify exclude molecule/intra all exclude type " << wall_type
+     << " " << wall_type << "\n"
+     << "comm_modify cutoff " << max_len + 2.0 << "\n"
+     << "compute axis rods property/atom mux muy  # the rod axis, turned with the body\n\n";
+  for (size_t s = 0; s < sp.size(); ++s) {
+    const Species& spec = sim.species()[s];
+    const std::string n = spec.def.name;
+    const double temp = spec.rot_diff * sp[s].inertia / td;
+    in << "# species " << n << ": v = " << units::to_cm(spec.v) << " cm/s, tau = " << spec.def.tau
+       << " s, D_r = " << spec.rot_diff << " 1/s, bath adds D_t = " << temp * td / sp[s].mass
+       << " mm^2/s\n"
+       << "group rods_" << n << " type " << sp[s].first_type << ":"
+       << sp[s].first_type + int(sp[s].chain.size()) - 1 << "\n";
+    if (spec.v > 0)
+      in << "variable fx_" << n << " atom " << spec.v / td << "*mass*c_axis[1]\n"
+         << "variable fy_" << n << " atom " << spec.v / td << "*mass*c_axis[2]\n"
+         << "fix drive_" << n << " rods_" << n << " addforce v_fx_" << n << " v_fy_" << n
+         << " 0.0\n";
+    in << "fix body_" << n << " rods_" << n << " rigid/small molecule langevin " << temp << " "
+       << temp << " " << td << " ${seed}\n\n";
+  }
+  in << "fix flat all enforce2d\n\n"
+     << "timestep " << dt_lmp << "\n"
+     << "thermo_style custom step time atoms pe\nthermo_modify lost error norm no\n"
+     << "thermo " << std::max(1L, std::lround(sc.duration / dt_lmp / 20)) << "\n"
+     << "dump traj all custom ${every} traj.lammpstrj id mol type x y z ix iy mux muy\n"
+     << "dump_modify traj sort id\n\n"
+     << "run ${steps}\n"
+     << "write_dump all custom final.dump id mol type x y z ix iy mux muy modify sort id\n";
+  deck.commit();
+  return result;
+}
+
+}  // namespace abrods

@@ -1,0 +1,118 @@
+"""Exports a scene with `abrods --export-lammps`, runs it with Debian's LAMMPS
+(`lmp`) for a few hundred steps and checks that it runs and keeps every rod:
+all beads still there, every rod still rigid, its dipole still along its axis,
+the rods propelled forward, the frozen beads unmoved.
+
+usage: check_lammps_export.py ABRODS WORKDIR STEPS [abrods flags...]
+Exit 77 (skipped) when lmp is not installed: `scripts/deps --test` installs it.
+"""
+import os
+import shutil
+import subprocess
+import sys
+
+import numpy as np
+
+lmp = shutil.which("lmp")
+if lmp is None:
+    print("SKIPPED: LAMMPS is not installed (Debian package lammps; "
+          "`bash scripts/deps --test` installs it)")
+    sys.exit(77)
+
+abrods, workdir, steps, flags = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4:]
+shutil.rmtree(workdir, ignore_errors=True)
+out = subprocess.run([abrods, "--export-lammps", workdir] + flags, check=True, capture_output=True,
+                     text=True).stdout
+print(out.strip())
+rods_exported = int(out.split("data.abrods: ")[1].split()[0])
+
+
+def read_data(path):
+    with open(path) as f:
+        lines = f.read().splitlines()
+    box = {}
+    for line in lines:
+        parts = line.split()
+        if len(parts) == 4 and parts[2] in ("xlo", "ylo"):
+            box[parts[2][0]] = (float(parts[0]), float(parts[1]))
+    start = next(i for i, l in enumerate(lines) if l.startswith("Atoms")) + 2
+    rows = [l.split() for l in lines[start:] if l.strip()]
+    # id type x y z molecule q mux muy muz
+    a = np.array([[float(x) for x in r] for r in rows])
+    return a[np.argsort(a[:, 0])], box
+
+
+def read_dump(path):
+    with open(path) as f:
+        lines = f.read().splitlines()
+    i = lines.index("ITEM: NUMBER OF ATOMS")
+    n = int(lines[i + 1])
+    j = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
+    cols = lines[j].split()[2:]
+    a = np.array([[float(x) for x in l.split()] for l in lines[j + 1:j + 1 + n]])
+    return {c: a[:, k] for k, c in enumerate(cols)}, n
+
+
+data, box = read_data(os.path.join(workdir, "data.abrods"))
+with open(os.path.join(workdir, "in.abrods")) as f:
+    deck = f.read()
+dt = float(next(l.split()[1] for l in deck.splitlines() if l.startswith("timestep")))
+periodic = "boundary p p p" in deck
+lx, ly = box["x"][1] - box["x"][0], box["y"][1] - box["y"][0]
+
+run = subprocess.run([lmp, "-in", "in.abrods", "-var", "steps", str(steps), "-log", "log.lammps",
+                      "-echo", "none", "-screen", "none"], cwd=workdir, timeout=100)
+failures = []
+
+
+def expect(ok, what):
+    if not ok:
+        failures.append(what)
+
+
+expect(run.returncode == 0, f"lmp exited {run.returncode}; see {workdir}/log.lammps")
+if run.returncode == 0:
+    d, n = read_dump(os.path.join(workdir, "final.dump"))
+    expect(n == len(data), f"{n} atoms at the end, {len(data)} exported")
+    expect(np.array_equal(d["id"], data[:, 0]), "atom ids differ")
+    mol = data[:, 5].astype(int)
+    rods = sorted(set(mol[mol > 0]))
+    x = d["x"] + d["ix"] * lx
+    y = d["y"] + d["iy"] * ly
+    x0, y0 = data[:, 2], data[:, 3]
+    wall = mol == 0
+    expect(np.allclose(x[wall], x0[wall]) and np.allclose(y[wall], y0[wall]), "frozen beads moved")
+    forward, rigid_err, axis_err = [], 0.0, 0.0
+    for m in rods:
+        k = np.where(mol == m)[0]
+        first, last = k[0], k[-1]
+        e0 = np.array([data[first, 7], data[first, 8]])
+        length0 = np.hypot(x0[last] - x0[first], y0[last] - y0[first])
+        seg = np.array([x[last] - x[first], y[last] - y[first]])
+        rigid_err = max(rigid_err, abs(np.linalg.norm(seg) - length0))
+        e = np.array([d["mux"][first], d["muy"][first]])
+        axis_err = max(axis_err, 1.0 - float(np.dot(seg / np.linalg.norm(seg), e)))
+        com = np.array([x[k].mean() - x0[k].mean(), y[k].mean() - y0[k].mean()])
+        forward.append(float(np.dot(com, e0)))
+    expect(len(rods) == rods_exported, f"{len(rods)} rods in the data file, abrods exported {rods_exported}")
+    expect(rigid_err < 1e-3, f"a rod changed length by {rigid_err:g} mm: not rigid")
+    expect(axis_err < 1e-6, f"a dipole left its rod's axis (1 - cos = {axis_err:g})")
+    # Free speed v (mm/s) from the deck's propulsion, t = steps dt: the mean
+    # forward displacement is a sizeable part of v t (damping, noise, contacts
+    # take some), and never backward.
+    v_td = float(next(l.split()[3].split("*")[0] for l in deck.splitlines()
+                      if l.startswith("variable fx_")))
+    td = float(next(l.split()[8] for l in deck.splitlines() if "rigid/small" in l))
+    vt = v_td * td * steps * dt
+    mean_fwd = float(np.mean(forward))
+    expect(mean_fwd > 0.4 * vt, f"rods moved {mean_fwd:g} mm forward on average, v t = {vt:g} mm")
+    if not periodic:
+        inside = ((d["x"] > box["x"][0]) & (d["x"] < box["x"][1]) & (d["y"] > box["y"][0]) &
+                  (d["y"] < box["y"][1]))
+        expect(inside.all(), "atoms outside the closed box")
+    print(f"LAMMPS ran {steps} steps ({steps * dt:.3g} s): {len(rods)} rods kept, "
+          f"{int(wall.sum())} frozen beads; mean forward {mean_fwd:.3g} mm of v t = {vt:.3g} mm; "
+          f"rigidity error {rigid_err:.2g} mm")
+for f_ in failures:
+    print("FAIL:", f_)
+sys.exit(1 if failures else 0)
