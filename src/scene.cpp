@@ -279,8 +279,8 @@ Scene read_scene(const po::variables_map& vm) {
 
 void print_version() {
   std::cout << "abrods " << kAbrodsVersion << "\n"
-            << "  Box2D " << b2_version.major << "." << b2_version.minor << "." << b2_version.revision
-            << ", GSL " << gsl_version << ", Boost " << BOOST_VERSION / 100000 << "."
+            << "  Box2D " << kBox2dPackageVersion << " (the library reports " << b2_version.major
+            << "." << b2_version.minor << "." << b2_version.revision << "), GSL " << gsl_version << ", Boost " << BOOST_VERSION / 100000 << "."
             << BOOST_VERSION / 100 % 1000 << "." << BOOST_VERSION % 100 << "\n";
 }
 
