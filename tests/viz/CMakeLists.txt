@@ -37,3 +37,7 @@ add_test(NAME viz.png.species COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_pn
 add_test(NAME viz.png.orientation COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_png.py
          $<TARGET_FILE:abrods> ${WORK}/png_orientation orientation ${SPARSE})
 set_tests_properties(viz.png.species viz.png.orientation PROPERTIES LABELS viz)
+
+add_test(NAME viz.plot_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plots.sh
+         ${PROJECT_SOURCE_DIR}/docs/plots $<TARGET_FILE:abrods> ${WORK}/plots)
+set_tests_properties(viz.plot_scripts PROPERTIES LABELS viz)
