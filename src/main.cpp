@@ -45,6 +45,12 @@ void print_summary(const abrods::Sim& sim, double wall) {
   std::cout << "; " << sim.time() << " s simulated in " << wall << " s ("
             << double(sim.steps()) * double(sim.rods().size()) / std::max(wall, 1e-9) / 1e6
             << " M rod-steps/s)\n";
+  const auto depth = sim.overlap_depths();
+  if (!depth.empty()) {
+    auto q = [&](double f) { return abrods::units::to_cm(depth[size_t(f * double(depth.size() - 1))]); };
+    std::cout << "contacts: " << depth.size() << " touching points, overlap median " << q(0.5)
+              << " cm, 90% " << q(0.9) << " cm, max " << q(1.0) << " cm\n";
+  }
   const auto& rec = sim.recorder();
   const double from = sim.time() * (1.0 - sc.output.average_last);
   const int eta = rec.column("eta");

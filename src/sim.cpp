@@ -201,15 +201,21 @@ void Sim::run_for(double seconds) {
 }
 
 double Sim::max_overlap() const {
-  double worst = 0.0;
+  const auto d = overlap_depths();
+  return d.empty() ? 0.0 : d.back();
+}
+
+std::vector<double> Sim::overlap_depths() const {
+  std::vector<double> d;
   for (const b2Contact* c = world_->GetContactList(); c; c = c->GetNext()) {
     if (!c->IsTouching() || !c->IsEnabled()) continue;
     b2WorldManifold wm;
     c->GetWorldManifold(&wm);
     for (int k = 0; k < c->GetManifold()->pointCount; ++k)
-      worst = std::max(worst, -double(wm.separations[k]));
+      d.push_back(std::max(0.0, -double(wm.separations[k])));
   }
-  return worst;
+  std::sort(d.begin(), d.end());
+  return d;
 }
 
 std::vector<std::string> Sim::effect_names() const {

@@ -116,6 +116,8 @@ class Sim {
 
   // Deepest overlap among touching contacts (internal units, >= 0).
   double max_overlap() const;
+  // Overlap depth of every touching contact point, sorted (internal units).
+  std::vector<double> overlap_depths() const;
 
   const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
   // Effects by stage, for the step loop and for tests of "costs nothing".

@@ -8,3 +8,11 @@ target_link_libraries(sim_tests PRIVATE abrods_core GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE ABRODS_BIN="$<TARGET_FILE:abrods>")
 add_dependencies(sim_tests abrods)
 gtest_discover_tests(sim_tests PROPERTIES LABELS sim DISCOVERY_TIMEOUT 30)
+
+# Every shipped scene runs (briefly) as `abrods --config models/X.ini`.
+file(GLOB ABRODS_SCENES ${PROJECT_SOURCE_DIR}/models/*.ini)
+foreach(scene ${ABRODS_SCENES})
+  get_filename_component(name ${scene} NAME_WE)
+  add_test(NAME scene_${name} COMMAND abrods --config ${scene} --duration 3 --quiet)
+  set_tests_properties(scene_${name} PROPERTIES LABELS sim PASS_REGULAR_EXPRESSION "eta = ")
+endforeach()
