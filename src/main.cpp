@@ -105,6 +105,10 @@ int main(int argc, char** argv) {
     check_finite(sim);
     sim.finish();
     print_summary(sim, wall());
+    if (!scene->output.summary.empty())
+      sim.recorder().write_summary_csv(
+          scene->output.summary, sim.time() * (1.0 - scene->output.average_last),
+          {{"rods", double(sim.rods().size())}, {"time_s", sim.time()}, {"wall_s", wall()}});
     return 0;
   } catch (const abrods::SceneError& e) {
     std::cerr << "abrods: " << e.what() << "\n";

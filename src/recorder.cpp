@@ -63,3 +63,36 @@ void Recorder::write_csv(const std::string& path) const {
 }
 
 }  // namespace abrods
+
+namespace abrods {
+
+void Recorder::write_summary_csv(const std::string& path, double from_time,
+                                 const std::vector<std::pair<std::string, double>>& extra) const {
+  AtomicFile f(path);
+  std::vector<double> values;
+  bool first = true;
+  auto head = [&](const std::string& name) {
+    f.out() << (first ? "" : ",") << name;
+    first = false;
+  };
+  for (size_t k = 1; k < columns_.size(); ++k) {
+    const std::string base = columns_[k].substr(0, columns_[k].find('['));
+    const ColumnStats st = stats(int(k), from_time);
+    head(base + "_mean");
+    head(base + "_std");
+    values.push_back(st.mean);
+    values.push_back(st.std);
+  }
+  head("samples");
+  values.push_back(double(stats(0, from_time).samples));
+  for (const auto& [name, value] : extra) {
+    head(name);
+    values.push_back(value);
+  }
+  f.out() << "\n";
+  for (size_t k = 0; k < values.size(); ++k) f.out() << (k ? "," : "") << values[k];
+  f.out() << "\n";
+  f.commit();
+}
+
+}  // namespace abrods

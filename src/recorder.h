@@ -25,6 +25,10 @@ class Recorder {
   bool due(long step) const { return every_ > 0 && step % every_ == 0; }
   void sample(const Sim& sim);
   void write_csv(const std::string& path) const;
+  // One row: <column>_mean and <column>_std of every column over t >= from_time,
+  // then the extra (name, value) pairs.
+  void write_summary_csv(const std::string& path, double from_time,
+                         const std::vector<std::pair<std::string, double>>& extra) const;
 
   const std::vector<std::string>& columns() const { return columns_; }
   const std::vector<std::vector<double>>& rows() const { return rows_; }

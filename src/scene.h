@@ -54,6 +54,7 @@ struct OutputDef {
   std::string snapshot;         // extended-XYZ path; empty = none
   double sample_every = 1.0;    // s
   double snapshot_every = 0.0;  // s; 0 = final frame only
+  std::string summary;          // one-row summary CSV path; empty = none
   double average_last = 0.5;    // share of the run the summary averages over
   std::string png;              // PNG frame path, a printf pattern like f%05d.png; empty = none
   double png_every = 0.0;       // s; 0 = final frame only

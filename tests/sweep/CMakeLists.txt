@@ -1,0 +1,4 @@
+# The sweep tools are Python (Debian's /usr/bin/python3, standard library only).
+add_test(NAME sweep_tools COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.py -v)
+set_tests_properties(sweep_tools PROPERTIES LABELS sim
+                     ENVIRONMENT "ABRODS_BIN=$<TARGET_FILE:abrods>")

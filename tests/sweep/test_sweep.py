@@ -1,0 +1,104 @@
+#!/usr/bin/python3
+"""The sweep driver and the theta_c estimator: shards merge to the unsplit
+sweep; the estimator recovers a known step from synthetic eta(theta)."""
+import csv
+import os
+import random
+import subprocess
+import sys
+import tempfile
+import unittest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SWEEP = os.path.join(ROOT, "scripts", "abrods-sweep")
+THETAC = os.path.join(ROOT, "scripts", "abrods-thetac")
+BINARY = os.environ.get("ABRODS_BIN", os.path.join(ROOT, "build", "src", "abrods"))
+
+
+def run(*args):
+    return subprocess.run([sys.executable, *args], capture_output=True, text=True)
+
+
+def rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+class ShardsMerge(unittest.TestCase):
+    def test_two_shards_merge_to_the_unsplit_sweep(self):
+        with tempfile.TemporaryDirectory() as d:
+            common = ["--grid", "trap.theta=40,100", "--grid", "tau=5,inf", "--seeds", "2",
+                      "--binary", BINARY, "--quiet", "--jobs", "2"]
+            extra = ["--", "--duration", "2", "--dt", "0.02"]
+            full = os.path.join(d, "full.csv")
+            p = run(SWEEP, *common, "--out", full, *extra)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            parts = []
+            for i in range(2):
+                part = os.path.join(d, f"part{i}.csv")
+                p = run(SWEEP, *common, "--shard", f"{i}/2", "--out", part, *extra)
+                self.assertEqual(p.returncode, 0, p.stderr)
+                parts.append(part)
+            merged = os.path.join(d, "merged.csv")
+            p = run(SWEEP, "--merge", *parts, "--out", merged)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            a, b = rows(full), rows(merged)
+            self.assertEqual(len(a), 8)
+            self.assertEqual([r["run"] for r in b], [str(k) for k in range(8)])
+            for ra, rb in zip(a, b):
+                ra.pop("wall_s")
+                rb.pop("wall_s")
+                self.assertEqual(ra, rb)
+            # Each run really differs by its parameters and seed.
+            self.assertEqual(len({(r["trap.theta"], r["tau"], r["seed"]) for r in a}), 8)
+
+    def test_bad_shard_is_refused(self):
+        p = run(SWEEP, "--grid", "trap.theta=40", "--shard", "3/2", "--out", "/tmp/x.csv")
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("--shard", p.stderr)
+
+
+class ThetacEstimator(unittest.TestCase):
+    def synthetic(self, path, theta_c, trapped=0.8, free=0.02, noise=0.03, seeds=6):
+        rng = random.Random(3)
+        with open(path, "w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["run", "trap.theta", "tau", "seed", "eta_mean"])
+            k = 0
+            for tau, tc in theta_c.items():
+                for theta in range(20, 170, 10):
+                    for s in range(seeds):
+                        eta = (trapped if theta < tc else free) + rng.gauss(0, noise)
+                        w.writerow([k, theta, tau, s + 1, eta])
+                        k += 1
+
+    def test_recovers_a_known_step(self):
+        with tempfile.TemporaryDirectory() as d:
+            src, out = os.path.join(d, "s.csv"), os.path.join(d, "t.csv")
+            truth = {"2": 77.0, "20": 123.0, "50": 141.0}
+            self.synthetic(src, truth)
+            p = run(THETAC, src, "--param", "tau", "--out", out, "--bootstrap", "500")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            got = {r["value"]: r for r in rows(out)}
+            for tau, tc in truth.items():
+                r = got[tau]
+                est, lo, hi = float(r["thetac_deg"]), float(r["thetac_lo_deg"]), float(r["thetac_hi_deg"])
+                # The step lies between two sampled angles: the halfway crossing
+                # is at their midpoint, within 5 degrees of the true step.
+                self.assertLess(abs(est - tc), 5.0, r)
+                self.assertLessEqual(lo, est)
+                self.assertGreaterEqual(hi, est)
+                self.assertEqual(r["param"], "tau")
+
+    def test_no_contrast_means_no_threshold(self):
+        with tempfile.TemporaryDirectory() as d:
+            src = os.path.join(d, "s.csv")
+            self.synthetic(src, {"0.1": 0.0}, trapped=0.0, free=0.0, noise=0.01)
+            p = run(THETAC, src, "--param", "tau")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            r = list(csv.DictReader(p.stdout.splitlines()))[0]
+            self.assertEqual(r["thetac_deg"], "")
+
+
+if __name__ == "__main__":
+    unittest.main()
