@@ -16,6 +16,9 @@ def read(path):
             cols[n] = np.array([float(v) for v in vals])
         except ValueError:
             cols[n] = np.array(vals)
+    # abrods-sweep names a swept key as its flag: trap.theta is the angle.
+    if "theta_deg" not in cols and "trap.theta" in cols:
+        cols["theta_deg"] = cols["trap.theta"]
     return cols
 
 

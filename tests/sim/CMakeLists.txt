@@ -3,7 +3,8 @@ add_executable(sim_tests
   test_bad_input.cpp
   test_hard_cases.cpp
   test_observables.cpp
-  test_periodic.cpp)
+  test_periodic.cpp
+  test_trapping.cpp)
 target_link_libraries(sim_tests PRIVATE abrods_core GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE ABRODS_BIN="$<TARGET_FILE:abrods>")
 add_dependencies(sim_tests abrods)
