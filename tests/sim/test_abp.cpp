@@ -96,3 +96,33 @@ TEST(ActiveBrownian, FreeRodsTauShort) { check_free_rods(0.016, 0.0); }
 TEST(ActiveBrownian, FreeRodsTauPaper) { check_free_rods(0.16, 0.0); }
 TEST(ActiveBrownian, FreeRodsTauLong) { check_free_rods(1.6, 0.0); }
 TEST(ActiveBrownian, FreeRodsWithTranslationalDiffusion) { check_free_rods(0.16, 1e-4); }
+
+TEST(Inertial, FreeRodRelaxesToItsSpeedAndDiffusesInAngle) {
+  // Momentum relaxation time tau_m = 0.05 s: the angular velocity is an
+  // Ornstein-Uhlenbeck process, so <cos da> = exp(-D_r [t - tau_m (1 - e^(-t/tau_m))]).
+  const double tau = 1.0, tau_m = 0.05;
+  const int rods = 1000;
+  auto sc = scene_from({"--trap.enabled", "false", "--box.side", "10", "--count",
+                        std::to_string(rods), "--tau", "1", "--dt", "0.001", "--dynamics",
+                        "inertial", "--momentum-time", "0.05", "--contact.rods-collide", "false",
+                        "--placement", "overlapping", "--seed", "11"});
+  Sim sim(sc);
+  sim.run_for(0.5);  // 10 tau_m: speed relaxed, angular velocity stationary
+  std::vector<double> a0, speed;
+  for (const auto& r : sim.rods()) {
+    a0.push_back(r.body->GetAngle());
+    speed.push_back(abrods::units::to_cm(r.body->GetLinearVelocity().Length()));
+  }
+  const Moments v = moments(speed);
+  EXPECT_NEAR(v.mean, 0.34, 0.01);
+  sim.run_for(1.0);
+  std::vector<double> co;
+  for (size_t i = 0; i < a0.size(); ++i)
+    co.push_back(std::cos(sim.rods()[i].body->GetAngle() - a0[i]));
+  const Moments c = moments(co);
+  const double t = 1.0;
+  const double exact = std::exp(-(t - tau_m * (1.0 - std::exp(-t / tau_m))) / tau);
+  // Box2D's implicit damping, v / (1 + h/tau_m) per step, shifts the
+  // stationary variance by O(dt / tau_m) = 2 %: allowed for on top of 4 SE.
+  EXPECT_NEAR(c.mean, exact, 4.0 * c.se + 0.02 * exact);
+}

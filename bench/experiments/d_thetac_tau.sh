@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# (c, d) theta_c against the rotational noise D_r = 1/tau (persistence tau):
+# tau = 1, 2, 5, 10, 20, 50 s, theta 20..140 deg in 20 deg steps, 2 seeds
+# (tau = 20 s from sweep (a)), dt 0.02 s, 300 s per run; then theta_c with a
+# bootstrap interval and the theory's fit of D_eff (and alpha).
+source "$(dirname "$0")/common.sh"
+"$SWEEP" --grid tau=1,2,5,10,50 --grid trap.theta=20:140:20 --seeds 2 --jobs "$JOBS" \
+  --out "$DATA/thetac_tau.csv" --workdir "$DATA/thetac_tau.d" -- --dt 0.02 --duration 300
+"$THETAC" "$DATA/thetac_tau.csv" --param tau --out "$DATA/thetac_vs_tau.csv"
