@@ -27,6 +27,10 @@ add_library(abrods_core STATIC
   effects/propulsion.cpp
   effects/rotational_diffusion.cpp
   effects/translational_diffusion.cpp
+  effects/kick_noise.cpp
+  effects/shuffling.cpp
+  effects/run_and_tumble.cpp
+  effects/turn.cpp
   effects/trap.cpp
   effects/walls.cpp
   observables/bulk_order.cpp

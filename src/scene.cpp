@@ -30,7 +30,16 @@ void add_species_options(po::options_description& d, const std::string& p) {
     ((p + "count").c_str(), po::value<int>(), "number of rods")
     ((p + "fill").c_str(), po::value<double>(), "total rod area / trap area, phi_r/F [1.2 when there is a trap]")
     ((p + "area-fraction").c_str(), po::value<double>(), "total rod area / box area [0.1 without a trap]")
-    ((p + "shape").c_str(), po::value<std::string>(), "rod outline: tapered | stepped [tapered]")
+    ((p + "epsilon").c_str(), po::value<double>(), "kick noise: omega = +-epsilon v_rel at each base/lid impact (cm^-1) [0 = off]")
+    ((p + "drive-frequency").c_str(), po::value<double>(), "kick noise: shaking frequency f, one kick per cycle (Hz) [200]")
+    ((p + "gamma").c_str(), po::value<double>(), "kick noise: reduced acceleration Gamma = a0 (2 pi f)^2 / g [7]")
+    ((p + "kick-speed").c_str(), po::value<std::string>(), "kick noise: v_rel = a0 2 pi f (peak) or a0 2 pi f |sin phi|, phi random (phase) [peak]")
+    ((p + "shuffle").c_str(), po::value<double>(), "axial speed fluctuation (Ornstein-Uhlenbeck) standard deviation (cm/s) [0 = off]")
+    ((p + "shuffle-time").c_str(), po::value<double>(), "correlation time of the axial speed fluctuation (s) [0.05]")
+    ((p + "run-time").c_str(), po::value<std::string>(), "run-and-tumble: mean run duration (s; 'inf' = no tumbles) [inf]")
+    ((p + "tumble-time").c_str(), po::value<double>(), "run-and-tumble: mean tumble duration (s) [0.5]")
+    ((p + "tumble-speed").c_str(), po::value<double>(), "run-and-tumble: axial speed while tumbling (cm/s) [0]")
+    ((p + "shape").c_str(), po::value<std::string>(), "rod outline: tapered | stepped | rt (the R&T rod: 3.5 mm, stepped) [tapered]")
     ((p + "length").c_str(), po::value<double>(), "rod length (cm) [0.45]")
     ((p + "width").c_str(), po::value<double>(), "width at the blunt end (cm) [0.11]")
     ((p + "tip-width").c_str(), po::value<double>(), "width at the pointed end (cm) [0.035]")
@@ -124,6 +133,32 @@ void take(const po::variables_map& vm, const std::string& key, T& out) {
   if (vm.count(key)) out = vm[key].as<T>();
 }
 
+// The noise-model keys of one species (prefix p: "" or "NAME."), each
+// checked as read so that the message names the flag given.
+void read_noise_keys(const po::variables_map& vm, const std::string& p, SpeciesDef& s) {
+  auto num = [&](const char* k, double& out, double lo, double hi, const char* range) {
+    if (!vm.count(p + k)) return;
+    out = vm[p + k].as<double>();
+    check(std::isfinite(out) && out >= lo && out <= hi, p + k, out, range);
+  };
+  num("epsilon", s.epsilon, 0.0, 1e3, "0 to 1000 cm^-1");
+  num("drive-frequency", s.drive_frequency, 1.0, 1e5, "1 to 1e5 Hz");
+  num("gamma", s.gamma, 0.0, 1e3, "0 to 1000");
+  num("shuffle", s.shuffle, 0.0, 100.0, "0 to 100 cm/s");
+  num("shuffle-time", s.shuffle_time, 1e-6, 1e6, "1e-6 to 1e6 s");
+  num("tumble-time", s.tumble_time, 1e-6, 1e6, "1e-6 to 1e6 s");
+  num("tumble-speed", s.tumble_speed, 0.0, 100.0, "0 to 100 cm/s");
+  if (vm.count(p + "kick-speed")) {
+    s.kick_speed = vm[p + "kick-speed"].as<std::string>();
+    if (s.kick_speed != "peak" && s.kick_speed != "phase")
+      fail("--" + p + "kick-speed = " + s.kick_speed + " is not a choice: use peak or phase");
+  }
+  if (vm.count(p + "run-time")) {
+    s.run_time = parse_tau(p + "run-time", vm[p + "run-time"].as<std::string>());
+    check(s.run_time > 0.0, p + "run-time", s.run_time, "run-time > 0 s (or inf)");
+  }
+}
+
 // count, fill and area-fraction are three ways of saying one thing: one given
 // on the command line replaces whichever the scene file gave.
 const char* const kAmountKeys[] = {"count", "fill", "area-fraction"};
@@ -150,6 +185,7 @@ SpeciesDef read_species(const po::variables_map& vm, const std::set<std::string>
       check(std::isfinite(s.diffusion) && s.diffusion >= 0.0 && s.diffusion <= 1.0,
             key("diffusion"), s.diffusion, "0 to 1 cm^2/s");
     }
+    read_noise_keys(vm, p, s);
     bool cli_amount = false;
     for (const char* k : kAmountKeys) cli_amount |= cli.count(key(k)) > 0;
     if (cli_amount) {
@@ -172,6 +208,7 @@ SpeciesDef read_species(const po::variables_map& vm, const std::set<std::string>
             *s.area_fraction, "0 < area-fraction <= 0.9");
     }
     take(vm, key("shape"), s.shape.kind);
+    if (s.shape.kind == "rt") s.shape = rt_rod_shape();  // a preset; length etc. may follow
     take(vm, key("length"), s.shape.length_cm);
     take(vm, key("width"), s.shape.width_cm);
     take(vm, key("tip-width"), s.shape.tip_width_cm);

@@ -3,6 +3,7 @@
 // every key, its unit, default and valid range.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <optional>
@@ -23,6 +24,16 @@ struct SpeciesDef {
   double v = 0.34;                      // cm/s, free speed along the axis
   double tau = 0.16;                    // s, persistence time; D_r = 1/tau; inf = none
   double diffusion = 0.0;               // cm^2/s, translational diffusion
+  // Noise models beyond Gaussian rotational diffusion (docs/noise-models.md).
+  double epsilon = 0.0;              // cm^-1, kicks omega = +-epsilon v_rel per impact; 0 = off
+  double drive_frequency = 200.0;    // Hz, shaking frequency f: one kick per cycle
+  double gamma = 7.0;                // Gamma = a0 (2 pi f)^2 / g
+  std::string kick_speed = "peak";   // v_rel = a0 2 pi f (peak) or a0 2 pi f |sin phi| (phase)
+  double shuffle = 0.0;              // cm/s, std of the axial speed fluctuation; 0 = off
+  double shuffle_time = 0.05;        // s, its correlation time
+  double run_time = INFINITY;        // s, mean run duration; inf = no tumbles
+  double tumble_time = 0.5;          // s, mean tumble duration
+  double tumble_speed = 0.0;         // cm/s, axial speed while tumbling
 };
 
 struct BoxDef {

@@ -98,6 +98,8 @@ void Sim::build_species() {
     s.v = units::to_internal(def.v);
     s.rot_diff = std::isfinite(def.tau) ? 1.0 / def.tau : 0.0;
     s.trans_diff = units::area_to_internal(def.diffusion);
+    s.shuffle = units::to_internal(def.shuffle);
+    s.tumble_speed = units::to_internal(def.tumble_speed);
     const double rod_area_cm2 = units::area_to_cm2(s.shape.area);
     if (!scene_.initial_rods.empty()) {
       s.count = 0;
@@ -116,7 +118,8 @@ void Sim::build_species() {
     }
     // A step must not carry a rod across a sizeable part of its own width:
     // Box2D would then resolve contacts from the wrong side.
-    const double speed = s.v + 4.0 * std::sqrt(2.0 * s.trans_diff / scene_.dt);
+    const double speed = std::max(s.v, s.tumble_speed) + 4.0 * s.shuffle +
+                         4.0 * std::sqrt(2.0 * s.trans_diff / scene_.dt);
     if (speed * scene_.dt > max_step * s.shape.min_width) {
       std::ostringstream os;
       os << "--dt = " << scene_.dt << " s is too large for species " << def.name << ": a rod at "

@@ -46,6 +46,8 @@ struct Species {
   double v = 0.0;          // internal units/s
   double rot_diff = 0.0;   // D_r, 1/s
   double trans_diff = 0.0; // internal units^2/s
+  double shuffle = 0.0;       // std of the axial speed fluctuation, internal units/s
+  double tumble_speed = 0.0;  // axial speed while tumbling, internal units/s
   int count = 0;
 };
 

@@ -10,30 +10,16 @@
 #include <cmath>
 
 #include "scene_args.h"
+#include "stats.h"
 #include "sim.h"
 #include "units.h"
 
 using abrods::Sim;
+using abrods::testing::moments;
+using abrods::testing::Moments;
 using abrods::testing::scene_from;
 
 namespace {
-
-struct Moments {
-  double mean = 0.0, se = 0.0;
-};
-
-Moments moments(const std::vector<double>& x) {
-  double s = 0.0, s2 = 0.0;
-  for (double v : x) {
-    s += v;
-    s2 += v * v;
-  }
-  const double n = double(x.size());
-  Moments m;
-  m.mean = s / n;
-  m.se = std::sqrt(std::max(0.0, s2 / n - m.mean * m.mean) / (n - 1.0));
-  return m;
-}
 
 double msd_exact(double t, double v, double tau, double dt_diff) {
   return 4.0 * dt_diff * t + 2.0 * v * v * tau * (t - tau * (1.0 - std::exp(-t / tau)));

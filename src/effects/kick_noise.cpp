@@ -1,0 +1,99 @@
+// Kick noise (see kick_noise.h for the model and its D_r). Each rod's impacts
+// fall at its own random phase of the drive cycle (rods do not all land at
+// once); within a step the rod turns by the exact integral of its piecewise
+// constant omega, so the orientation statistics do not depend on dt vs 1/f.
+#include "effects/kick_noise.h"
+
+#include <cmath>
+
+#include "effects/noise_effect.h"
+#include "effects/registry.h"
+#include "effects/turn.h"
+#include "sim.h"
+#include "units.h"
+
+namespace abrods {
+
+double kick_plate_speed(const SpeciesDef& s) {
+  return s.gamma * kGravityCmPerS2 / (2.0 * units::kPi * s.drive_frequency);
+}
+
+double kick_mean_square_speed(const SpeciesDef& s) {
+  const double v0 = kick_plate_speed(s);
+  return s.kick_speed == "phase" ? 0.5 * v0 * v0 : v0 * v0;
+}
+
+double kick_rot_diffusion(const SpeciesDef& s) {
+  return s.epsilon * s.epsilon * kick_mean_square_speed(s) / (2.0 * s.drive_frequency);
+}
+
+namespace {
+
+class KickNoise : public NoiseEffect {
+ public:
+  using NoiseEffect::NoiseEffect;
+  const char* name() const override { return "kick-noise"; }
+
+  void rods_created(Sim& sim) override {
+    rng_ = sim.make_rng(name());
+    rods_.clear();
+    for (const auto& r : sim.rods()) {
+      const SpeciesDef& d = sim.species()[size_t(r.species)].def;
+      State st;
+      st.epsilon = d.epsilon;
+      st.period = 1.0 / d.drive_frequency;
+      st.v0 = kick_plate_speed(d);
+      st.phase = d.kick_speed == "phase";
+      if (st.epsilon > 0.0) {
+        st.omega = draw(st);
+        st.to_next = st.period * rng_.uniform();
+      }
+      rods_.push_back(st);
+    }
+  }
+
+  void before_step(Sim& sim) override {
+    const double dt = sim.dt();
+    auto& rods = sim.rods();
+    for (size_t i = 0; i < rods.size(); ++i) {
+      State& st = rods_[i];
+      if (st.epsilon == 0.0) continue;
+      double left = dt, da = 0.0;
+      while (st.to_next <= left) {
+        da += st.omega * st.to_next;
+        left -= st.to_next;
+        st.omega = draw(st);
+        st.to_next = st.period;
+      }
+      da += st.omega * left;
+      st.to_next -= left;
+      turn_rod(sim, rods[i].body, da, damping());
+    }
+  }
+
+ private:
+  struct State {
+    double epsilon = 0.0, period = 0.0, v0 = 0.0;
+    bool phase = false;
+    double omega = 0.0;    // rad/s, until the next impact
+    double to_next = 0.0;  // s to the next impact
+  };
+
+  double draw(const State& st) {
+    const double sign = rng_.uniform() < 0.5 ? -1.0 : 1.0;
+    const double v =
+        st.phase ? st.v0 * std::fabs(std::sin(2.0 * units::kPi * rng_.uniform())) : st.v0;
+    return sign * st.epsilon * v;
+  }
+
+  std::vector<State> rods_;
+};
+
+}  // namespace
+
+std::unique_ptr<Effect> make_kick_noise(const Scene& sc) {
+  if (!any_species(sc, [](const SpeciesDef& s) { return s.epsilon > 0.0; })) return nullptr;
+  return std::make_unique<KickNoise>(sc);
+}
+
+}  // namespace abrods

@@ -1,0 +1,113 @@
+// Run-and-tumble: a rod alternates runs, at its free speed v along its axis,
+// and tumbles, at `tumble-speed` (0 by default: it does not propel), with
+// exponentially distributed durations of means `run-time` and `tumble-time`.
+// At the start of a tumble a new direction is drawn uniformly, and the rod
+// turns toward it at a steady rate over the tumble's whole duration, reaching
+// it as the tumble ends: the turn goes through turn_rod, so neighbours and
+// walls can resist it as they resist any rotation, and a free rod ends each
+// tumble with a uniformly random direction.
+//
+// Each rod keeps a continuous-time clock: a step split between running and
+// tumbling propels for its running share only, so the time fractions are
+// exactly t_run / (t_run + t_tumble) and t_tumble / (t_run + t_tumble) for any
+// dt. The states start from their stationary law (memoryless durations).
+//
+// The propulsion has set v e; this effect removes (v - v_tumble) e for the
+// tumbling share of the step (overdamped), or applies the matching force
+// against the damping (inertial).
+#include <cmath>
+
+#include "effects/noise_effect.h"
+#include "effects/registry.h"
+#include "effects/turn.h"
+#include "sim.h"
+#include "units.h"
+
+namespace abrods {
+namespace {
+
+class RunAndTumble : public NoiseEffect {
+ public:
+  using NoiseEffect::NoiseEffect;
+  const char* name() const override { return "run-and-tumble"; }
+
+  void rods_created(Sim& sim) override {
+    rng_ = sim.make_rng(name());
+    rods_.clear();
+    for (const auto& r : sim.rods()) {
+      const Species& s = sim.species()[size_t(r.species)];
+      State st;
+      st.run = s.def.run_time;
+      st.tumble = s.def.tumble_time;
+      st.slowdown = s.v - s.tumble_speed;
+      if (std::isfinite(st.run)) {
+        const bool running = rng_.uniform() < st.run / (st.run + st.tumble);
+        if (running)
+          st.left = exponential(st.run);
+        else
+          start_tumble(st, r.body->GetAngle());
+      }
+      rods_.push_back(st);
+    }
+  }
+
+  void before_step(Sim& sim) override {
+    const double dt = sim.dt();
+    auto& rods = sim.rods();
+    for (size_t i = 0; i < rods.size(); ++i) {
+      State& st = rods_[i];
+      if (!std::isfinite(st.run)) continue;
+      b2Body* b = rods[i].body;
+      double left = dt, tumbling = 0.0, da = 0.0;
+      while (st.left <= left) {
+        if (st.tumbling) {
+          tumbling += st.left;
+          da += st.rate * st.left;
+        }
+        left -= st.left;
+        if (st.tumbling) {
+          st.tumbling = false;
+          st.left = exponential(st.run);
+        } else {
+          start_tumble(st, b->GetAngle() + da);
+        }
+      }
+      if (st.tumbling) {
+        tumbling += left;
+        da += st.rate * left;
+      }
+      st.left -= left;
+      if (tumbling > 0.0) push_along_axis(b, -st.slowdown * tumbling / dt);
+      if (da != 0.0) turn_rod(sim, b, da, damping());
+    }
+  }
+
+ private:
+  struct State {
+    double run = INFINITY, tumble = 0.0, slowdown = 0.0;
+    bool tumbling = false;
+    double left = 0.0;  // s left in the current run or tumble
+    double rate = 0.0;  // rad/s, the current tumble's turning rate
+  };
+
+  double exponential(double mean) { return -mean * std::log(1.0 - rng_.uniform()); }
+
+  void start_tumble(State& st, double angle) {
+    st.tumbling = true;
+    st.left = exponential(st.tumble);
+    const double target = units::kPi * (2.0 * rng_.uniform() - 1.0);
+    st.rate = std::remainder(target - angle, 2.0 * units::kPi) / st.left;
+  }
+
+  std::vector<State> rods_;
+};
+
+}  // namespace
+
+std::unique_ptr<Effect> make_run_and_tumble(const Scene& sc) {
+  if (!any_species(sc, [](const SpeciesDef& s) { return std::isfinite(s.run_time); }))
+    return nullptr;
+  return std::make_unique<RunAndTumble>(sc);
+}
+
+}  // namespace abrods

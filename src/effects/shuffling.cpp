@@ -1,0 +1,62 @@
+// Shuffling: the speed along the rod's axis fluctuates, v + u(t), with u an
+// Ornstein-Uhlenbeck process of standard deviation sigma (`shuffle`) and
+// correlation time tau_s (`shuffle-time`): <u(t) u(0)> = sigma^2 exp(-|t|/tau_s).
+// Updated exactly, u <- q u + sigma sqrt(1 - q^2) xi with q = exp(-dt/tau_s),
+// and started from its stationary law, so the statistics hold from t = 0 for
+// any dt. u may exceed -v: a rod then briefly backs up, as vibrated rods do.
+//
+// Overdamped: u e is added to the velocity the propulsion set. Inertial: a
+// force m u e / tau_m, as the propulsion's, so u is a speed at times >> tau_m.
+#include <cmath>
+
+#include "effects/noise_effect.h"
+#include "effects/registry.h"
+#include "sim.h"
+
+namespace abrods {
+namespace {
+
+class Shuffling : public NoiseEffect {
+ public:
+  using NoiseEffect::NoiseEffect;
+  const char* name() const override { return "shuffling"; }
+
+  void rods_created(Sim& sim) override {
+    rng_ = sim.make_rng(name());
+    rods_.clear();
+    for (const auto& r : sim.rods()) {
+      const Species& s = sim.species()[size_t(r.species)];
+      State st;
+      st.sigma = s.shuffle;
+      st.q = std::exp(-sim.dt() / s.def.shuffle_time);
+      st.kick = st.sigma * std::sqrt(1.0 - st.q * st.q);
+      st.u = st.sigma * rng_.normal();
+      rods_.push_back(st);
+    }
+  }
+
+  void before_step(Sim& sim) override {
+    auto& rods = sim.rods();
+    for (size_t i = 0; i < rods.size(); ++i) {
+      State& st = rods_[i];
+      if (st.sigma == 0.0) continue;
+      push_along_axis(rods[i].body, st.u);
+      st.u = st.q * st.u + st.kick * rng_.normal();
+    }
+  }
+
+ private:
+  struct State {
+    double sigma = 0.0, q = 0.0, kick = 0.0, u = 0.0;
+  };
+  std::vector<State> rods_;
+};
+
+}  // namespace
+
+std::unique_ptr<Effect> make_shuffling(const Scene& sc) {
+  if (!any_species(sc, [](const SpeciesDef& s) { return s.shuffle > 0.0; })) return nullptr;
+  return std::make_unique<Shuffling>(sc);
+}
+
+}  // namespace abrods
