@@ -38,6 +38,7 @@ add_library(abrods_core STATIC
   observables/png_frames.cpp
   observables/snapshot_xyz.cpp
   observables/trap_efficiency.cpp
+  observables/trap_order.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
 target_include_directories(abrods_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(abrods_core PUBLIC box2d::box2d Boost::program_options GSL::gsl PkgConfig::CAIRO)

@@ -6,7 +6,8 @@ add_executable(sim_tests
   test_observables.cpp
   test_periodic.cpp
   test_run_and_tumble.cpp
-  test_shuffling.cpp)
+  test_shuffling.cpp
+  test_trap_order.cpp)
 target_link_libraries(sim_tests PRIVATE abrods_core GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE ABRODS_BIN="$<TARGET_FILE:abrods>")
 add_dependencies(sim_tests abrods)
