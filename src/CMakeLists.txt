@@ -27,6 +27,10 @@ add_library(abrods_core STATIC
   effects/propulsion.cpp
   effects/rotational_diffusion.cpp
   effects/translational_diffusion.cpp
+  effects/kick_noise.cpp
+  effects/shuffling.cpp
+  effects/run_and_tumble.cpp
+  effects/turn.cpp
   effects/trap.cpp
   effects/walls.cpp
   observables/bulk_order.cpp
@@ -34,6 +38,7 @@ add_library(abrods_core STATIC
   observables/png_frames.cpp
   observables/snapshot_xyz.cpp
   observables/trap_efficiency.cpp
+  observables/trap_order.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
 target_include_directories(abrods_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(abrods_core PUBLIC box2d::box2d Boost::program_options GSL::gsl PkgConfig::CAIRO)
