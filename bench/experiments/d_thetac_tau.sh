@@ -6,4 +6,5 @@
 source "$(dirname "$0")/common.sh"
 "$SWEEP" --grid tau=1,2,5,10,50 --grid trap.theta=20:140:20 --seeds 2 --jobs "$JOBS" \
   --out "$DATA/thetac_tau.csv" --workdir "$DATA/thetac_tau.d" -- --dt 0.02 --duration 300
-"$THETAC" "$DATA/thetac_tau.csv" --param tau --out "$DATA/thetac_vs_tau.csv"
+"$THETAC" "$DATA/thetac_tau.csv" "$DATA/eta_theta_19l.csv" --param tau --out "$DATA/thetac_vs_tau.csv"
+"$PY" "$ROOT/docs/plots/plot_thetac_fit.py" "$FIG/thetac_tau.png" "$DATA/thetac_vs_tau.csv" --fit-alpha

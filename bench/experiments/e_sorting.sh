@@ -12,6 +12,17 @@ for taub in 5 1 0.2; do
     --A.tau 20 --B.tau "$taub" --A.count 150 --B.count 225 --dt 0.02 --duration 600 \
     --output.timeseries "$out" --output.summary "$DATA/sorting/AA_tauB${taub}_summary.csv"
 done
+# Type-A against run-and-tumble rods (3.5 mm, stepped): runs of mean 0.5 s at
+# v = 0.34 cm/s, tumbles of mean 1 s (longer than the runs, as observed) with
+# no propulsion, a new direction after each.
+out="$DATA/sorting/A_RT.csv"
+if [ ! -f "$out" ]; then
+  "$ABRODS" --config "$ROOT/models/circular-cell.ini" --quiet --trap.theta 70 --species A,RT \
+    --A.tau 20 --RT.shape rt --RT.tau inf --RT.run-time 0.5 --RT.tumble-time 1 \
+    --A.count 150 --RT.count 225 --dt 0.02 --duration 600 \
+    --output.timeseries "$out" --output.summary "$DATA/sorting/A_RT_summary.csv"
+fi
+"$PY" "$ROOT/docs/plots/plot_purity.py" "$FIG/purity_A_RT.png" "$out" A --rest
 for taub in 5 1 0.2; do
   "$PY" "$ROOT/docs/plots/plot_purity.py" "$FIG/purity_AA_tauB${taub}.png" \
     "$DATA/sorting/AA_tauB${taub}.csv" A --rest

@@ -3,6 +3,7 @@
 // centred at the origin. The cell's rim may be scalloped: `box.scallops`
 // arcs r(phi) = R - d (1 - |sin(n phi / 2)|), cusps pointing inward, which stop
 // rods from gathering along a smooth wall, as in the experiment.
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -51,6 +52,9 @@ class Walls : public Effect {
       const double rr = n > 0 ? r - d * (1.0 - std::fabs(std::sin(0.5 * n * ph))) : r;
       v.emplace_back(float(rr * std::cos(ph)), float(rr * std::sin(ph)));
     }
+    // Box2D 2.4 chains collide on one side only, the right of each edge:
+    // wound clockwise, that side faces the inside of the cell, where the rods are.
+    std::reverse(v.begin(), v.end());
     b2ChainShape chain;
     chain.CreateLoop(v.data(), int(v.size()));
     fd.shape = &chain;

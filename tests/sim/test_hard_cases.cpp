@@ -88,6 +88,10 @@ void run_stable(abrods::Scene sc, double seconds, double max_overlap_mm = 1.1) {
     } else if (sim.box().type == "square") {
       ASSERT_GT(c.x, 0.0f);
       ASSERT_LT(c.x, float(sim.box().lx));
+      ASSERT_GT(c.y, 0.0f);
+      ASSERT_LT(c.y, float(sim.box().ly));
+    } else {
+      ASSERT_LT(c.Length(), float(sim.box().radius)) << "a rod left the circular cell";
     }
   }
   for (const auto& row : sim.recorder().rows())

@@ -1,0 +1,120 @@
+#!/usr/bin/python3
+"""Prints the tables of docs/experiments.md from the committed CSVs under
+docs/data/sweeps (rerun after any experiment script to refresh them).
+
+usage: bench/experiments/summarize.py [a|b|cd|e ...]   (default: all)
+"""
+import csv
+import glob
+import json
+import math
+import os
+import subprocess
+import sys
+from collections import defaultdict
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+DATA = os.path.join(ROOT, "docs", "data", "sweeps")
+
+
+def rows(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+def mean_se(xs):
+    m = sum(xs) / len(xs)
+    if len(xs) < 2:
+        return m, float("nan")
+    v = sum((x - m) ** 2 for x in xs) / (len(xs) - 1)
+    return m, math.sqrt(v / len(xs))
+
+
+def table_a():
+    path = os.path.join(DATA, "eta_theta_19l.csv")
+    if not os.path.exists(path):
+        print("(a): no data yet")
+        return
+    by = defaultdict(list)
+    wall = []
+    for r in rows(path):
+        by[float(r["trap.theta"])].append(float(r["eta_mean"]))
+        wall.append(float(r["wall_s"]))
+    print("| θ (deg) | η (mean ± s.e. over seeds) | seeds |")
+    print("| --- | --- | --- |")
+    for t in sorted(by):
+        m, se = mean_se(by[t])
+        print(f"| {t:g} | {m:.3f} ± {se:.3f} | {len(by[t])} |")
+    tc = os.path.join(DATA, "thetac_eta_theta_19l.csv")
+    if os.path.exists(tc):
+        r = rows(tc)[0]
+        print(f"\nθ_c = {r['thetac_deg']}° (95 % bootstrap interval {r['thetac_lo_deg']}–{r['thetac_hi_deg']}°); "
+              f"trapped plateau η = {r['eta_trapped']}, free plateau η = {r['eta_free']}.")
+    print(f"\n{len(wall)} runs, {sum(wall) / 60:.0f} min of run wall time in all.")
+
+
+def table_cd():
+    path = os.path.join(DATA, "thetac_vs_tau.csv")
+    if not os.path.exists(path):
+        print("(c, d): no data yet")
+        return
+    print("| τ (s) | D_r = 1/τ (1/s) | ε with the same D_r (cm⁻¹, kick model, peak) | θ_c (deg) | 95 % interval | η trapped / free |")
+    print("| --- | --- | --- | --- | --- | --- |")
+    v0 = 7.0 * 981.0 / (2 * math.pi * 200.0)  # a0 2 pi f, cm/s
+    for r in sorted(rows(path), key=lambda r: float(r["value"])):
+        tau = float(r["value"])
+        eps = math.sqrt(2 * 200.0 / tau) / v0
+        tc = r["thetac_deg"] or "none"
+        iv = f"{r['thetac_lo_deg']}–{r['thetac_hi_deg']}" if r["thetac_lo_deg"] else "–"
+        print(f"| {tau:g} | {1 / tau:.3g} | {eps:.3g} | {tc} | {iv} | {float(r['eta_trapped']):.2f} / {float(r['eta_free']):.2f} |")
+    p = subprocess.run([os.path.join(ROOT, "build", "theory", "thetac-predict"), "fit", "--csv", path,
+                        "--fit-alpha", "--format", "json"], capture_output=True, text=True)
+    if p.returncode == 0:
+        f = json.loads(p.stdout)
+        print(f"\nFit (φ = 0.1, v = 0.34 cm/s): D_eff = {f['deff']:.3g} ± {f['deff_err']:.2g} cm²/s, "
+              f"α = {f['alpha']:.2f} ± {f['alpha_err']:.2f}, χ² = {f['chi2']:.2f} for {f['dof']} degrees of freedom.")
+    else:
+        print(f"\nFit: {p.stderr.strip()}")
+
+
+def table_e():
+    found = sorted(glob.glob(os.path.join(DATA, "sorting", "*_summary.csv")))
+    if not found:
+        print("(e): no data yet")
+        return
+    print("| run | rods at rest in the trap (persistent / other) | purity | bulk share | enrichment | rods in the trap region (persistent / other) | η |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    for path in found:
+        r = rows(path)[0]
+        name = os.path.basename(path)[: -len("_summary.csv")]
+        other = [k[len("n_rest_"):-len("_mean")] for k in r if k.startswith("n_rest_") and k.endswith("_mean") and k != "n_rest_A_mean"]
+        o = other[0]
+        a, b = float(r["n_rest_A_mean"]), float(r[f"n_rest_{o}_mean"])
+        ta, tb = float(r["n_trap_A_mean"]), float(r[f"n_trap_{o}_mean"])
+        bulk = 150.0 / 375.0
+        purity = a / (a + b) if a + b > 0 else float("nan")
+        print(f"| {name} | {a:.1f} / {b:.1f} | {purity:.3f} | {bulk:.2f} | {purity / bulk:.2f} | {ta:.1f} / {tb:.1f} | {float(r['eta_mean']):.3f} |")
+
+
+def table_b():
+    found = sorted(glob.glob(os.path.join(DATA, "long", "eta_t_*.csv")))
+    if not found:
+        print("(b): no data yet")
+        return
+    print("| θ (deg) | η over the last 900 s | largest η | time above η = 0.3 |")
+    print("| --- | --- | --- | --- |")
+    for path in found:
+        rs = rows(path)
+        t = [float(r["time[s]"]) for r in rs]
+        e = [float(r["eta[1]"]) for r in rs]
+        late = [x for s, x in zip(t, e) if s >= t[-1] - 900]
+        dt = t[1] - t[0] if len(t) > 1 else 0
+        m, _ = mean_se(late)
+        th = os.path.basename(path)[len("eta_t_"):-4]
+        print(f"| {th} | {m:.3f} | {max(e):.3f} | {sum(dt for x in e if x > 0.3):.0f} s |")
+
+
+parts = sys.argv[1:] or ["a", "b", "cd", "e"]
+for p in parts:
+    print(f"\n### ({p})\n")
+    {"a": table_a, "b": table_b, "cd": table_cd, "e": table_e}[p]()
