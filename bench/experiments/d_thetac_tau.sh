@@ -1,10 +1,16 @@
 #!/usr/bin/env bash
 # (c, d) theta_c against the rotational noise D_r = 1/tau (persistence tau):
-# tau = 1, 2, 5, 10, 20, 50 s, theta 20..140 deg in 20 deg steps, 2 seeds
-# (tau = 20 s from sweep (a)), dt 0.02 s, 300 s per run; then theta_c with a
-# bootstrap interval and the theory's fit of D_eff (and alpha).
+# tau = 1, 2, 5, 10, 50 s here and 20 s from sweep (a), theta 20..140 deg in
+# 20 deg steps, 2 seeds, dt 0.02 s, 300 s per run; then theta_c with a
+# bootstrap interval, and the theory's fit of D_eff and alpha, drawn over the
+# points. Shard k/2 holds seed k+1 of every point (see a_eta_theta.sh).
 source "$(dirname "$0")/common.sh"
-"$SWEEP" --grid tau=1,2,5,10,50 --grid trap.theta=20:140:20 --seeds 2 --jobs "$JOBS" \
-  --out "$DATA/thetac_tau.csv" --workdir "$DATA/thetac_tau.d" -- --dt 0.02 --duration 300
+args=(--grid tau=1,2,5,10,50 --grid trap.theta=20:140:20 --seeds 2 --jobs "$JOBS"
+      --workdir "$DATA/thetac_tau.d")
+for k in 0 1; do
+  "$SWEEP" "${args[@]}" --shard "$k/2" --out "$DATA/thetac_tau.part$k.csv" -- --dt 0.02 --duration 300
+done
+"$SWEEP" --merge "$DATA"/thetac_tau.part{0,1}.csv --out "$DATA/thetac_tau.csv"
+rm -f "$DATA"/thetac_tau.part{0,1}.csv
 "$THETAC" "$DATA/thetac_tau.csv" "$DATA/eta_theta_19l.csv" --param tau --out "$DATA/thetac_vs_tau.csv"
 "$PY" "$ROOT/docs/plots/plot_thetac_fit.py" "$FIG/thetac_tau.png" "$DATA/thetac_vs_tau.csv" --fit-alpha
