@@ -30,6 +30,9 @@ add_library(abrods_core STATIC
   observables/snapshot_xyz.cpp
   observables/trap_efficiency.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
+# Compiled into every program that links abrods_core (not archived in it: a
+# static library member is not pulled in for a symbol only libbox2d needs).
+target_sources(abrods_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/box2d_clock.cpp)
 target_include_directories(abrods_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(abrods_core PUBLIC box2d::box2d Boost::program_options GSL::gsl)
 

@@ -66,6 +66,9 @@ Sim::Sim(const Scene& scene) : scene_(scene) {
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
   world_->SetAllowSleeping(false);
   world_->SetContinuousPhysics(scene_.continuous);
+  // Overdamped rods are driven by velocities, never forces: no force to clear
+  // after each step (b2World::ClearForces walks every body, ~2 % of a step).
+  world_->SetAutoClearForces(scene_.dynamics == "inertial");
   materials_ = std::make_unique<ContactMaterials>(scene_.contact);
   world_->SetContactListener(materials_.get());
 
