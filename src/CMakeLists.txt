@@ -18,6 +18,7 @@ add_library(abrods_core STATIC
   rod_shape.cpp
   scene.cpp
   sim.cpp
+  spatial_order.cpp
   effects/registry.cpp
   effects/periodic_box.cpp
   effects/propulsion.cpp

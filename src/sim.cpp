@@ -6,6 +6,7 @@
 
 #include "effect.h"
 #include "placement.h"
+#include "spatial_order.h"
 #include "units.h"
 
 namespace abrods {
@@ -78,6 +79,7 @@ Sim::Sim(const Scene& scene) : scene_(scene) {
   for (auto& e : effects_) e->setup(*this);
   build_species();
   place_rods(*this);
+  order_rods_spatially(*this);  // memory locality for Box2D (spatial_order.cpp)
   for (auto& e : effects_) e->rods_created(*this);
   recorder_.start(*this);
   for (auto& e : effects_) {
