@@ -1,0 +1,93 @@
+"""bench/run: runs the benchmark parts and writes docs/performance.md.
+
+Each part writes DATA/PART.csv and DATA/PART.commands (the exact commands);
+a part whose CSV exists is skipped unless --force names it, so a long
+measurement can be resumed piece by piece."""
+import argparse
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(__file__))
+import accuracy  # noqa: E402
+import effects  # noqa: E402
+import kernels  # noqa: E402
+import longrun  # noqa: E402
+import report  # noqa: E402
+import scaling  # noqa: E402
+from common import say, write_csv  # noqa: E402
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+PARTS = {
+    "scaling": scaling.measure,
+    "kernels": kernels.measure,
+    "effects": effects.measure,
+    "free_rod": accuracy.free_rod,
+    "trap_accuracy": accuracy.trap,
+    "long_run": longrun.long_run,
+    "sweep": longrun.sweep,
+}
+
+
+class Context:
+    def __init__(self, build, quick, tmp):
+        self.build, self.quick, self._tmp = build, quick, tmp
+        self.log = []
+
+    def bin(self, name):
+        return os.path.join(self.build, "src" if name == "abrods" else "bench", name)
+
+    def scene(self, name):
+        return os.path.join(ROOT, "bench", "scenes", name)
+
+    def tmp(self, name):
+        return os.path.join(self._tmp, name)
+
+    def run_abrods(self, flags):
+        cmd = [self.bin("abrods"), "-q", *flags]
+        self.log.append(" ".join(cmd))
+        return subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--quick", action="store_true", help="tiny sizes into a temporary dir")
+    ap.add_argument("--build", default=os.path.join(ROOT, "build"))
+    ap.add_argument("--data", help="result directory [docs/data/bench]")
+    ap.add_argument("--only", default="", help="comma-separated parts to run")
+    ap.add_argument("--force", default="", help="comma-separated parts to run again")
+    ap.add_argument("--no-report", action="store_true")
+    a = ap.parse_args()
+    tmp = tempfile.mkdtemp(prefix="abrods-bench-")
+    data = a.data or (os.path.join(tmp, "data") if a.quick else os.path.join(ROOT, "docs", "data", "bench"))
+    only = [p for p in a.only.split(",") if p]
+    force = [p for p in a.force.split(",") if p]
+    try:
+        for name, fn in PARTS.items():
+            if only and name not in only:
+                continue
+            path = os.path.join(data, name + ".csv")
+            if os.path.exists(path) and name not in force and not a.quick:
+                say(f"{name}: {path} exists, skipped (--force {name} to redo)")
+                continue
+            ctx = Context(a.build, a.quick, tmp)
+            rows = fn(ctx)
+            write_csv(path, rows)
+            with open(os.path.join(data, name + ".commands"), "w") as f:
+                f.write("\n".join(c.replace(ROOT + "/", "") for c in ctx.log) + "\n")
+            say(f"{name}: wrote {path}")
+        if not a.no_report:
+            out = os.path.join(tmp, "performance.md") if a.quick else os.path.join(ROOT, "docs", "performance.md")
+            report.write(data, out, quick=a.quick)
+            say(f"wrote {out}")
+    finally:
+        if a.quick:
+            shutil.rmtree(tmp, ignore_errors=True)
+        else:
+            shutil.rmtree(tmp, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()
