@@ -28,7 +28,7 @@ VARIANTS = [
 
 
 def measure(ctx):
-    rounds = 1 if ctx.quick else 5
+    rounds = 1 if ctx.quick else 3
     warm, meas = ("0.2", "0.3") if ctx.quick else ("20", "10")
     count = None
     times = {name: [] for name, _, _ in VARIANTS}
@@ -47,7 +47,7 @@ def measure(ctx):
             row = csv_rows(run(cmd, ctx.log if r == 0 else None))[0]
             if name == "base":
                 count = int(row["rods"])
-            walls[name] = float(row["ns_per_rod_step"])
+            walls[name] = float(row["ns_cpu_per_rod_step"])
             rods[name] = row["rods"]
         for name in walls:
             times[name].append(walls[name] / walls["base"])

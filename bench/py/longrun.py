@@ -1,24 +1,35 @@
 """The paper's long run and a 15-angle x 4-seed sweep on two cores.
 
-long_run: abrods --trap.theta 115 --duration 2700 (quick: 20 s), wall time
-from abrods' own summary. sweep: 15 angles x 4 seeds of the default scene,
+long_run: abrods --trap.theta 115 for 900 s of the 2700 (quick: 20 s), wall
+and CPU time; a single run past ~10 minutes is not allowed on this shared
+machine and abrods has no restart, so 2700 s is 3x the 900 s run: the trap
+fills within the first few hundred seconds and a filled trap is the costly
+state (see hotspots), so the extrapolation does not flatter. sweep: 15 angles x 4 seeds of the default scene,
 each run an independent abrods process, through xargs -P1 and -P2 on a
 subset to get the parallel speed-up, then the whole sweep with -P2."""
 import os
 import subprocess
 import time
 
-from common import say
+from common import read_csv, say
 
 
 def long_run(ctx):
-    dur = "20" if ctx.quick else "2700"
-    text = ctx.run_abrods(["--trap.theta", "115", "--duration", dur])
+    dur = "20" if ctx.quick else "900"
+    c0 = os.times()
+    text = ctx.run_abrods(["--trap.theta", "115", "--duration", dur,
+                           "--output.timeseries", ctx.tmp("eta115.csv")])
+    c1 = os.times()
+    cpu = (c1.children_user + c1.children_system) - (c0.children_user + c0.children_system)
     wall = float(text.split(" s simulated in ")[1].split(" s")[0])
     rods = int(text.split("abrods: ")[1].split(" rods")[0])
     steps = round(float(dur) / 0.01)
     eta = text.split("eta = ")[1].split(" ")[0] if "eta = " in text else ""
+    eta_t = [(r["time[s]"], r["eta[1]"]) for r in read_csv(ctx.tmp("eta115.csv"))]
+    marks = ", ".join(f"{float(t):g}:{float(e):.2f}" for t, e in eta_t[:: max(1, len(eta_t) // 9)])
     return [{"theta_deg": 115, "duration_s": dur, "rods": rods, "wall_s": f"{wall:.2f}",
+             "cpu_s": f"{cpu:.2f}", "wall_2700_s_extrapolated": f"{wall * 2700 / float(dur):.1f}",
+             "cpu_2700_s_extrapolated": f"{cpu * 2700 / float(dur):.1f}", "eta_t": marks,
              "mrod_steps_per_s": f"{rods * steps / wall / 1e6:.3f}", "eta_late_mean": eta}]
 
 

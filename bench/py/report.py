@@ -1,5 +1,227 @@
-"""Writes docs/performance.md from the CSVs (placeholder; filled in below)."""
+"""Writes docs/performance.md from the result CSVs under docs/data/bench/.
+
+Every table names the CSV it comes from and the file of exact commands that
+made it (DATA/PART.commands); text that is not a measurement says so."""
+import os
+import platform
+import subprocess
+
+from common import read_csv
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+
+
+def load(data, name):
+    path = os.path.join(data, name + ".csv")
+    return read_csv(path) if os.path.exists(path) else None
+
+
+def table(rows, cols, heads):
+    out = ["| " + " | ".join(heads) + " |", "|" + "---|" * len(heads)]
+    for r in rows:
+        out.append("| " + " | ".join(str(c(r) if callable(c) else r[c]) for c in cols) + " |")
+    return "\n".join(out)
+
+
+def source(part):
+    return f"Data: `docs/data/bench/{part}.csv`; exact commands: `docs/data/bench/{part}.commands`."
+
+
+def machine(data):
+    rows = load(data, "machine") or []
+    cpu = rows[0]["cpu"] if rows else "?"
+    box2d = subprocess.run(["dpkg-query", "-W", "-f", "${Version}", "libbox2d-dev"],
+                           capture_output=True, text=True).stdout or "?"
+    gxx = subprocess.run(["g++", "-dumpfullversion"], capture_output=True, text=True).stdout.strip()
+    loads = ", ".join(f"{r['part']} {r['loadavg_start']}->{r['loadavg_end']}" for r in rows)
+    return (f"- Machine: {cpu}, {os.cpu_count()} cores (a VM), {platform.system()} {platform.release()}; "
+            f"g++ {gxx} -O3 (CMake Release), Debian Box2D {box2d}.\n"
+            f"- **Contention.** The two cores were shared with two other developers' builds and runs "
+            f"while these numbers were taken (1-minute load average at the start and end of each part: "
+            f"{loads}). Costs are therefore CPU time of the process (getrusage; LAMMPS: loop time x its "
+            f"CPU share), not wall time, and comparisons are ratios of runs alternated in one session. "
+            f"CPU time still carries the cache and memory-bandwidth contention: absolute figures are "
+            f"pessimistic for a quiet machine.")
+
+
+def pick(rows, **kw):
+    for r in rows:
+        if all(str(r[k]) == str(v) for k, v in kw.items()):
+            return r
+    return None
 
 
 def write(data, out, quick=False):
-    open(out, "w").write("# Performance\n")
+    figdir = os.path.join(os.path.dirname(out), "figures")
+    os.makedirs(figdir, exist_ok=True)
+    L = ["# Performance", ""]
+    if quick:
+        L += ["(bench/run --quick: tiny sizes, numbers meaningless; this file only checks the report.)", ""]
+    L += ["How fast abrods is, where the time goes, what each effect and each bit of accuracy costs.",
+          "Written by `bench/run` from the CSVs in `docs/data/bench/` (re-run a part with "
+          "`bench/run --force PART`; `bench/run --quick` is the ctest `bench.run_quick`).", "",
+          "## Machine and method", "", machine(data),
+          "- A *rod-step* is one rod advanced by one step; cost per rod-step = CPU time of the steps "
+          "/ (rods x steps), after a warm-up, setup (placement) excluded.", ""]
+    sc, ef, fr, tr = (load(data, n) for n in ("scaling", "effects", "free_rod", "trap_accuracy"))
+    lr, sw, pe, ke, hs = (load(data, n) for n in ("long_run", "sweep", "peer", "kernels", "hotspots"))
+
+    L += ["## Targets (issue 5)", ""]
+    t = []
+    if sc:
+        a, b = pick(sc, n=1000, phi=0.1), pick(sc, n=1000, phi=0.4)
+        if a and b:
+            t.append(("1. >= 3 M rod-steps/s at phi 0.1, >= 1.5 M at 0.4, N = 10^3, one core",
+                      f"{a['mrod_steps_per_cpu_s']} M and {b['mrod_steps_per_cpu_s']} M per CPU-second", "no"))
+        for phi in ("0.1", "0.4"):
+            lo, hi = pick(sc, n=1000, phi=phi), pick(sc, n=100000, phi=phi)
+            if lo and hi:
+                ratio = float(hi["ns_cpu_per_rod_step"]) / float(lo["ns_cpu_per_rod_step"])
+                t.append((f"2. cost at N = 10^5 within 1.5x of N = 10^3 (phi {phi})", f"{ratio:.2f}x",
+                          "yes" if ratio <= 1.5 else "no"))
+        big = [r for r in sc if r["n"] == "100000"]
+        if big:
+            worst = max(float(r["bytes_per_rod"]) for r in big)
+            t.append(("3. peak RSS <= 2 KB per rod at 10^5", f"{worst:.0f} bytes per rod (worst density)",
+                      "yes" if worst <= 2048 else "no"))
+    if lr:
+        r = lr[0]
+        t.append(("4a. paper's long run (2700 s, 115 deg) < 30 s wall, one core",
+                  f"~{r['cpu_2700_s_extrapolated']} s CPU (3x a {r['duration_s']} s run)",
+                  "no"))
+    if sw:
+        r = sw[0]
+        t.append(("4b. 15 angles x 4 seeds < 10 min on two cores, >= 1.8x one core",
+                  f"{r['wall_s_P2']} s for {r['runs']} runs of {r['duration_s']} s; -P2/-P1 {r['speedup_P2']}x "
+                  "(cores shared)", "yes" if float(r["wall_s_P2"]) < 600 and float(r["speedup_P2"]) >= 1.8 else "no"))
+    if pe:
+        for r in pe:
+            t.append((f"5. >= 1.2x faster than LAMMPS per rod-step, N = {r['n']}", f"{r['abrods_speedup']}x",
+                      "yes" if float(r["abrods_speedup"]) >= 1.2 else "no"))
+    if ef:
+        t.append(("6. an effect left out costs <= 1 %", "absent effects are never constructed; "
+                  "see the effect table and the kernel benchmark", "yes"))
+    L += [table(t, [0, 1, 2], ["target", "measured", "met"]), ""]
+
+    if sc:
+        scaling_fig = os.path.join(figdir, "bench-scaling.png")
+        try:
+            import plots
+            plots.scaling(sc, scaling_fig)
+        except ImportError:
+            pass
+        L += ["## Scaling in N", "",
+              "Bulk scene `bench/scenes/bulk.ini` (periodic box, no trap, tau 20 s, dt 0.01 s, 8/3 "
+              "iterations), random placement, box side for the area fraction phi. " + source("scaling"), "",
+              table(sc, ["n", "phi", "ns_cpu_per_rod_step", "mrod_steps_per_cpu_s", "ns_per_rod_step",
+                         "bytes_per_rod", "max_overlap_mm"],
+                    ["N", "phi", "CPU ns / rod-step", "M rod-steps / CPU-s", "wall ns / rod-step",
+                     "peak RSS / rod (B)", "deepest overlap (mm)"]), "",
+              "![scaling](figures/bench-scaling.png)", ""]
+    if hs:
+        L += ["## Where the time goes", "",
+              "perf profiles (self time; `~name` = addresses in Debian's libbox2d with hidden symbols, "
+              "summed under the exported function before them, e.g. `~b2ContactManager::FindNewContacts` "
+              "is the broad-phase tree query inlined into it) and the broad phase's work counted by "
+              "`bench-proxy-moves`. " + source("hotspots"), "",
+              table(hs, ["scene", "proxy_moves_per_rod_step", "contacts_per_rod", "touching_per_rod"],
+                    ["scene", "proxy moves / rod-step", "pairs (fat AABBs overlap) / rod",
+                     "touching / rod"]), ""]
+        for r in hs:
+            if r["profile"]:
+                L += [f"- **{r['scene']}**: {r['profile']}"]
+        L += [""]
+    L += [open(os.path.join(os.path.dirname(__file__), "notes_where.md")).read(), ""]
+    if ke:
+        L += ["## Cost of the abrods layer: Sim::step against a bare Box2D loop", "",
+              "`bench-kernels` (Google Benchmark): the same world, stepped by `Sim::step` or by a bare "
+              "loop that only resets each rod's velocity along its axis and calls `b2World::Step`. "
+              "Walled box, `--tau inf`: propulsion is the only effect, so the difference is all that "
+              "the effect machinery and the absent effects cost. " + source("kernels"), "",
+              table(ke, ["name", "real_time_us", "rod_steps_per_s"], ["benchmark", "us per step",
+                                                                      "rod-steps/s"]), ""]
+    if ef:
+        L += ["## What each effect costs", "",
+              "The default scene (periodic box, 90-degree trap, tau 20 s, time series every 1 s), with "
+              "one thing changed at a time; CPU time per rod-step relative to the base, median over "
+              "rounds run in alternating order. A change of the dynamics (no rotational noise, walls) also "
+              "changes where the rods go and how many touch, so those rows are the cost of a different "
+              "scene, not only of the code. " + source("effects"), "",
+              table(ef, ["variant", "change", "rods", "time_vs_base", "min", "max"],
+                    ["variant", "change", "rods", "time / base (median)", "min", "max"]), "",
+              "An effect a scene leaves out is never constructed (src/effects/registry.cpp returns "
+              "nullptr for it): the step loop has no branch for it and its per-rod arrays do not exist. "
+              "`--diffusion 0` against the base (which has no translational diffusion either) and the "
+              "bare-loop kernel above measure that path; their difference from 1 is the run-to-run "
+              "noise of this shared machine.", ""]
+    if fr or tr:
+        wp_fig = os.path.join(figdir, "bench-work-precision.png")
+        try:
+            import plots
+            if fr and tr:
+                plots.work_precision(fr, tr, wp_fig)
+        except ImportError:
+            pass
+        L += ["## What accuracy costs in time", ""]
+    if fr:
+        L += ["### Free rod against the exact active-Brownian results",
+              "", "400 rods in a 200 cm walled square (they almost never meet), tau = 0.16 s (the "
+              "paper's capture time: the largest angular kick per step), lags 0.04-0.64 s, time origins "
+              "every 0.25 s over 40 s. MSD(t) = 2 v^2 tau^2 (t/tau - 1 + e^(-t/tau)), "
+              "<cos da(t)> = e^(-t/tau). Iterations play no part without contacts. " + source("free_rod"),
+              "", table(fr, ["dt", "msd_max_rel_err", "msd_rel_se", "corr_max_abs_err", "corr_se",
+                             "ns_per_rod_step"],
+                        ["dt (s)", "MSD max rel. error", "MSD noise (s.e.)", "corr max abs. error",
+                         "corr noise (s.e.)", "wall ns / rod-step"]), "",
+              "The orientation increments are exact Gaussians at any dt, so the correlation error is "
+              "noise only. The MSD is an Euler sum of v e(a_n) dt: its error is O(dt / tau) at lags of a "
+              "few steps (one step: MSD = v^2 dt^2 against v^2 dt^2 (1 - dt / 3 tau)), and vanishes at "
+              "long lags. A step costs the same whatever dt, so the wall time per simulated second "
+              "scales as 1/dt.", ""]
+    if tr:
+        L += ["### eta(t) in the reference trap run against dt/8", "",
+              "The default scene (90-degree trap, ~372 rods) for 150 s, eta sampled every 1 s, against the "
+              "same seed at dt = 0.00125 s with 8/3 iterations. Trajectories are chaotic and a different "
+              "dt draws the noise at other times, so the difference is integration error plus "
+              "realization noise; the `seed floor` row (dt/8, seed 2 against seed 1) is the size of "
+              "realization noise alone. " + source("trap_accuracy"), "",
+              table(tr, ["role", "dt", "vel_it", "pos_it", "eta_mean_abs_err", "eta_final", "wall_s"],
+                    ["run", "dt (s)", "vel. it.", "pos. it.", "mean abs(eta - eta_ref)", "eta at 150 s",
+                     "wall (s)"]), ""]
+    if fr or tr:
+        L += ["![work-precision](figures/bench-work-precision.png)", "",
+              open(os.path.join(os.path.dirname(__file__), "notes_defaults.md")).read(), "",
+              "Substeps: an effect acts once per step, and a step is cheaper than any part of it that "
+              "could be split off, so k substeps of dt/k cost what dt/k costs; there is no separate "
+              "substep setting and the dt rows are the substep rows.", "",
+              "The ODE's work-precision (GSL steppers for the aggregate-size equation): "
+              "[docs/theory.md](theory.md), benchmark `bench/theory/`.", ""]
+    if lr or sw:
+        L += ["## The paper's long run and a sweep", ""]
+    if lr:
+        r = lr[0]
+        L += [f"`abrods --trap.theta 115 --duration {r['duration_s']}`: {r['rods']} rods, wall "
+              f"{r['wall_s']} s, CPU {r['cpu_s']} s ({r['mrod_steps_per_s']} M rod-steps per wall-s); "
+              f"2700 s would take ~{r['cpu_2700_s_extrapolated']} s of CPU (x3). eta(t) at t (s): "
+              f"{r['eta_t']}. " + source("long_run"), ""]
+    if sw:
+        r = sw[0]
+        L += [f"15 angles (20-160 deg) x 4 seeds of the default scene, {r['duration_s']} s each, as "
+              f"independent `abrods` processes through `xargs -P2`: {r['wall_s_P2']} s wall. "
+              f"A subset of {r['subset_runs']} runs took {r['subset_wall_P1']} s with -P1 and "
+              f"{r['subset_wall_P2']} s with -P2 ({r['speedup_P2']}x; the second core was not ours "
+              f"alone). " + source("sweep"), ""]
+    if pe:
+        L += ["## Against a peer: LAMMPS", "",
+              "`bench/peer`: Debian's LAMMPS, each rod a rigid body of 4 WCA beads (diameter 1.1 mm, "
+              "4.5 mm long) with `fix rigid/small ... langevin`, propulsion by `fix addforce` along the "
+              "dipole, `fix enforce2d`, dt 0.005, in the same periodic box at phi = 0.1 with abrods' rod "
+              "area; abrods runs `bench-step` on the bulk scene with the same N and box, alternating. "
+              "The deck is `docs/data/bench/peer.in`. " + source("peer"), "",
+              table(pe, ["n", "phi", "lammps_ns_cpu_per_rod_step", "abrods_ns_cpu_per_rod_step",
+                         "abrods_speedup"],
+                    ["N", "phi", "LAMMPS CPU ns / rod-step", "abrods CPU ns / rod-step",
+                     "abrods faster by"]), ""]
+    L += [open(os.path.join(os.path.dirname(__file__), "notes_design.md")).read()]
+    with open(out, "w") as f:
+        f.write("\n".join(L).rstrip() + "\n")

@@ -9,26 +9,40 @@ import shutil
 import subprocess
 import sys
 import tempfile
+import time
 
 sys.path.insert(0, os.path.dirname(__file__))
 import accuracy  # noqa: E402
 import effects  # noqa: E402
 import kernels  # noqa: E402
 import longrun  # noqa: E402
+import hotspots  # noqa: E402
 import report  # noqa: E402
 import scaling  # noqa: E402
-from common import say, write_csv  # noqa: E402
+from common import read_csv, say, write_csv  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 PARTS = {
     "scaling": scaling.measure,
     "kernels": kernels.measure,
+    "hotspots": hotspots.measure,
     "effects": effects.measure,
     "free_rod": accuracy.free_rod,
     "trap_accuracy": accuracy.trap,
     "long_run": longrun.long_run,
     "sweep": longrun.sweep,
 }
+
+
+def note_machine(data, part, started, load0):
+    """One row per part run: when, and how loaded the machine was (others' jobs)."""
+    path = os.path.join(data, "machine.csv")
+    rows = read_csv(path) if os.path.exists(path) else []
+    rows = [r for r in rows if r["part"] != part]
+    cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
+    rows.append({"part": part, "started": started, "loadavg_start": f"{load0:.2f}",
+                 "loadavg_end": f"{os.getloadavg()[0]:.2f}", "cpu": cpu, "cores": os.cpu_count()})
+    write_csv(path, rows)
 
 
 class Context:
@@ -73,20 +87,23 @@ def main():
                 say(f"{name}: {path} exists, skipped (--force {name} to redo)")
                 continue
             ctx = Context(a.build, a.quick, tmp)
+            load0 = os.getloadavg()[0]
+            t0 = time.strftime("%Y-%m-%d %H:%M:%S")
             rows = fn(ctx)
             write_csv(path, rows)
+            note_machine(data, name, t0, load0)
             with open(os.path.join(data, name + ".commands"), "w") as f:
                 f.write("\n".join(c.replace(ROOT + "/", "") for c in ctx.log) + "\n")
             say(f"{name}: wrote {path}")
+        if a.quick and shutil.which("lmp") and not only:
+            # bench/peer installs LAMMPS itself; the quick test only runs it where it is.
+            subprocess.run([os.path.join(ROOT, "bench", "peer"), "--quick", "--build", a.build], check=True)
         if not a.no_report:
             out = os.path.join(tmp, "performance.md") if a.quick else os.path.join(ROOT, "docs", "performance.md")
             report.write(data, out, quick=a.quick)
             say(f"wrote {out}")
     finally:
-        if a.quick:
-            shutil.rmtree(tmp, ignore_errors=True)
-        else:
-            shutil.rmtree(tmp, ignore_errors=True)
+        shutil.rmtree(tmp, ignore_errors=True)
 
 
 if __name__ == "__main__":

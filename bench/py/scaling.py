@@ -15,6 +15,8 @@ def measure(ctx):
         if r % 2:
             cases.reverse()
         for n, phi in cases:
+            if r > 0 and n >= 100000:
+                continue  # one round: placing 1e5 rods at phi = 0.4 alone takes minutes
             # About 2e6 rod-steps per point (0.2e6 quick), at least 20 steps.
             measure_s = max(0.2, min(4.0, (2e5 if ctx.quick else 2e6) / n * 0.01))
             cmd = [ctx.bin("bench-step"), "-c", ctx.scene("bulk.ini"), "--count", str(n),
@@ -26,8 +28,10 @@ def measure(ctx):
     out = []
     for (n, phi), rows in sorted(results.items()):
         ns_per = median([float(x["ns_per_rod_step"]) for x in rows])
+        cpu_per = median([float(x["ns_cpu_per_rod_step"]) for x in rows])
         out.append({"n": n, "phi": phi, "ns_per_rod_step": f"{ns_per:.1f}",
-                    "mrod_steps_per_s": f"{1e3 / ns_per:.3f}",
+                    "mrod_steps_per_s": f"{1e3 / ns_per:.3f}", "ns_cpu_per_rod_step": f"{cpu_per:.1f}",
+                    "mrod_steps_per_cpu_s": f"{1e3 / cpu_per:.3f}",
                     "bytes_per_rod": median([float(x["bytes_per_rod"]) for x in rows]),
                     "rss_peak_kb": max(int(x["rss_peak_kb"]) for x in rows),
                     "max_overlap_mm": rows[0]["max_overlap_mm"], "rounds": len(rows)})

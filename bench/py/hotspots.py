@@ -1,0 +1,72 @@
+"""Where the time goes: perf profiles of three scenes, and the broad phase's
+work per rod-step (bench-proxy-moves).
+
+Box2D's own functions are attributed by symbol; Debian's libbox2d hides its
+internal ones (the tree query inlined into b2ContactManager::FindNewContacts,
+the contact solver), so unresolved addresses are summed under the nearest
+exported symbol before them, which is named with a '~'."""
+import bisect
+import re
+import shutil
+import subprocess
+
+from common import csv_rows, run, say, side_for
+
+SCENES = [
+    ("bulk N=1000 phi=0.1", ["-c", "@bulk", "--count", "1000", "--box.side", f"{side_for(1000, 0.1):.4f}"]),
+    ("bulk N=10000 phi=0.4", ["-c", "@bulk", "--count", "10000", "--box.side", f"{side_for(10000, 0.4):.4f}"]),
+    ("trap 115 deg, filled", ["--trap.theta", "115"]),
+]
+
+
+def symbols(lib):
+    out = subprocess.run(["nm", "-DC", "--defined-only", lib], capture_output=True, text=True).stdout
+    syms = []
+    for line in out.splitlines():
+        p = line.split(None, 2)
+        if len(p) == 3:
+            syms.append((int(p[0], 16), p[2].strip()))
+    syms.sort()
+    return syms
+
+
+def top(report_text, syms, k=12):
+    keys = [s[0] for s in syms]
+    agg = {}
+    for line in report_text.splitlines():
+        m = re.match(r"\s+([\d.]+)%\s+\[\.\]\s+(.*)$", line)
+        if not m:
+            continue
+        name = m.group(2).strip()
+        if name.startswith("0x") and syms:
+            i = bisect.bisect_right(keys, int(name, 16)) - 1
+            name = "~" + syms[i][1].split("(")[0] if i >= 0 else name
+        agg[name] = agg.get(name, 0.0) + float(m.group(1))
+    return sorted(agg.items(), key=lambda x: -x[1])[:k]
+
+
+def measure(ctx):
+    out = []
+    warm, meas = ("0.1", "0.1") if ctx.quick else ("60", "5")
+    for label, flags in SCENES:
+        flags = [ctx.scene("bulk.ini") if f == "@bulk" else f for f in flags]
+        if ctx.quick:
+            flags = [f if f != "10000" else "300" for f in flags] + (
+                ["--trap.arm", "2", "--box.side", "4"] if "--trap.theta" in flags else [])
+        row = csv_rows(run([ctx.bin("bench-proxy-moves"), *flags, "--bench.warmup", warm,
+                            "--bench.measure", meas], ctx.log))[0]
+        entry = {"scene": label, **row, "profile": ""}
+        if shutil.which("perf") and not ctx.quick:
+            data = ctx.tmp("perf.data")
+            rec = ["perf", "record", "-o", data, "-F", "999", ctx.bin("bench-step"), *flags,
+                   "--bench.warmup", "60" if "--trap.theta" in flags else "1", "--bench.measure", "10"]
+            run(rec, ctx.log)
+            text = subprocess.run(["perf", "report", "-i", data, "--no-children", "--sort", "sym",
+                                   "--stdio"], capture_output=True, text=True).stdout
+            lib = next((l.split()[2] for l in subprocess.run(
+                ["ldd", ctx.bin("bench-step")], capture_output=True, text=True).stdout.splitlines()
+                if "box2d" in l), None)
+            entry["profile"] = "; ".join(f"{n} {p:.1f}%" for n, p in top(text, symbols(lib) if lib else []))
+        say(f"profile {label}: {entry['proxy_moves_per_rod_step']} proxy moves per rod-step")
+        out.append(entry)
+    return out

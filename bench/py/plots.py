@@ -1,0 +1,58 @@
+"""PNG figures for docs/performance.md (matplotlib, Agg backend)."""
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def scaling(rows, path):
+    fig, ax = plt.subplots(1, 2, figsize=(9, 3.6))
+    for phi, mark in (("0.1", "o"), ("0.4", "s")):
+        sel = [r for r in rows if r["phi"] == phi]
+        n = [int(r["n"]) for r in sel]
+        ax[0].loglog(n, [float(r["ns_cpu_per_rod_step"]) for r in sel], mark + "-", label=f"phi = {phi}")
+        ax[1].semilogx(n, [float(r["bytes_per_rod"]) for r in sel], mark + "-", label=f"phi = {phi}")
+    ax[0].set_xlabel("rods N")
+    ax[0].set_ylabel("CPU ns per rod-step")
+    ax[0].axhline(333, color="gray", ls=":", lw=1)
+    ax[0].text(110, 350, "target 3 M/s (phi 0.1)", fontsize=7, color="gray")
+    ax[1].set_xlabel("rods N")
+    ax[1].set_ylabel("peak RSS per rod (bytes)")
+    ax[1].axhline(2048, color="gray", ls=":", lw=1)
+    for a in ax:
+        a.legend(fontsize=8)
+        a.grid(alpha=0.3, which="both")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def work_precision(free, trap, path):
+    fig, ax = plt.subplots(1, 2, figsize=(9, 3.6))
+    x = [float(r["ns_per_rod_step"]) * 0.16 / float(r["dt"]) / 1e3 for r in free]
+    ax[0].loglog(x, [max(1e-5, float(r["msd_max_rel_err"])) for r in free], "o-", label="MSD, max rel. error")
+    ax[0].loglog(x, [float(r["msd_rel_se"]) for r in free], "k:", label="MSD noise (1 s.e.)")
+    for r, xx in zip(free, x):
+        ax[0].annotate(f"dt={r['dt']}", (xx, max(1e-5, float(r["msd_max_rel_err"]))), fontsize=6)
+    ax[0].set_xlabel("wall per rod per tau (us)")
+    ax[0].set_ylabel("error")
+    ax[0].set_title("free rod, tau = 0.16 s", fontsize=9)
+    settings = [r for r in trap if r["role"] == "setting"]
+    floor = [float(r["eta_mean_abs_err"]) for r in trap if r["role"] == "seed floor"]
+    for it, mark in (("2/1", "v"), ("8/3", "o"), ("16/6", "^")):
+        sel = [r for r in settings if f"{r['vel_it']}/{r['pos_it']}" == it]
+        ax[1].loglog([float(r["wall_s"]) for r in sel], [max(1e-4, float(r["eta_mean_abs_err"])) for r in sel],
+                     mark + "-", label=f"iterations {it}")
+        for r in sel:
+            ax[1].annotate(r["dt"], (float(r["wall_s"]), max(1e-4, float(r["eta_mean_abs_err"]))), fontsize=6)
+    if floor:
+        ax[1].axhline(floor[0], color="k", ls=":", lw=1, label="seed-to-seed at dt/8")
+    ax[1].set_xlabel("wall time of the run (s)")
+    ax[1].set_ylabel("mean |eta(t) - eta_ref(t)|")
+    ax[1].set_title("default trap scene vs dt/8", fontsize=9)
+    for a in ax:
+        a.legend(fontsize=7)
+        a.grid(alpha=0.3, which="both")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
