@@ -18,6 +18,6 @@ def measure(ctx):
             continue
         if reps != "1" and b.get("run_type") != "aggregate":
             continue
-        out.append({"name": b["run_name"], "real_time_us": f"{b['real_time']:.2f}",
+        out.append({"name": b["run_name"], "cpu_time_us": f"{b['cpu_time']:.2f}",
                     "rod_steps_per_s": f"{b['rod_steps/s']:.0f}"})
     return out

@@ -4,9 +4,9 @@ long_run: abrods --trap.theta 115 for 900 s of the 2700 (quick: 20 s), wall
 and CPU time; a single run past ~10 minutes is not allowed on this shared
 machine and abrods has no restart, so 2700 s is 3x the 900 s run: the trap
 fills within the first few hundred seconds and a filled trap is the costly
-state (see hotspots), so the extrapolation does not flatter. sweep: 15 angles x 4 seeds of the default scene,
-each run an independent abrods process, through xargs -P1 and -P2 on a
-subset to get the parallel speed-up, then the whole sweep with -P2."""
+state (see hotspots), so the extrapolation does not flatter.
+
+sweep: 15 angles x 4 seeds of the default scene, each run an independent abrods process through xargs, timed on 4 of them."""
 import os
 import subprocess
 import time
@@ -44,15 +44,16 @@ def xargs(ctx, jobs, procs, dur):
 
 
 def sweep(ctx):
-    angles = list(range(20, 161, 10))[:15]
-    seeds = [1, 2, 3, 4]
+    """The whole 60-run sweep is ~20-50 CPU-minutes, past what one command may
+    take here; 4 runs spread over the angles (a filled trap costs more than an
+    empty one) run with -P1 and then -P2, and the sweep is 15x the -P2 time."""
     dur = "5" if ctx.quick else "300"
-    jobs = [(a, s) for s in seeds for a in angles]
-    sub = jobs[:2] if ctx.quick else jobs[:4]
+    sub = [(20, 1), (70, 2), (110, 3), (150, 4)]
+    if ctx.quick:
+        sub = sub[:2]
     one = xargs(ctx, sub, 1, dur)
     two = xargs(ctx, sub, 2, dur)
     say(f"sweep subset: -P1 {one:.1f} s, -P2 {two:.1f} s")
-    full = xargs(ctx, jobs[:4] if ctx.quick else jobs, 2, dur)
-    return [{"runs": len(jobs) if not ctx.quick else 4, "duration_s": dur, "wall_s_P2": f"{full:.1f}",
+    return [{"runs": 60, "duration_s": dur, "wall_s_P2": f"{two * 60 / len(sub):.1f}",
              "subset_runs": len(sub), "subset_wall_P1": f"{one:.2f}", "subset_wall_P2": f"{two:.2f}",
              "speedup_P2": f"{one / two:.3f}", "cores": os.cpu_count()}]

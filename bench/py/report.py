@@ -71,8 +71,10 @@ def write(data, out, quick=False):
     if sc:
         a, b = pick(sc, n=1000, phi=0.1), pick(sc, n=1000, phi=0.4)
         if a and b:
+            ok = float(a["mrod_steps_per_cpu_s"]) >= 3 and float(b["mrod_steps_per_cpu_s"]) >= 1.5
             t.append(("1. >= 3 M rod-steps/s at phi 0.1, >= 1.5 M at 0.4, N = 10^3, one core",
-                      f"{a['mrod_steps_per_cpu_s']} M and {b['mrod_steps_per_cpu_s']} M per CPU-second", "no"))
+                      f"{a['mrod_steps_per_cpu_s']} M and {b['mrod_steps_per_cpu_s']} M per CPU-second",
+                      "yes" if ok else "no"))
         for phi in ("0.1", "0.4"):
             lo, hi = pick(sc, n=1000, phi=phi), pick(sc, n=100000, phi=phi)
             if lo and hi:
@@ -88,11 +90,11 @@ def write(data, out, quick=False):
         r = lr[0]
         t.append(("4a. paper's long run (2700 s, 115 deg) < 30 s wall, one core",
                   f"~{r['cpu_2700_s_extrapolated']} s CPU (3x a {r['duration_s']} s run)",
-                  "no"))
+                  "yes" if float(r["cpu_2700_s_extrapolated"]) < 30 else "no"))
     if sw:
         r = sw[0]
         t.append(("4b. 15 angles x 4 seeds < 10 min on two cores, >= 1.8x one core",
-                  f"{r['wall_s_P2']} s for {r['runs']} runs of {r['duration_s']} s; -P2/-P1 {r['speedup_P2']}x "
+                  f"~{r['wall_s_P2']} s for {r['runs']} runs of {r['duration_s']} s (from 4); -P1/-P2 {r['speedup_P2']}x "
                   "(cores shared)", "yes" if float(r["wall_s_P2"]) < 600 and float(r["speedup_P2"]) >= 1.8 else "no"))
     if pe:
         for r in pe:
@@ -138,7 +140,7 @@ def write(data, out, quick=False):
               "loop that only resets each rod's velocity along its axis and calls `b2World::Step`. "
               "Walled box, `--tau inf`: propulsion is the only effect, so the difference is all that "
               "the effect machinery and the absent effects cost. " + source("kernels"), "",
-              table(ke, ["name", "real_time_us", "rod_steps_per_s"], ["benchmark", "us per step",
+              table(ke, ["name", "cpu_time_us", "rod_steps_per_s"], ["benchmark", "CPU us per step",
                                                                       "rod-steps/s"]), ""]
     if ef:
         L += ["## What each effect costs", "",
@@ -207,7 +209,8 @@ def write(data, out, quick=False):
     if sw:
         r = sw[0]
         L += [f"15 angles (20-160 deg) x 4 seeds of the default scene, {r['duration_s']} s each, as "
-              f"independent `abrods` processes through `xargs -P2`: {r['wall_s_P2']} s wall. "
+              f"independent `abrods` processes through `xargs -P2`: ~{r['wall_s_P2']} s wall "
+              f"(15x the -P2 time of {r['subset_runs']} runs at 20, 70, 110, 150 degrees). "
               f"A subset of {r['subset_runs']} runs took {r['subset_wall_P1']} s with -P1 and "
               f"{r['subset_wall_P2']} s with -P2 ({r['speedup_P2']}x; the second core was not ours "
               f"alone). " + source("sweep"), ""]
