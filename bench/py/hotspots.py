@@ -47,8 +47,10 @@ def top(report_text, syms, k=12):
 
 def measure(ctx):
     out = []
-    warm, meas = ("0.1", "0.1") if ctx.quick else ("60", "5")
     for label, flags in SCENES:
+        trap = "--trap.theta" in flags
+        # The trap needs a minute to fill; bulk scenes are steady after a second.
+        warm, meas = ("0.1", "0.1") if ctx.quick else ("60", "5") if trap else ("1", "1")
         flags = [ctx.scene("bulk.ini") if f == "@bulk" else f for f in flags]
         if ctx.quick:
             flags = [f if f != "10000" else "300" for f in flags] + (
@@ -59,7 +61,7 @@ def measure(ctx):
         if shutil.which("perf") and not ctx.quick:
             data = ctx.tmp("perf.data")
             rec = ["perf", "record", "-o", data, "-F", "999", ctx.bin("bench-step"), *flags,
-                   "--bench.warmup", "60" if "--trap.theta" in flags else "1", "--bench.measure", "10"]
+                   "--bench.warmup", warm, "--bench.measure", "10" if trap else "1"]
             run(rec, ctx.log)
             text = subprocess.run(["perf", "report", "-i", data, "--no-children", "--sort", "sym",
                                    "--stdio"], capture_output=True, text=True).stdout
