@@ -47,7 +47,7 @@ def work_precision(free, trap, path):
             ax[1].annotate(r["dt"], (float(r["wall_s"]), max(1e-4, float(r["eta_mean_abs_err"]))), fontsize=6)
     if floor:
         ax[1].axhline(floor[0], color="k", ls=":", lw=1, label="seed-to-seed at dt/8")
-    ax[1].set_xlabel("wall time of the run (s)")
+    ax[1].set_xlabel("CPU time of the run (s)")
     ax[1].set_ylabel("mean |eta(t) - eta_ref(t)|")
     ax[1].set_title("default trap scene vs dt/8", fontsize=9)
     for a in ax:

@@ -182,14 +182,15 @@ def write(data, out, quick=False):
               "scales as 1/dt.", ""]
     if tr:
         L += ["### eta(t) in the reference trap run against dt/8", "",
-              "The default scene (90-degree trap, ~372 rods) for 150 s, eta sampled every 1 s, against the "
-              "same seed at dt = 0.00125 s with 8/3 iterations. Trajectories are chaotic and a different "
+              "A smaller copy of the default scene (90-degree trap with 3 cm arms in a 6 cm periodic box, "
+              "~165 rods at fill 1.2; the full scene's reference alone would take ~15 min here) for 100 s, "
+              "eta sampled every 1 s, against the same seed at dt = 0.00125 s with 8/3 iterations. Trajectories are chaotic and a different "
               "dt draws the noise at other times, so the difference is integration error plus "
-              "realization noise; the `seed floor` row (dt/8, seed 2 against seed 1) is the size of "
-              "realization noise alone. " + source("trap_accuracy"), "",
+              "realization noise; the `seed floor` row (dt 0.01 with 8/3, seed 2 against seed 1) is the "
+              "size of realization noise alone. " + source("trap_accuracy"), "",
               table(tr, ["role", "dt", "vel_it", "pos_it", "eta_mean_abs_err", "eta_final", "wall_s"],
-                    ["run", "dt (s)", "vel. it.", "pos. it.", "mean abs(eta - eta_ref)", "eta at 150 s",
-                     "wall (s)"]), ""]
+                    ["run", "dt (s)", "vel. it.", "pos. it.", "mean abs(eta - eta_ref)", "eta at 100 s",
+                     "CPU (s)"]), ""]
     if fr or tr:
         L += ["![work-precision](figures/bench-work-precision.png)", "",
               open(os.path.join(os.path.dirname(__file__), "notes_defaults.md")).read(), "",
