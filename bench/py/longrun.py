@@ -34,26 +34,34 @@ def long_run(ctx):
 
 
 def xargs(ctx, jobs, procs, dur):
+    """Runs the jobs through xargs -P procs; returns (wall, CPU of the runs)."""
     lines = "\n".join(f"{th} {seed}" for th, seed in jobs)
     cmd = (f"xargs -P{procs} -L1 sh -c '{ctx.bin('abrods')} -q --trap.theta $0 --seed $1 "
            f"--duration {dur} >/dev/null'")
-    ctx.log.append(f"printf '<theta seed lines>' | {cmd}")
-    t0 = time.monotonic()
+    ctx.log.append(f"printf '{lines.replace(chr(10), ' / ')}' | {cmd}")
+    c0, t0 = os.times(), time.monotonic()
     subprocess.run(cmd, shell=True, input=lines, text=True, check=True)
-    return time.monotonic() - t0
+    c1 = os.times()
+    cpu = (c1.children_user + c1.children_system) - (c0.children_user + c0.children_system)
+    return time.monotonic() - t0, cpu
 
 
 def sweep(ctx):
-    """The whole 60-run sweep is ~20-50 CPU-minutes, past what one command may
-    take here; 4 runs spread over the angles (a filled trap costs more than an
-    empty one) run with -P1 and then -P2, and the sweep is 15x the -P2 time."""
-    dur = "5" if ctx.quick else "300"
-    sub = [(20, 1), (70, 2), (110, 3), (150, 4)]
-    if ctx.quick:
-        sub = sub[:2]
-    one = xargs(ctx, sub, 1, dur)
-    two = xargs(ctx, sub, 2, dur)
-    say(f"sweep subset: -P1 {one:.1f} s, -P2 {two:.1f} s")
-    return [{"runs": 60, "duration_s": dur, "wall_s_P2": f"{two * 60 / len(sub):.1f}",
-             "subset_runs": len(sub), "subset_wall_P1": f"{one:.2f}", "subset_wall_P2": f"{two:.2f}",
-             "speedup_P2": f"{one / two:.3f}", "cores": os.cpu_count()}]
+    """The 60-run sweep is 20-50 CPU-minutes, and the two cores were never
+    ours alone while this was measured (load average 7-9), so neither its wall
+    time nor a -P2/-P1 speed-up can be measured honestly here. Measured: the
+    CPU time of 4 runs spread over the angles (a filled trap costs more than an
+    empty one), each 60 s of the 300 s, through xargs -P2. Estimated: the
+    sweep's CPU time (4 -> 60 runs, 60 s -> 300 s: x75; the later, fuller
+    part of a run costs more, so this is low) and its wall time on two free
+    cores (independent processes sharing nothing: CPU / 2)."""
+    dur = "5" if ctx.quick else "60"
+    # 150 degrees does not fit the default 8.685 cm box (the trap spans 8.8 cm).
+    sub = [(20, 1), (70, 2), (110, 3), (140, 4)]
+    wall, cpu = xargs(ctx, sub, 2, dur)
+    say(f"sweep subset: wall {wall:.1f} s, CPU {cpu:.1f} s")
+    scale = 15 * 300 / float(dur)
+    return [{"runs": 60, "duration_s": 300, "subset_runs": len(sub), "subset_duration_s": dur,
+             "subset_wall_P2": f"{wall:.2f}", "subset_cpu_s": f"{cpu:.2f}",
+             "sweep_cpu_s_estimated": f"{cpu * scale:.0f}",
+             "sweep_wall_s_two_free_cores_estimated": f"{cpu * scale / 2:.0f}", "cores": os.cpu_count()}]

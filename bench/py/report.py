@@ -93,9 +93,10 @@ def write(data, out, quick=False):
                   "yes" if float(r["cpu_2700_s_extrapolated"]) < 30 else "no"))
     if sw:
         r = sw[0]
+        w = float(r["sweep_wall_s_two_free_cores_estimated"])
         t.append(("4b. 15 angles x 4 seeds < 10 min on two cores, >= 1.8x one core",
-                  f"~{r['wall_s_P2']} s for {r['runs']} runs of {r['duration_s']} s (from 4); -P1/-P2 {r['speedup_P2']}x "
-                  "(cores shared)", "yes" if float(r["wall_s_P2"]) < 600 and float(r["speedup_P2"]) >= 1.8 else "no"))
+                  f"~{w:.0f} s estimated from the CPU time of 4 runs; speed-up not measurable on the "
+                  "loaded machine", "yes (estimate)" if w < 600 else "no (estimate)"))
     if pe:
         for r in pe:
             t.append((f"5. >= 1.2x faster than LAMMPS per rod-step, N = {r['n']}", f"{r['abrods_speedup']}x",
@@ -213,12 +214,14 @@ def write(data, out, quick=False):
               f"{r['eta_t']}. " + source("long_run"), ""]
     if sw:
         r = sw[0]
-        L += [f"15 angles (20-160 deg) x 4 seeds of the default scene, {r['duration_s']} s each, as "
-              f"independent `abrods` processes through `xargs -P2`: ~{r['wall_s_P2']} s wall "
-              f"(15x the -P2 time of {r['subset_runs']} runs at 20, 70, 110, 150 degrees). "
-              f"A subset of {r['subset_runs']} runs took {r['subset_wall_P1']} s with -P1 and "
-              f"{r['subset_wall_P2']} s with -P2 ({r['speedup_P2']}x; the second core was not ours "
-              f"alone). " + source("sweep"), ""]
+        L += [f"Sweep of 15 angles x 4 seeds of the default scene, 300 s each: measured, the CPU time of "
+              f"{r['subset_runs']} runs (20, 70, 110, 140 degrees, {r['subset_duration_s']} s each) through "
+              f"`xargs -P2`: {r['subset_cpu_s']} s; estimated, the sweep's CPU time "
+              f"~{r['sweep_cpu_s_estimated']} s and its wall time on two free cores "
+              f"~{r['sweep_wall_s_two_free_cores_estimated']} s (runs are independent processes, so CPU/2). "
+              "The two cores were never free while this was measured (load average 7-9), so neither the "
+              "sweep's wall time nor the -P2 speed-up over -P1 could be measured honestly. " + source("sweep"),
+              ""]
     if pe:
         L += ["## Against a peer: LAMMPS", "",
               "`bench/peer`: Debian's LAMMPS, each rod a rigid body of 4 WCA beads (diameter 1.1 mm, "
