@@ -31,7 +31,7 @@ def work_precision(free, trap, path):
     fig, ax = plt.subplots(1, 2, figsize=(9, 3.6))
     x = [float(r["ns_per_rod_step"]) * 0.16 / float(r["dt"]) / 1e3 for r in free]
     ax[0].loglog(x, [max(1e-5, float(r["msd_max_rel_err"])) for r in free], "o-", label="MSD, max rel. error")
-    ax[0].loglog(x, [float(r["msd_rel_se"]) for r in free], "k:", label="MSD noise (1 s.e.)")
+    ax[0].loglog(x, [float(r["msd_rel_se"]) for r in free], "k:", label="MSD noise, largest over lags (1 s.e.)")
     for r, xx in zip(free, x):
         ax[0].annotate(f"dt={r['dt']}", (xx, max(1e-5, float(r["msd_max_rel_err"]))), fontsize=6)
     ax[0].set_xlabel("wall per rod per tau (us)")
@@ -46,10 +46,10 @@ def work_precision(free, trap, path):
         for r in sel:
             ax[1].annotate(r["dt"], (float(r["wall_s"]), max(1e-4, float(r["eta_mean_abs_err"]))), fontsize=6)
     if floor:
-        ax[1].axhline(floor[0], color="k", ls=":", lw=1, label="seed-to-seed at dt/8")
+        ax[1].axhline(floor[0], color="k", ls=":", lw=1, label="seed 2 vs seed 1 at dt 0.01")
     ax[1].set_xlabel("CPU time of the run (s)")
     ax[1].set_ylabel("mean |eta(t) - eta_ref(t)|")
-    ax[1].set_title("default trap scene vs dt/8", fontsize=9)
+    ax[1].set_title("small trap scene vs dt/8 (one seed each)", fontsize=9)
     for a in ax:
         a.legend(fontsize=7)
         a.grid(alpha=0.3, which="both")

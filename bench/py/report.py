@@ -160,7 +160,14 @@ def write(data, out, quick=False):
               "nullptr for it): the step loop has no branch for it and its per-rod arrays do not exist. "
               "`--diffusion 0` against the base (which has no translational diffusion either) and the "
               "bare-loop kernel above measure that path; their difference from 1 is the run-to-run "
-              "noise of this shared machine.", ""]
+              "noise of this shared machine.", "",
+              "On this loaded machine the rounds spread by +-10-15 % (min and max columns), so only "
+              "large costs are resolved: snapshots every step (2.1x: a text frame of every rod), "
+              "periodic ghosts against walls (the walled box runs at 0.63x: ghosts are extra bodies "
+              "and contacts; walls also change where rods gather), and motion itself (passive "
+              "inertial rods, which never move their broad-phase boxes, cost 0.14x). Translational "
+              "diffusion (1.35x) costs through the physics: random kicks move every rod's box more "
+              "often. The observables' cost (every step vs never) is within the noise.", ""]
     if fr or tr:
         wp_fig = os.path.join(figdir, "bench-work-precision.png")
         try:
@@ -183,8 +190,9 @@ def write(data, out, quick=False):
               "The orientation increments are exact Gaussians at any dt, so the correlation error is "
               "noise only. The MSD is an Euler sum of v e(a_n) dt: its error is O(dt / tau) at lags of a "
               "few steps (one step: MSD = v^2 dt^2 against v^2 dt^2 (1 - dt / 3 tau)), and vanishes at "
-              "long lags. A step costs the same whatever dt, so the wall time per simulated second "
-              "scales as 1/dt.", ""]
+              "long lags. Without contacts a step costs about the same whatever dt (the wall column, "
+              "taken under load, is flat within its noise), so the time per simulated second scales "
+              "as 1/dt.", ""]
     if tr:
         L += ["### eta(t) in the reference trap run against dt/8", "",
               "A smaller copy of the default scene (90-degree trap with 3 cm arms in a 6 cm periodic box, "
@@ -210,7 +218,10 @@ def write(data, out, quick=False):
         r = lr[0]
         L += [f"`abrods --trap.theta 115 --duration {r['duration_s']}`: {r['rods']} rods, wall "
               f"{r['wall_s']} s, CPU {r['cpu_s']} s ({r['mrod_steps_per_s']} M rod-steps per wall-s); "
-              f"2700 s would take ~{r['cpu_2700_s_extrapolated']} s of CPU (x3). eta(t) at t (s): "
+              f"2700 s would take ~{r['cpu_2700_s_extrapolated']} s of CPU (x3), i.e. "
+              f"{1e9 * float(r['cpu_s']) / (float(r['rods']) * float(r['duration_s']) / 0.01):.0f} CPU ns "
+              "per rod-step: a filled trap is the costliest state there is (hotspots: ~10 pairs per rod, "
+              "broad phase near half the step). eta(t) at t (s): "
               f"{r['eta_t']}. " + source("long_run"), ""]
     if sw:
         r = sw[0]
