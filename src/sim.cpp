@@ -6,6 +6,7 @@
 
 #include "effect.h"
 #include "placement.h"
+#include "spatial_order.h"
 #include "units.h"
 
 namespace abrods {
@@ -66,6 +67,9 @@ Sim::Sim(const Scene& scene) : scene_(scene) {
   world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
   world_->SetAllowSleeping(false);
   world_->SetContinuousPhysics(scene_.continuous);
+  // Overdamped rods are driven by velocities, never forces: no force to clear
+  // after each step (b2World::ClearForces walks every body, ~2 % of a step).
+  world_->SetAutoClearForces(scene_.dynamics == "inertial");
   materials_ = std::make_unique<ContactMaterials>(scene_.contact);
   world_->SetContactListener(materials_.get());
 
@@ -75,6 +79,7 @@ Sim::Sim(const Scene& scene) : scene_(scene) {
   for (auto& e : effects_) e->setup(*this);
   build_species();
   place_rods(*this);
+  order_rods_spatially(*this);  // memory locality for Box2D (spatial_order.cpp)
   for (auto& e : effects_) e->rods_created(*this);
   recorder_.start(*this);
   for (auto& e : effects_) {

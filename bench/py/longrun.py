@@ -1,0 +1,67 @@
+"""The paper's long run and a 15-angle x 4-seed sweep on two cores.
+
+long_run: abrods --trap.theta 115 for 900 s of the 2700 (quick: 20 s), wall
+and CPU time; a single run past ~10 minutes is not allowed on this shared
+machine and abrods has no restart, so 2700 s is 3x the 900 s run: the trap
+fills within the first few hundred seconds and a filled trap is the costly
+state (see hotspots), so the extrapolation does not flatter.
+
+sweep: 15 angles x 4 seeds of the default scene, each run an independent abrods process through xargs, timed on 4 of them."""
+import os
+import subprocess
+import time
+
+from common import read_csv, say
+
+
+def long_run(ctx):
+    dur = "20" if ctx.quick else "900"
+    c0 = os.times()
+    text = ctx.run_abrods(["--trap.theta", "115", "--duration", dur,
+                           "--output.timeseries", ctx.tmp("eta115.csv")])
+    c1 = os.times()
+    cpu = (c1.children_user + c1.children_system) - (c0.children_user + c0.children_system)
+    wall = float(text.split(" s simulated in ")[1].split(" s")[0])
+    rods = int(text.split("abrods: ")[1].split(" rods")[0])
+    steps = round(float(dur) / 0.01)
+    eta = text.split("eta = ")[1].split(" ")[0] if "eta = " in text else ""
+    eta_t = [(r["time[s]"], r["eta[1]"]) for r in read_csv(ctx.tmp("eta115.csv"))]
+    marks = ", ".join(f"{float(t):g}:{float(e):.2f}" for t, e in eta_t[:: max(1, len(eta_t) // 9)])
+    return [{"theta_deg": 115, "duration_s": dur, "rods": rods, "wall_s": f"{wall:.2f}",
+             "cpu_s": f"{cpu:.2f}", "wall_2700_s_extrapolated": f"{wall * 2700 / float(dur):.1f}",
+             "cpu_2700_s_extrapolated": f"{cpu * 2700 / float(dur):.1f}", "eta_t": marks,
+             "mrod_steps_per_s": f"{rods * steps / wall / 1e6:.3f}", "eta_late_mean": eta}]
+
+
+def xargs(ctx, jobs, procs, dur):
+    """Runs the jobs through xargs -P procs; returns (wall, CPU of the runs)."""
+    lines = "\n".join(f"{th} {seed}" for th, seed in jobs)
+    cmd = (f"xargs -P{procs} -L1 sh -c '{ctx.bin('abrods')} -q --trap.theta $0 --seed $1 "
+           f"--duration {dur} >/dev/null'")
+    ctx.log.append(f"printf '{lines.replace(chr(10), ' / ')}' | {cmd}")
+    c0, t0 = os.times(), time.monotonic()
+    subprocess.run(cmd, shell=True, input=lines, text=True, check=True)
+    c1 = os.times()
+    cpu = (c1.children_user + c1.children_system) - (c0.children_user + c0.children_system)
+    return time.monotonic() - t0, cpu
+
+
+def sweep(ctx):
+    """The 60-run sweep is 20-50 CPU-minutes, and the two cores were never
+    ours alone while this was measured (load average 7-9), so neither its wall
+    time nor a -P2/-P1 speed-up can be measured honestly here. Measured: the
+    CPU time of 4 runs spread over the angles (a filled trap costs more than an
+    empty one), each 60 s of the 300 s, through xargs -P2. Estimated: the
+    sweep's CPU time (4 -> 60 runs, 60 s -> 300 s: x75; the later, fuller
+    part of a run costs more, so this is low) and its wall time on two free
+    cores (independent processes sharing nothing: CPU / 2)."""
+    dur = "5" if ctx.quick else "60"
+    # 150 degrees does not fit the default 8.685 cm box (the trap spans 8.8 cm).
+    sub = [(20, 1), (70, 2), (110, 3), (140, 4)]
+    wall, cpu = xargs(ctx, sub, 2, dur)
+    say(f"sweep subset: wall {wall:.1f} s, CPU {cpu:.1f} s")
+    scale = 15 * 300 / float(dur)
+    return [{"runs": 60, "duration_s": 300, "subset_runs": len(sub), "subset_duration_s": dur,
+             "subset_wall_P2": f"{wall:.2f}", "subset_cpu_s": f"{cpu:.2f}",
+             "sweep_cpu_s_estimated": f"{cpu * scale:.0f}",
+             "sweep_wall_s_two_free_cores_estimated": f"{cpu * scale / 2:.0f}", "cores": os.cpu_count()}]
