@@ -106,9 +106,16 @@ std::vector<Point> wall_beads(const b2World& world) {
           edge(b2Mul(xf, p->m_vertices[k]), b2Mul(xf, p->m_vertices[(k + 1) % p->m_count]), 1.0);
       } else if (f->GetType() == b2Shape::e_chain) {
         const auto* c = static_cast<const b2ChainShape*>(f->GetShape());
-        for (int k = 0; k + 1 < c->m_count; ++k)  // the cell's rim, rods inside: solid outside
-          edge(b2Mul(xf, c->m_vertices[k]), b2Mul(xf, c->m_vertices[k + 1]), -1.0);
-        edge(b2Mul(xf, c->m_vertices[c->m_count - 1]), b2Mul(xf, c->m_vertices[0]), -1.0);
+        // The cell's rim, rods inside, solid outside: outside is on the left
+        // of each edge for a clockwise loop (as walls.cpp winds it), on the
+        // right for a counter-clockwise one.
+        double area2 = 0.0;
+        for (int k = 0; k < c->m_count; ++k)
+          area2 += b2Cross(c->m_vertices[k], c->m_vertices[(k + 1) % c->m_count]);
+        const double side = area2 < 0.0 ? 1.0 : -1.0;
+        for (int k = 0; k + 1 < c->m_count; ++k)
+          edge(b2Mul(xf, c->m_vertices[k]), b2Mul(xf, c->m_vertices[k + 1]), side);
+        edge(b2Mul(xf, c->m_vertices[c->m_count - 1]), b2Mul(xf, c->m_vertices[0]), side);
       }
     }
   }
