@@ -2,8 +2,8 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <csignal>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 
@@ -47,7 +47,9 @@ void print_summary(const abrods::Sim& sim, double wall) {
             << " M rod-steps/s)\n";
   const auto depth = sim.overlap_depths();
   if (!depth.empty()) {
-    auto q = [&](double f) { return abrods::units::to_cm(depth[size_t(f * double(depth.size() - 1))]); };
+    auto q = [&](double f) {
+      return abrods::units::to_cm(depth[size_t(f * double(depth.size() - 1))]);
+    };
     std::cout << "contacts: " << depth.size() << " touching points, overlap median " << q(0.5)
               << " cm, 90% " << q(0.9) << " cm, max " << q(1.0) << " cm\n";
   }
@@ -78,9 +80,9 @@ int main(int argc, char** argv) {
     if (!scene->export_lammps.empty()) {
       const abrods::Sim placed(*scene);  // the deck starts from abrods' own placement
       const auto n = abrods::export_lammps(placed, scene->export_lammps);
-      std::cout << "abrods: wrote " << scene->export_lammps << "/in.abrods and data.abrods: "
-                << n.rods << " rods as " << n.beads << " beads, " << n.wall_beads
-                << " frozen wall beads\n";
+      std::cout << "abrods: wrote " << scene->export_lammps
+                << "/in.abrods and data.abrods: " << n.rods << " rods as " << n.beads << " beads, "
+                << n.wall_beads << " frozen wall beads\n";
       return 0;
     }
     std::signal(SIGINT, on_signal);

@@ -111,8 +111,9 @@ void place_given(Sim& sim) {
       throw SceneError("initial rod " + std::to_string(k) + ": no species " +
                        std::to_string(g.species));
     b2Vec2 p(float(units::to_internal(g.x)), float(units::to_internal(g.y)));
-    const bool inside = box.type == "circle" ? std::hypot(p.x, p.y) < box.radius
-                                             : p.x >= 0 && p.x <= box.lx && p.y >= 0 && p.y <= box.ly;
+    const bool inside = box.type == "circle"
+                            ? std::hypot(p.x, p.y) < box.radius
+                            : p.x >= 0 && p.x <= box.lx && p.y >= 0 && p.y <= box.ly;
     if (!inside)
       throw SceneError("initial rod " + std::to_string(k) + " at (" + std::to_string(g.x) + ", " +
                        std::to_string(g.y) + ") cm is outside the box");
@@ -122,8 +123,8 @@ void place_given(Sim& sim) {
     }
     Rod rod;
     rod.species = g.species;
-    rod.body = sim.create_rod_body(g.species, p, float(g.angle),
-                                   FixtureTag{Material::Rod, false, int(k)});
+    rod.body =
+        sim.create_rod_body(g.species, p, float(g.angle), FixtureTag{Material::Rod, false, int(k)});
     sim.rods().push_back(rod);
   }
 }
@@ -145,7 +146,8 @@ void place_rods(Sim& sim) {
   std::vector<int> order;  // species of each rod, interleaved at random for mixtures
   for (int s = 0; s < int(sim.species().size()); ++s)
     order.insert(order.end(), size_t(sim.species()[size_t(s)].count), s);
-  for (size_t i = order.size(); i > 1; --i) std::swap(order[i - 1], order[size_t(rng.uniform() * double(i))]);
+  for (size_t i = order.size(); i > 1; --i)
+    std::swap(order[i - 1], order[size_t(rng.uniform() * double(i))]);
 
   std::vector<b2Vec2> sites;
   if (how == "lattice") {

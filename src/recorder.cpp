@@ -44,9 +44,9 @@ ColumnStats Recorder::stats(int c, double from_time) const {
   }
   if (s.samples > 0) {
     s.mean = sum / s.samples;
-    s.std = s.samples > 1 ? std::sqrt(std::max(0.0, (sum2 - s.samples * s.mean * s.mean) /
-                                                        (s.samples - 1)))
-                          : 0.0;
+    s.std = s.samples > 1
+                ? std::sqrt(std::max(0.0, (sum2 - s.samples * s.mean * s.mean) / (s.samples - 1)))
+                : 0.0;
   }
   return s;
 }

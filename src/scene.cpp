@@ -1,5 +1,8 @@
 #include "scene.h"
 
+#include <box2d/b2_common.h>
+#include <gsl/gsl_version.h>
+
 #include <boost/program_options.hpp>
 #include <boost/version.hpp>
 #include <cctype>
@@ -8,9 +11,6 @@
 #include <iostream>
 #include <set>
 #include <sstream>
-
-#include <box2d/b2_common.h>
-#include <gsl/gsl_version.h>
 
 #include "version.h"
 
@@ -48,7 +48,8 @@ void add_species_options(po::options_description& d, const std::string& p) {
 }
 
 po::options_description scene_options() {
-  po::options_description d("Scene keys (INI key = flag without the dashes; [sec] key = --sec.key)");
+  po::options_description d(
+      "Scene keys (INI key = flag without the dashes; [sec] key = --sec.key)");
   // clang-format off
   d.add_options()
     ("dt", po::value<double>()->default_value(0.01), "time step (s)")
@@ -194,7 +195,9 @@ SpeciesDef read_species(const po::variables_map& vm, const std::set<std::string>
       s.fill.reset();
       s.area_fraction.reset();
     }
-    auto given = [&](const char* k) { return vm.count(key(k)) && (!cli_amount || cli.count(key(k))); };
+    auto given = [&](const char* k) {
+      return vm.count(key(k)) && (!cli_amount || cli.count(key(k)));
+    };
     if (given("count")) {
       s.count = vm[key("count")].as<int>();
       check(*s.count >= 0 && *s.count <= 2000000, key("count"), *s.count, "0 to 2e6");
@@ -215,10 +218,9 @@ SpeciesDef read_species(const po::variables_map& vm, const std::set<std::string>
     take(vm, key("tip-width"), s.shape.tip_width_cm);
     take(vm, key("step"), s.shape.step_fraction);
   }
-  const int amounts = int(s.count.has_value()) + int(s.fill.has_value()) +
-                      int(s.area_fraction.has_value());
-  if (amounts > 1)
-    fail("species " + name + ": give only one of count, fill and area-fraction");
+  const int amounts =
+      int(s.count.has_value()) + int(s.fill.has_value()) + int(s.area_fraction.has_value());
+  if (amounts > 1) fail("species " + name + ": give only one of count, fill and area-fraction");
   return s;
 }
 
@@ -285,7 +287,8 @@ void read_png_output(const po::variables_map& vm, double dt, OutputDef& o) {
     fail("--output.png-color = " + o.png_color + " is not a colouring: use species or orientation");
   check(o.png_size >= 100 && o.png_size <= 8000, "output.png-size", o.png_size, "100 to 8000 px");
   if (!o.png.empty() && !valid_frame_pattern(o.png, o.png_every > 0))
-    fail("--output.png = '" + o.png + "' is not a frame pattern: give one %d or %05d (up to 3 "
+    fail("--output.png = '" + o.png +
+         "' is not a frame pattern: give one %d or %05d (up to 3 "
          "digits of width) for the frame number, and no other %");
 }
 
@@ -305,8 +308,8 @@ Scene read_scene(const po::variables_map& vm, const std::set<std::string>& cli) 
   if (sc.dynamics != "overdamped" && sc.dynamics != "inertial")
     fail("--dynamics = " + sc.dynamics + " is not a dynamics: use overdamped or inertial");
   if (sc.dynamics == "inertial")
-    check(sc.momentum_time >= sc.dt && sc.momentum_time <= 1e3, "momentum-time",
-          sc.momentum_time, "dt to 1000 s");
+    check(sc.momentum_time >= sc.dt && sc.momentum_time <= 1e3, "momentum-time", sc.momentum_time,
+          "dt to 1000 s");
   check(sc.velocity_iterations >= 1 && sc.velocity_iterations <= 100, "velocity-iterations",
         sc.velocity_iterations, "1 to 100");
   check(sc.position_iterations >= 1 && sc.position_iterations <= 100, "position-iterations",
@@ -393,8 +396,9 @@ Scene read_scene(const po::variables_map& vm, const std::set<std::string>& cli) 
 void print_version() {
   std::cout << "abrods " << kAbrodsVersion << "\n"
             << "  Box2D " << kBox2dPackageVersion << " (the library reports " << b2_version.major
-            << "." << b2_version.minor << "." << b2_version.revision << "), GSL " << gsl_version << ", Boost " << BOOST_VERSION / 100000 << "."
-            << BOOST_VERSION / 100 % 1000 << "." << BOOST_VERSION % 100 << "\n";
+            << "." << b2_version.minor << "." << b2_version.revision << "), GSL " << gsl_version
+            << ", Boost " << BOOST_VERSION / 100000 << "." << BOOST_VERSION / 100 % 1000 << "."
+            << BOOST_VERSION % 100 << "\n";
 }
 
 }  // namespace

@@ -5,8 +5,8 @@
 
 #include <cmath>
 #include <cstdint>
-#include <stdexcept>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -25,15 +25,15 @@ struct SpeciesDef {
   double tau = 0.16;                    // s, persistence time; D_r = 1/tau; inf = none
   double diffusion = 0.0;               // cm^2/s, translational diffusion
   // Noise models beyond Gaussian rotational diffusion (docs/noise-models.md).
-  double epsilon = 0.0;              // cm^-1, kicks omega = +-epsilon v_rel per impact; 0 = off
-  double drive_frequency = 200.0;    // Hz, shaking frequency f: one kick per cycle
-  double gamma = 7.0;                // Gamma = a0 (2 pi f)^2 / g
-  std::string kick_speed = "peak";   // v_rel = a0 2 pi f (peak) or a0 2 pi f |sin phi| (phase)
-  double shuffle = 0.0;              // cm/s, std of the axial speed fluctuation; 0 = off
-  double shuffle_time = 0.05;        // s, its correlation time
-  double run_time = INFINITY;        // s, mean run duration; inf = no tumbles
-  double tumble_time = 0.5;          // s, mean tumble duration
-  double tumble_speed = 0.0;         // cm/s, axial speed while tumbling
+  double epsilon = 0.0;             // cm^-1, kicks omega = +-epsilon v_rel per impact; 0 = off
+  double drive_frequency = 200.0;   // Hz, shaking frequency f: one kick per cycle
+  double gamma = 7.0;               // Gamma = a0 (2 pi f)^2 / g
+  std::string kick_speed = "peak";  // v_rel = a0 2 pi f (peak) or a0 2 pi f |sin phi| (phase)
+  double shuffle = 0.0;             // cm/s, std of the axial speed fluctuation; 0 = off
+  double shuffle_time = 0.05;       // s, its correlation time
+  double run_time = INFINITY;       // s, mean run duration; inf = no tumbles
+  double tumble_time = 0.5;         // s, mean tumble duration
+  double tumble_speed = 0.0;        // cm/s, axial speed while tumbling
 };
 
 struct BoxDef {
@@ -46,10 +46,10 @@ struct BoxDef {
 
 struct TrapDef {
   bool enabled = false;
-  double theta_deg = 90.0;  // opening angle
-  double arm = 4.5;         // cm, arm length L
-  double thickness = 0.2;   // cm
-  double rest_speed = 0.05; // cm/s: a rod in the trap slower than this counts in N0
+  double theta_deg = 90.0;   // opening angle
+  double arm = 4.5;          // cm, arm length L
+  double thickness = 0.2;    // cm
+  double rest_speed = 0.05;  // cm/s: a rod in the trap slower than this counts in N0
 };
 
 struct ContactDef {
@@ -70,7 +70,7 @@ struct OutputDef {
   std::string png;              // PNG frame path, a printf pattern like f%05d.png; empty = none
   double png_every = 0.0;       // s; 0 = final frame only
   std::string png_color = "species";  // species | orientation
-  int png_size = 800;           // image width in pixels
+  int png_size = 800;                 // image width in pixels
   bool quiet = false;
 };
 
@@ -84,17 +84,17 @@ struct InitialRod {
 struct Scene {
   std::string source = "<built-in default>";
   std::string export_lammps;  // --export-lammps DIR: write a LAMMPS deck instead of running
-  double dt = 0.01;         // s
-  double duration = 300.0;  // s
+  double dt = 0.01;           // s
+  double duration = 300.0;    // s
   uint64_t seed = 1;
   std::string dynamics = "overdamped";  // overdamped | inertial
   double momentum_time = 0.01;          // s, inertial only
   int velocity_iterations = 8;
   int position_iterations = 3;
-  bool continuous = false;              // Box2D time of impact against static bodies
-  std::string placement = "random";     // random | lattice | overlapping | file
-  std::string placement_file;           // CSV: species,x,y,angle (cm, rad)
-  std::vector<InitialRod> initial_rods; // used when non-empty, whatever `placement` says
+  bool continuous = false;               // Box2D time of impact against static bodies
+  std::string placement = "random";      // random | lattice | overlapping | file
+  std::string placement_file;            // CSV: species,x,y,angle (cm, rad)
+  std::vector<InitialRod> initial_rods;  // used when non-empty, whatever `placement` says
   std::vector<SpeciesDef> species;
   BoxDef box;
   TrapDef trap;

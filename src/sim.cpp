@@ -130,8 +130,8 @@ void Sim::build_species() {
       os << "--dt = " << scene_.dt << " s is too large for species " << def.name << ": a rod at "
          << units::to_cm(speed) << " cm/s would move " << units::to_cm(speed * scene_.dt)
          << " cm per step, more than a quarter of its narrowest width ("
-         << units::to_cm(s.shape.min_width) << " cm); use dt <= "
-         << max_step * s.shape.min_width / speed << " s";
+         << units::to_cm(s.shape.min_width)
+         << " cm); use dt <= " << max_step * s.shape.min_width / speed << " s";
       throw SceneError(os.str());
     }
     total += s.count;
@@ -142,9 +142,9 @@ void Sim::build_species() {
   const double free_area = box_.area();
   if (rod_area > 0.9 * free_area) {
     std::ostringstream os;
-    os << "more rods than fit: " << total << " rods cover "
-       << units::area_to_cm2(rod_area) << " cm^2, over 90 % of the box ("
-       << units::area_to_cm2(free_area) << " cm^2); lower the count, fill or area-fraction";
+    os << "more rods than fit: " << total << " rods cover " << units::area_to_cm2(rod_area)
+       << " cm^2, over 90 % of the box (" << units::area_to_cm2(free_area)
+       << " cm^2); lower the count, fill or area-fraction";
     throw SceneError(os.str());
   }
 }

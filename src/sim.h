@@ -43,9 +43,9 @@ struct FixtureTag {
 struct Species {
   SpeciesDef def;
   RodShape shape;
-  double v = 0.0;          // internal units/s
-  double rot_diff = 0.0;   // D_r, 1/s
-  double trans_diff = 0.0; // internal units^2/s
+  double v = 0.0;             // internal units/s
+  double rot_diff = 0.0;      // D_r, 1/s
+  double trans_diff = 0.0;    // internal units^2/s
   double shuffle = 0.0;       // std of the axial speed fluctuation, internal units/s
   double tumble_speed = 0.0;  // axial speed while tumbling, internal units/s
   int count = 0;
@@ -62,9 +62,9 @@ struct TrapGeometry {
   b2Vec2 apex;
   b2Vec2 axis;
   double half_angle = 0.0;
-  double arm = 0.0;      // internal units
-  double area = 0.0;     // A_t = L^2 sin(theta) / 2, internal units^2
-  double rest_speed = 0.0;  // internal units/s
+  double arm = 0.0;               // internal units
+  double area = 0.0;              // A_t = L^2 sin(theta) / 2, internal units^2
+  double rest_speed = 0.0;        // internal units/s
   bool contains(b2Vec2 p) const;  // inside the triangle apex + the two arm tips
 };
 
@@ -112,9 +112,7 @@ class Sim {
   b2Body* create_rod_body(int species, b2Vec2 pos, float angle, FixtureTag tag);
 
   // A random stream of its own for each named user, seeded from the run seed.
-  Rng make_rng(const std::string& name) const {
-    return Rng(Rng::stream_seed(scene_.seed, name));
-  }
+  Rng make_rng(const std::string& name) const { return Rng(Rng::stream_seed(scene_.seed, name)); }
 
   // Deepest overlap among touching contacts (internal units, >= 0).
   double max_overlap() const;

@@ -16,7 +16,9 @@ inline constexpr double kPi = 3.14159265358979323846;
 
 inline constexpr double to_internal(double cm) { return cm * kInternalPerCm; }
 inline constexpr double to_cm(double internal) { return internal / kInternalPerCm; }
-inline constexpr double area_to_internal(double cm2) { return cm2 * kInternalPerCm * kInternalPerCm; }
+inline constexpr double area_to_internal(double cm2) {
+  return cm2 * kInternalPerCm * kInternalPerCm;
+}
 inline constexpr double area_to_cm2(double internal) {
   return internal / (kInternalPerCm * kInternalPerCm);
 }

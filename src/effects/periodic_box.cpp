@@ -36,7 +36,7 @@ struct Ghost {
   int sx = 0, sy = 0;  // image shift in box lengths
   b2Vec2 c0;           // centre before the step
   float a0 = 0.0f;
-  b2Vec2 v_pre;        // the rod's velocity before the step
+  b2Vec2 v_pre;  // the rod's velocity before the step
   float w_pre = 0.0f;
 };
 

@@ -36,7 +36,8 @@ class Propulsion : public Effect {
       const b2Rot& q = b->GetTransform().q;
       const float v = speed_[i];
       if (inertial_) {
-        if (v != 0.0f) b->ApplyForceToCenter(float(gamma_) * b->GetMass() * v * b2Vec2(q.c, q.s), false);
+        if (v != 0.0f)
+          b->ApplyForceToCenter(float(gamma_) * b->GetMass() * v * b2Vec2(q.c, q.s), false);
       } else {
         b->SetLinearVelocity(v * b2Vec2(q.c, q.s));
         b->SetAngularVelocity(0.0f);

@@ -8,9 +8,17 @@ std::vector<std::unique_ptr<Effect>> make_effects(const Scene& scene) {
   using Factory = std::unique_ptr<Effect> (*)(const Scene&);
   // The one place that lists the styles; adding an effect is one line here.
   static const Factory kFactories[] = {
-      make_trap,        make_walls,           make_propulsion, make_rotational_diffusion,
-      make_translational_diffusion, make_kick_noise, make_shuffling, make_run_and_tumble,
-      make_periodic_box, make_snapshots, make_png_frames,
+      make_trap,
+      make_walls,
+      make_propulsion,
+      make_rotational_diffusion,
+      make_translational_diffusion,
+      make_kick_noise,
+      make_shuffling,
+      make_run_and_tumble,
+      make_periodic_box,
+      make_snapshots,
+      make_png_frames,
   };
   std::vector<std::unique_ptr<Effect>> out;
   for (Factory f : kFactories)

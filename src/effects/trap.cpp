@@ -61,7 +61,8 @@ class Trap : public Effect {
     for (int side : {-1, 1}) {
       const double a = side * half;
       const b2Vec2 dir(float(std::cos(a)), float(std::sin(a)));
-      const b2Vec2 out(float(-std::sin(a) * side), float(std::cos(a) * side));  // away from the axis
+      const b2Vec2 out(float(-std::sin(a) * side),
+                       float(std::cos(a) * side));  // away from the axis
       const b2Vec2 mid = g.apex + float(0.5 * l) * dir + float(0.5 * t) * out;
       b2PolygonShape arm;
       arm.SetAsBox(float(0.5 * l), float(0.5 * t), mid, float(a));

@@ -18,7 +18,9 @@ namespace {
 class Walls : public Effect {
  public:
   explicit Walls(const BoxDef& d) : def_(d) {}
-  const char* name() const override { return def_.type == "circle" ? "circular-wall" : "square-wall"; }
+  const char* name() const override {
+    return def_.type == "circle" ? "circular-wall" : "square-wall";
+  }
   int stage() const override { return kGeometry; }
 
   void setup(Sim& sim) override {
@@ -29,8 +31,10 @@ class Walls : public Effect {
     fd.userData.pointer = FixtureTag{Material::Wall, false, -1}.pack();
     if (def_.type == "square") {
       const float l = float(sim.box().lx), t = 2.0f;
-      const b2Vec2 mids[4] = {{-0.5f * t, 0.5f * l}, {l + 0.5f * t, 0.5f * l},
-                              {0.5f * l, -0.5f * t}, {0.5f * l, l + 0.5f * t}};
+      const b2Vec2 mids[4] = {{-0.5f * t, 0.5f * l},
+                              {l + 0.5f * t, 0.5f * l},
+                              {0.5f * l, -0.5f * t},
+                              {0.5f * l, l + 0.5f * t}};
       for (int k = 0; k < 4; ++k) {
         b2PolygonShape wall;
         if (k < 2)

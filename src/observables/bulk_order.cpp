@@ -2,8 +2,8 @@
 // their mean speed (displacement over the sampling interval, in cm/s).
 #include <cmath>
 
-#include "observables/observable.h"
 #include "observables/displacement.h"
+#include "observables/observable.h"
 #include "sim.h"
 #include "units.h"
 

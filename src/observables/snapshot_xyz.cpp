@@ -27,7 +27,8 @@ class Snapshots : public Effect {
 
   void rods_created(Sim& sim) override {
     file_ = std::make_unique<AtomicFile>(def_.snapshot);
-    every_ = def_.snapshot_every > 0 ? std::max(1L, std::lround(def_.snapshot_every / sim.dt())) : 0;
+    every_ =
+        def_.snapshot_every > 0 ? std::max(1L, std::lround(def_.snapshot_every / sim.dt())) : 0;
     if (every_ > 0) write_frame(sim);  // every = 0 promises the last frame only
   }
   void after_step(Sim& sim) override {

@@ -10,8 +10,8 @@
 #include <cmath>
 
 #include "scene_args.h"
-#include "stats.h"
 #include "sim.h"
+#include "stats.h"
 #include "units.h"
 
 using abrods::Sim;
@@ -38,11 +38,11 @@ void check_free_rods(double tau, double diffusion_cm2) {
   const double dt = std::min(tau / 20.0, 0.025);
   const int rods = 2000;
   const int steps = int(std::lround(10.0 * tau / dt));
-  auto sc = scene_from({"--trap.enabled", "false", "--box.side", "10", "--count",
-                        std::to_string(rods), "--tau", std::to_string(tau), "--dt",
-                        std::to_string(dt), "--diffusion", std::to_string(diffusion_cm2),
-                        "--contact.rods-collide", "false", "--placement", "overlapping",
-                        "--seed", "7"});
+  auto sc =
+      scene_from({"--trap.enabled", "false", "--box.side", "10", "--count", std::to_string(rods),
+                  "--tau", std::to_string(tau), "--dt", std::to_string(dt), "--diffusion",
+                  std::to_string(diffusion_cm2), "--contact.rods-collide", "false", "--placement",
+                  "overlapping", "--seed", "7"});
   Sim sim(sc);
   std::vector<b2Vec2> r0;
   std::vector<double> a0;
@@ -88,10 +88,26 @@ TEST(Inertial, FreeRodRelaxesToItsSpeedAndDiffusesInAngle) {
   // Ornstein-Uhlenbeck process, so <cos da> = exp(-D_r [t - tau_m (1 - e^(-t/tau_m))]).
   const double tau = 1.0, tau_m = 0.05;
   const int rods = 1000;
-  auto sc = scene_from({"--trap.enabled", "false", "--box.side", "10", "--count",
-                        std::to_string(rods), "--tau", "1", "--dt", "0.001", "--dynamics",
-                        "inertial", "--momentum-time", "0.05", "--contact.rods-collide", "false",
-                        "--placement", "overlapping", "--seed", "11"});
+  auto sc = scene_from({"--trap.enabled",
+                        "false",
+                        "--box.side",
+                        "10",
+                        "--count",
+                        std::to_string(rods),
+                        "--tau",
+                        "1",
+                        "--dt",
+                        "0.001",
+                        "--dynamics",
+                        "inertial",
+                        "--momentum-time",
+                        "0.05",
+                        "--contact.rods-collide",
+                        "false",
+                        "--placement",
+                        "overlapping",
+                        "--seed",
+                        "11"});
   Sim sim(sc);
   sim.run_for(0.5);  // 10 tau_m: speed relaxed, angular velocity stationary
   std::vector<double> a0, speed;

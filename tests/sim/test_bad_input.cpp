@@ -32,34 +32,27 @@ TEST_P(BadInput, OneLineNamingTheFlagAndExitTwo) {
 
 INSTANTIATE_TEST_SUITE_P(
     Flags, BadInput,
-    ::testing::Values(Case{"--v -1", "--v", "0 to 100 cm/s"},
-                      Case{"--A.v -0.1", "--A.v", "0 to 100"},
-                      Case{"--v abc", "--v", "invalid"},
-                      Case{"--tau 0", "--tau", "tau > 0"},
-                      Case{"--tau -3", "--tau", "tau > 0"},
-                      Case{"--tau fast", "--tau", "not a number"},
-                      Case{"--trap.theta 0", "--trap.theta", "0 < theta < 180"},
-                      Case{"--trap.theta 180", "--trap.theta", "0 < theta < 180"},
-                      Case{"--trap.theta 200", "--trap.theta", "0 < theta < 180"},
-                      Case{"--trap.arm 6", "--trap.arm", "larger than the box"},
-                      Case{"--count 100000", "more rods than fit", "lower the count"},
-                      Case{"--dt 0", "--dt", "0 < dt <= 0.1"},
-                      Case{"--dt -0.01", "--dt", "0 < dt <= 0.1"},
-                      Case{"--v 20", "--dt", "use dt <="},
-                      Case{"--duration -5", "--duration", "0 to 1e7"},
-                      Case{"--config /nonexistent/scene.ini", "/nonexistent/scene.ini",
-                           "cannot open"},
-                      Case{"--bogus 1", "bogus", "unrecognised"},
-                      Case{"--box.type hexagon", "--box.type", "periodic, square or circle"},
-                      Case{"--box.side 0", "--box.side", "0.2 to 1000"},
-                      Case{"--count 10 --fill 1.2", "species A",
-                           "only one of"},
-                      Case{"--species A,B --B.shape round", "--B.shape", "tapered or stepped"},
-                      Case{"--length 0.001", "--A.length", "0.01 to 10"},
-                      Case{"--contact.rod-rod-restitution 2", "--contact.rod-rod-restitution",
-                           "0 to 1"},
-                      Case{"--output.average-last 0", "--output.average-last", "0 < share"},
-                      Case{"--placement file", "--placement-file", "PATH"}));
+    ::testing::Values(
+        Case{"--v -1", "--v", "0 to 100 cm/s"}, Case{"--A.v -0.1", "--A.v", "0 to 100"},
+        Case{"--v abc", "--v", "invalid"}, Case{"--tau 0", "--tau", "tau > 0"},
+        Case{"--tau -3", "--tau", "tau > 0"}, Case{"--tau fast", "--tau", "not a number"},
+        Case{"--trap.theta 0", "--trap.theta", "0 < theta < 180"},
+        Case{"--trap.theta 180", "--trap.theta", "0 < theta < 180"},
+        Case{"--trap.theta 200", "--trap.theta", "0 < theta < 180"},
+        Case{"--trap.arm 6", "--trap.arm", "larger than the box"},
+        Case{"--count 100000", "more rods than fit", "lower the count"},
+        Case{"--dt 0", "--dt", "0 < dt <= 0.1"}, Case{"--dt -0.01", "--dt", "0 < dt <= 0.1"},
+        Case{"--v 20", "--dt", "use dt <="}, Case{"--duration -5", "--duration", "0 to 1e7"},
+        Case{"--config /nonexistent/scene.ini", "/nonexistent/scene.ini", "cannot open"},
+        Case{"--bogus 1", "bogus", "unrecognised"},
+        Case{"--box.type hexagon", "--box.type", "periodic, square or circle"},
+        Case{"--box.side 0", "--box.side", "0.2 to 1000"},
+        Case{"--count 10 --fill 1.2", "species A", "only one of"},
+        Case{"--species A,B --B.shape round", "--B.shape", "tapered or stepped"},
+        Case{"--length 0.001", "--A.length", "0.01 to 10"},
+        Case{"--contact.rod-rod-restitution 2", "--contact.rod-rod-restitution", "0 to 1"},
+        Case{"--output.average-last 0", "--output.average-last", "0 < share"},
+        Case{"--placement file", "--placement-file", "PATH"}));
 
 TEST(BadInput, UnknownKeyInSceneFileNamesTheFile) {
   const std::string path = "bad_scene_unknown_key.ini";
@@ -90,10 +83,11 @@ TEST(Output, InterruptedRunLeavesNoFiles) {
   const std::string csv = "interrupted.csv", xyz = "interrupted.xyz";
   std::remove(csv.c_str());
   std::remove(xyz.c_str());
-  const std::string cmd = std::string(ABRODS_BIN) + " --duration 100000 -q --output.timeseries " +
-                          csv + " --output.snapshot " + xyz +
-                          " --output.snapshot-every 1 & pid=$!; sleep 2; kill -INT $pid; wait $pid; "
-                          "echo rc=$?; ls interrupted.* 2>/dev/null | wc -l";
+  const std::string cmd =
+      std::string(ABRODS_BIN) + " --duration 100000 -q --output.timeseries " + csv +
+      " --output.snapshot " + xyz +
+      " --output.snapshot-every 1 & pid=$!; sleep 2; kill -INT $pid; wait $pid; "
+      "echo rc=$?; ls interrupted.* 2>/dev/null | wc -l";
   FILE* p = popen(cmd.c_str(), "r");
   ASSERT_NE(p, nullptr);
   char buf[4096];

@@ -13,8 +13,8 @@ using abrods::testing::scene_from;
 
 TEST(TrapEfficiency, CountsRodsAtRestInsideTheTrapOnly) {
   // Passive rods (v = 0, no noise) placed by hand: 6 in the trap, 3 outside.
-  auto sc = scene_from({"--trap.theta", "60", "--v", "0", "--tau", "inf", "--output.sample-every",
-                        "1"});
+  auto sc =
+      scene_from({"--trap.theta", "60", "--v", "0", "--tau", "inf", "--output.sample-every", "1"});
   const double cx = 8.685 / 2, l = 4.5, half = M_PI / 6;
   const double apex_x = cx - 0.5 * l * std::cos(half);
   sc.initial_rods.clear();
@@ -31,8 +31,8 @@ TEST(TrapEfficiency, CountsRodsAtRestInsideTheTrapOnly) {
   EXPECT_EQ(last[size_t(in)], 6.0);
   EXPECT_EQ(last[size_t(rest)], 6.0);
   const double a = sim.species()[0].shape.area;
-  const double at = 0.5 * abrods::units::to_internal(l) * abrods::units::to_internal(l) *
-                    std::sin(2 * half);
+  const double at =
+      0.5 * abrods::units::to_internal(l) * abrods::units::to_internal(l) * std::sin(2 * half);
   EXPECT_NEAR(last[size_t(eta)], 6.0 * a / at, 1e-12);
   // The rod area is the tapered outline's: 4.5 mm x (1.1 + 0.35)/2 mm.
   EXPECT_NEAR(a, 4.5 * 0.725, 1e-9);

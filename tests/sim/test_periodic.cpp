@@ -80,7 +80,8 @@ TEST(Periodic, CollisionAcrossHorizontalSeamMatchesInterior) {
 TEST(Periodic, CollisionAtCornerMatchesInterior) { expect_same_motion(2.0, 2.0 - 0.015); }
 
 TEST(Periodic, UnwrappedPositionOfAFreeRodIsContinuous) {
-  Scene sc = scene_from({"--trap.enabled", "false", "--box.side", "2", "--tau", "inf", "--count", "1", "--dt", "0.01"});
+  Scene sc = scene_from({"--trap.enabled", "false", "--box.side", "2", "--tau", "inf", "--count",
+                         "1", "--dt", "0.01"});
   sc.initial_rods = {InitialRod{0, 1.0, 1.0, 0.3}};
   Sim sim(sc);
   const b2Vec2 p0 = sim.unwrapped_position(0);
@@ -98,8 +99,8 @@ TEST(Periodic, UnwrappedPositionOfAFreeRodIsContinuous) {
 
 TEST(Periodic, DenseRunKeepsEveryRodAndOverlapsBounded) {
   // Area fraction 0.5 in a 5 cm box, 20 s of noisy motion across the seams.
-  Scene sc = scene_from({"--trap.enabled", "false", "--box.side", "5", "--area-fraction", "0.5", "--tau", "1",
-                         "--placement", "lattice", "--duration", "20"});
+  Scene sc = scene_from({"--trap.enabled", "false", "--box.side", "5", "--area-fraction", "0.5",
+                         "--tau", "1", "--placement", "lattice", "--duration", "20"});
   Sim sim(sc);
   const size_t n = sim.rods().size();
   ASSERT_GT(n, 350u);

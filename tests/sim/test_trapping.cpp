@@ -23,8 +23,8 @@ double late_mean(const Sim& sim, const char* column, double window) {
 TEST(Trapping, NarrowTrapFillsFlatTrapStaysEmpty) {
   Sim narrow(scene_from({"--trap.theta", "40", "--tau", "20", "--dt", "0.02", "--seed", "3"}));
   narrow.run_for(100.0);
-  Sim flat(scene_from({"--trap.theta", "170", "--box.side", "17.55", "--tau", "20", "--dt",
-                       "0.02", "--seed", "3"}));
+  Sim flat(scene_from({"--trap.theta", "170", "--box.side", "17.55", "--tau", "20", "--dt", "0.02",
+                       "--seed", "3"}));
   flat.run_for(100.0);
   const double full = late_mean(narrow, "eta", 20.0), empty = late_mean(flat, "eta", 20.0);
   EXPECT_GT(full, 0.25) << "40 deg trap, persistent rods";
@@ -33,9 +33,9 @@ TEST(Trapping, NarrowTrapFillsFlatTrapStaysEmpty) {
 
 TEST(Trapping, MixtureWithNoiseContrastIsSorted) {
   // Equal numbers of persistent (tau 20 s) and noisy (tau 0.2 s) type-A rods.
-  Sim sim(scene_from({"--config", "/dev/null", "--trap.theta", "60", "--species", "A,B",
-                      "--A.tau", "20", "--B.tau", "0.2", "--A.count", "150", "--B.count", "150",
-                      "--dt", "0.02", "--seed", "2"}));
+  Sim sim(scene_from({"--config", "/dev/null", "--trap.theta", "60", "--species", "A,B", "--A.tau",
+                      "20", "--B.tau", "0.2", "--A.count", "150", "--B.count", "150", "--dt",
+                      "0.02", "--seed", "2"}));
   sim.run_for(100.0);
   const double a = late_mean(sim, "n_rest_A", 20.0), b = late_mean(sim, "n_rest_B", 20.0);
   ASSERT_GT(a + b, 10.0) << "the trap must hold rods at all";
