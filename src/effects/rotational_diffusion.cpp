@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "effect.h"
+#include "effects/noise_effect.h"
 #include "effects/registry.h"
 #include "effects/turn.h"
 #include "sim.h"
@@ -15,12 +16,10 @@
 namespace abrods {
 namespace {
 
-class RotationalDiffusion : public Effect {
+class RotationalDiffusion : public NoiseEffect {
  public:
-  RotationalDiffusion(bool inertial, double tau_m) : inertial_(inertial), gamma_(1.0 / tau_m) {}
+  using NoiseEffect::NoiseEffect;
   const char* name() const override { return "rotational-diffusion"; }
-  int stage() const override { return kNoise; }
-  bool acts_before_step() const override { return true; }
 
   void rods_created(Sim& sim) override {
     rng_ = sim.make_rng(name());
@@ -33,24 +32,19 @@ class RotationalDiffusion : public Effect {
     auto& rods = sim.rods();
     for (size_t i = 0; i < rods.size(); ++i) {
       if (sigma_[i] == 0.0) continue;
-      turn_rod(sim, rods[i].body, sigma_[i] * rng_.normal(), inertial_ ? gamma_ : 0.0);
+      turn_rod(sim, rods[i].body, sigma_[i] * rng_.normal(), damping());
     }
   }
 
  private:
-  bool inertial_;
-  double gamma_;
-  Rng rng_;
   std::vector<double> sigma_;
 };
 
 }  // namespace
 
 std::unique_ptr<Effect> make_rotational_diffusion(const Scene& sc) {
-  bool any = false;
-  for (const auto& s : sc.species) any |= std::isfinite(s.tau);
-  if (!any) return nullptr;
-  return std::make_unique<RotationalDiffusion>(sc.dynamics == "inertial", sc.momentum_time);
+  if (!any_species(sc, [](const SpeciesDef& s) { return std::isfinite(s.tau); })) return nullptr;
+  return std::make_unique<RotationalDiffusion>(sc);
 }
 
 }  // namespace abrods

@@ -4,18 +4,17 @@
 #include <cmath>
 
 #include "effect.h"
+#include "effects/noise_effect.h"
 #include "effects/registry.h"
 #include "sim.h"
 
 namespace abrods {
 namespace {
 
-class TranslationalDiffusion : public Effect {
+class TranslationalDiffusion : public NoiseEffect {
  public:
-  TranslationalDiffusion(bool inertial, double tau_m) : inertial_(inertial), gamma_(1.0 / tau_m) {}
+  using NoiseEffect::NoiseEffect;
   const char* name() const override { return "translational-diffusion"; }
-  int stage() const override { return kNoise; }
-  bool acts_before_step() const override { return true; }
 
   void rods_created(Sim& sim) override {
     rng_ = sim.make_rng(name());
@@ -41,19 +40,14 @@ class TranslationalDiffusion : public Effect {
   }
 
  private:
-  bool inertial_;
-  double gamma_;
-  Rng rng_;
   std::vector<double> sigma_;
 };
 
 }  // namespace
 
 std::unique_ptr<Effect> make_translational_diffusion(const Scene& sc) {
-  bool any = false;
-  for (const auto& s : sc.species) any |= s.diffusion > 0.0;
-  if (!any) return nullptr;
-  return std::make_unique<TranslationalDiffusion>(sc.dynamics == "inertial", sc.momentum_time);
+  if (!any_species(sc, [](const SpeciesDef& s) { return s.diffusion > 0.0; })) return nullptr;
+  return std::make_unique<TranslationalDiffusion>(sc);
 }
 
 }  // namespace abrods
