@@ -125,4 +125,23 @@ TEST(Periodic, DenseRunKeepsEveryRodAndOverlapsBounded) {
   ASSERT_GT(depth.size(), 100u);
   EXPECT_LT(depth[depth.size() * 9 / 10], 0.37) << "90th percentile overlap (mm)";
   EXPECT_LT(depth.back(), 1.1) << "deepest overlap (mm)";
+  // The seam is no worse than the interior: contacts through a periodic image
+  // overlap like contacts between two rods in the box.
+  std::vector<double> seam, inside;
+  for (b2Contact* c = sim.world().GetContactList(); c; c = c->GetNext()) {
+    if (!c->IsTouching()) continue;
+    const auto ta = abrods::FixtureTag::of(c->GetFixtureA());
+    const auto tb = abrods::FixtureTag::of(c->GetFixtureB());
+    b2WorldManifold wm;
+    c->GetWorldManifold(&wm);
+    for (int k = 0; k < c->GetManifold()->pointCount; ++k)
+      (ta.ghost || tb.ghost ? seam : inside).push_back(std::max(0.0f, -wm.separations[k]));
+  }
+  ASSERT_GT(seam.size(), 20u);
+  auto mean = [](const std::vector<double>& v) {
+    double m = 0;
+    for (double x : v) m += x;
+    return m / double(v.size());
+  };
+  EXPECT_LT(mean(seam), 2.0 * mean(inside) + 0.01) << "mean overlap through images vs inside (mm)";
 }
