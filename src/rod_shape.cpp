@@ -65,16 +65,25 @@ RodShape make_rod_shape(const RodShapeDef& def, const std::string& prefix) {
   s.min_width = t;
   if (def.kind == "tapered") {
     s.pieces.push_back({{x0, -0.5 * w}, {x1, -0.5 * t}, {x1, 0.5 * t}, {x0, 0.5 * w}});
-  } else if (def.kind == "stepped") {
+  } else if (def.kind == "stepped" || def.kind == "bullet") {
     if (!(def.step_fraction > 0.05 && def.step_fraction < 0.95))
       bad(prefix + "step", "0.05 < step < 0.95 (thick part's share of the length)",
           def.step_fraction);
     const double xs = x0 + def.step_fraction * l;
-    s.pieces.push_back({{x0, -0.5 * w}, {xs, -0.5 * w}, {xs, 0.5 * w}, {x0, 0.5 * w}});
-    s.pieces.push_back({{xs, -0.5 * t}, {x1, -0.5 * t}, {x1, 0.5 * t}, {xs, 0.5 * t}});
+    if (def.kind == "stepped") {
+      s.pieces.push_back({{x0, -0.5 * w}, {xs, -0.5 * w}, {xs, 0.5 * w}, {x0, 0.5 * w}});
+      s.pieces.push_back({{xs, -0.5 * t}, {x1, -0.5 * t}, {x1, 0.5 * t}, {xs, 0.5 * t}});
+    } else {  // full width behind xs, a pointed nose in front: still convex
+      s.pieces.push_back({{x0, -0.5 * w},
+                          {xs, -0.5 * w},
+                          {x1, -0.5 * t},
+                          {x1, 0.5 * t},
+                          {xs, 0.5 * w},
+                          {x0, 0.5 * w}});
+    }
   } else {
     throw std::invalid_argument("--" + prefix + "shape = " + def.kind +
-                                " is not a shape: use tapered or stepped");
+                                " is not a shape: use tapered, bullet, stepped or rt");
   }
 
   // Recentre on the centroid so that Box2D rotates the rod about its own

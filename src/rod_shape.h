@@ -13,8 +13,10 @@ struct Vec2d {
 
 struct RodShapeDef {
   // "tapered": blunt end of full width narrowing linearly to tip_width (type-A
-  // rods). "stepped": a thick part of full width, then a thin part of
-  // tip_width, tapered in a single step (the run-and-tumble rods).
+  // rods). "bullet": full width over the rear share `step_fraction`, then a
+  // nose narrowing linearly to tip_width. "stepped": a thick part of full
+  // width, then a thin part of tip_width, tapered in a single step (the
+  // run-and-tumble rods).
   std::string kind = "tapered";
   double length_cm = 0.45;
   double width_cm = 0.11;

@@ -39,11 +39,11 @@ void add_species_options(po::options_description& d, const std::string& p) {
     ((p + "run-time").c_str(), po::value<std::string>(), "run-and-tumble: mean run duration (s; 'inf' = no tumbles) [inf]")
     ((p + "tumble-time").c_str(), po::value<double>(), "run-and-tumble: mean tumble duration (s) [0.5]")
     ((p + "tumble-speed").c_str(), po::value<double>(), "run-and-tumble: axial speed while tumbling (cm/s) [0]")
-    ((p + "shape").c_str(), po::value<std::string>(), "rod outline: tapered | stepped | rt (the R&T rod: 3.5 mm, stepped) [tapered]")
+    ((p + "shape").c_str(), po::value<std::string>(), "rod outline: tapered | bullet | stepped | rt (the R&T rod: 3.5 mm, stepped) [tapered]")
     ((p + "length").c_str(), po::value<double>(), "rod length (cm) [0.45]")
     ((p + "width").c_str(), po::value<double>(), "width at the blunt end (cm) [0.11]")
     ((p + "tip-width").c_str(), po::value<double>(), "width at the pointed end (cm) [0.035]")
-    ((p + "step").c_str(), po::value<double>(), "stepped: the thick part's share of the length [0.5]");
+    ((p + "step").c_str(), po::value<double>(), "bullet, stepped: the full-width part's share of the length [0.5]");
   // clang-format on
 }
 

@@ -48,7 +48,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"--box.type hexagon", "--box.type", "periodic, square or circle"},
         Case{"--box.side 0", "--box.side", "0.2 to 1000"},
         Case{"--count 10 --fill 1.2", "species A", "only one of"},
-        Case{"--species A,B --B.shape round", "--B.shape", "tapered or stepped"},
+        Case{"--species A,B --B.shape round", "--B.shape", "tapered, bullet, stepped or rt"},
         Case{"--length 0.001", "--A.length", "0.01 to 10"},
         Case{"--contact.rod-rod-restitution 2", "--contact.rod-rod-restitution", "0 to 1"},
         Case{"--output.average-last 0", "--output.average-last", "0 < share"},

@@ -91,3 +91,15 @@ TEST(Effects, OnlyWhatTheSceneNames) {
   EXPECT_FALSE(has(w, "periodic-box"));
   EXPECT_FALSE(has(w, "rotational-diffusion"));
 }
+
+TEST(RodShapes, AreasOfTheOutlines) {
+  // Tapered: l (w + t) / 2; bullet: l w s + l (1 - s) (w + t) / 2; stepped: l (s w + (1 - s) t).
+  auto area = [](const char* kind) {
+    Sim sim(scene_from({"--trap.enabled", "false", "--count", "1", "--shape", kind, "--step",
+                        "0.6", "--box.side", "2"}));
+    return sim.species()[0].shape.area;
+  };
+  EXPECT_NEAR(area("tapered"), 4.5 * (1.1 + 0.35) / 2, 1e-9);
+  EXPECT_NEAR(area("bullet"), 4.5 * 1.1 * 0.6 + 4.5 * 0.4 * (1.1 + 0.35) / 2, 1e-9);
+  EXPECT_NEAR(area("stepped"), 4.5 * (0.6 * 1.1 + 0.4 * 0.35), 1e-9);
+}
