@@ -13,4 +13,4 @@ done
 "$SWEEP" --merge "$DATA"/thetac_tau.part{0,1}.csv --out "$DATA/thetac_tau.csv"
 rm -f "$DATA"/thetac_tau.part{0,1}.csv
 "$THETAC" "$DATA/thetac_tau.csv" "$DATA/eta_theta_19l.csv" --param tau --out "$DATA/thetac_vs_tau.csv"
-"$PY" "$ROOT/docs/plots/plot_thetac_fit.py" "$FIG/thetac_tau.png" "$DATA/thetac_vs_tau.csv" --fit-alpha
+"$PY" "$ROOT/docs/plots/plot_thetac_fit.py" "$FIG/thetac_tau.png" "$DATA/thetac_vs_tau.csv" --alpha 2

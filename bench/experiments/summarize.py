@@ -30,27 +30,38 @@ def mean_se(xs):
     return m, math.sqrt(v / len(xs))
 
 
-def table_a():
-    path = os.path.join(DATA, "eta_theta_19l.csv")
-    if not os.path.exists(path):
-        print("(a): no data yet")
-        return
+def eta_table(path, label):
     by = defaultdict(list)
     wall = []
     for r in rows(path):
         by[float(r["trap.theta"])].append(float(r["eta_mean"]))
         wall.append(float(r["wall_s"]))
-    print("| θ (deg) | η (mean ± s.e. over seeds) | seeds |")
+    print(f"{label}\n")
+    print("| θ (deg) | η (mean ± s.e. over seeds; one seed: ± –) | seeds |")
     print("| --- | --- | --- |")
     for t in sorted(by):
         m, se = mean_se(by[t])
-        print(f"| {t:g} | {m:.3f} ± {se:.3f} | {len(by[t])} |")
+        e = "–" if math.isnan(se) else f"{se:.3f}"
+        print(f"| {t:g} | {m:.3f} ± {e} | {len(by[t])} |")
+    return wall
+
+
+def table_a():
+    path = os.path.join(DATA, "eta_theta_19l.csv")
+    if not os.path.exists(path):
+        print("(a): no data yet")
+        return
+    wall = eta_table(path, "Periodic box 19.3ℓ:")
+    wide = os.path.join(DATA, "eta_theta_39l.csv")
+    if os.path.exists(wide):
+        print()
+        wall += eta_table(wide, "Periodic box 39ℓ (wide traps):")
     tc = os.path.join(DATA, "thetac_eta_theta_19l.csv")
     if os.path.exists(tc):
         r = rows(tc)[0]
         print(f"\nθ_c = {r['thetac_deg']}° (95 % bootstrap interval {r['thetac_lo_deg']}–{r['thetac_hi_deg']}°); "
               f"trapped plateau η = {r['eta_trapped']}, free plateau η = {r['eta_free']}.")
-    print(f"\n{len(wall)} runs, {sum(wall) / 60:.0f} min of run wall time in all.")
+    print(f"\n{len(wall)} runs in the two boxes, {sum(wall) / 60:.0f} min of run wall time in all (cores shared with other work).")
 
 
 def table_cd():
@@ -67,14 +78,18 @@ def table_cd():
         tc = r["thetac_deg"] or "none"
         iv = f"{r['thetac_lo_deg']}–{r['thetac_hi_deg']}" if r["thetac_lo_deg"] else "–"
         print(f"| {tau:g} | {1 / tau:.3g} | {eps:.3g} | {tc} | {iv} | {float(r['eta_trapped']):.2f} / {float(r['eta_free']):.2f} |")
-    p = subprocess.run([os.path.join(ROOT, "build", "theory", "thetac-predict"), "fit", "--csv", path,
-                        "--fit-alpha", "--format", "json"], capture_output=True, text=True)
-    if p.returncode == 0:
+    predict = os.path.join(ROOT, "build", "theory", "thetac-predict")
+    for flags, what in ((["--fit-alpha"], "D_eff and α free"), (["--alpha", "2"], "α = 2 fixed"),
+                        (["--alpha", "3"], "α = 3 fixed")):
+        p = subprocess.run([predict, "fit", "--csv", path, "--format", "json"] + flags,
+                           capture_output=True, text=True)
+        if p.returncode != 0:
+            print(f"\nFit ({what}): {p.stderr.strip()}")
+            continue
         f = json.loads(p.stdout)
-        print(f"\nFit (φ = 0.1, v = 0.34 cm/s): D_eff = {f['deff']:.3g} ± {f['deff_err']:.2g} cm²/s, "
-              f"α = {f['alpha']:.2f} ± {f['alpha_err']:.2f}, χ² = {f['chi2']:.2f} for {f['dof']} degrees of freedom.")
-    else:
-        print(f"\nFit: {p.stderr.strip()}")
+        num = lambda k, fmt: format(f[k], fmt) if isinstance(f.get(k), (int, float)) else "–"
+        print(f"\nFit ({what}; φ = 0.1, v = 0.34 cm/s): D_eff = {num('deff', '.3g')} ± {num('deff_err', '.2g')} cm²/s, "
+              f"α = {num('alpha', '.3g')} ± {num('alpha_err', '.2g')}, χ² = {num('chi2', '.1f')} for {f['dof']} degrees of freedom.")
 
 
 def table_e():
@@ -101,8 +116,8 @@ def table_b():
     if not found:
         print("(b): no data yet")
         return
-    print("| θ (deg) | η over the last 900 s | largest η | time above η = 0.3 |")
-    print("| --- | --- | --- | --- |")
+    print("| θ (deg) | η over the last 900 s | largest η | time above η = 0.3 | trap S | trap smectic Λ | tilt (deg) |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
     for path in found:
         rs = rows(path)
         t = [float(r["time[s]"]) for r in rs]
@@ -111,7 +126,11 @@ def table_b():
         dt = t[1] - t[0] if len(t) > 1 else 0
         m, _ = mean_se(late)
         th = os.path.basename(path)[len("eta_t_"):-4]
-        print(f"| {th} | {m:.3f} | {max(e):.3f} | {sum(dt for x in e if x > 0.3):.0f} s |")
+        order = []
+        for col in ("trap_nematic[1]", "trap_smectic[1]", "trap_tilt[deg]"):
+            v = [float(r[col]) for r in rs if col in r and float(r["time[s]"]) >= t[-1] - 900 and float(r[col]) >= 0]
+            order.append(f"{sum(v) / len(v):.2f}" if v else "– (run predates the column)")
+        print(f"| {th} | {m:.3f} | {max(e):.3f} | {sum(dt for x in e if x > 0.3):.0f} s | {' | '.join(order)} |")
 
 
 parts = sys.argv[1:] or ["a", "b", "cd", "e"]

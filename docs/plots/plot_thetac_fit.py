@@ -55,9 +55,10 @@ if have:
                 label="abrods (halfway crossing, 95 % bootstrap)")
     xs = np.geomspace(min(x.min(), *(float(n) for n in none)) if none else x.min(), x.max() * 1.5, 200)
     curve = np.degrees((phi * v * v * xs / fit["deff"]) ** (1.0 / (1.0 + fit["alpha"])))
+    err = lambda k: f" ± {fit[k]:.2g}" if isinstance(fit.get(k), (int, float)) and fit[k] > 0 else ""
     ax.plot(xs, curve, color="C1",
-            label=f"theory fit: D_eff = {fit['deff']:.3g} ± {fit['deff_err']:.2g} cm²/s, "
-                  f"α = {fit['alpha']:.2f}" + (f" ± {fit['alpha_err']:.2f}" if "alpha_err" in fit else " (fixed)"))
+            label=f"theory fit: D_eff = {fit['deff']:.3g}{err('deff_err')} cm²/s, "
+                  f"α = {fit['alpha']:.2f}{err('alpha_err') or ' (fixed)'}")
 for n in none:
     ax.axvline(float(n), color="0.6", ls=":", lw=1)
 if none:
