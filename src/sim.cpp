@@ -79,7 +79,9 @@ Sim::Sim(const Scene& scene) : scene_(scene) {
   for (auto& e : effects_) e->setup(*this);
   build_species();
   place_rods(*this);
-  order_rods_spatially(*this);  // memory locality for Box2D (spatial_order.cpp)
+  // Memory locality for Box2D (spatial_order.cpp); rods the user gave one by
+  // one keep their numbering.
+  if (scene_.initial_rods.empty()) order_rods_spatially(*this);
   for (auto& e : effects_) e->rods_created(*this);
   recorder_.start(*this);
   for (auto& e : effects_) {
@@ -94,7 +96,7 @@ Sim::~Sim() {
 }
 
 void Sim::build_species() {
-  const double max_step = 0.25;  // fraction of the narrowest rod width one step may cross
+  const double max_step = 0.2;  // fraction of the narrowest rod width one step may cross
   int total = 0;
   for (const auto& def : scene_.species) {
     Species s;
@@ -129,7 +131,7 @@ void Sim::build_species() {
       std::ostringstream os;
       os << "--dt = " << scene_.dt << " s is too large for species " << def.name << ": a rod at "
          << units::to_cm(speed) << " cm/s would move " << units::to_cm(speed * scene_.dt)
-         << " cm per step, more than a quarter of its narrowest width ("
+         << " cm per step, more than a fifth of its narrowest width ("
          << units::to_cm(s.shape.min_width)
          << " cm); use dt <= " << max_step * s.shape.min_width / speed << " s";
       throw SceneError(os.str());

@@ -20,7 +20,8 @@ from common import csv_rows, median, read_csv, run, say
 
 
 def free_rod(ctx):
-    dts = [0.005, 0.01, 0.04] if ctx.quick else [0.0025, 0.005, 0.01, 0.02, 0.04]
+    # dt is bounded at 0.0206 s at v = 0.34 cm/s (a fifth of the tip width per step).
+    dts = [0.005, 0.01, 0.02] if ctx.quick else [0.0025, 0.005, 0.01, 0.02]
     dur = "2" if ctx.quick else "40"
     count = "50" if ctx.quick else "400"
     out = []
@@ -63,7 +64,7 @@ def trap(ctx):
     ref_dt = 0.01 / 8
     ref, ref_wall = eta_series(ctx, "ref", base + ["--dt", str(ref_dt)])
     settings = [(0.01, 8, 3), (0.02, 8, 3)] if ctx.quick else (
-        [(dt, 8, 3) for dt in (0.04, 0.02, 0.01, 0.005)] +
+        [(dt, 8, 3) for dt in (0.02, 0.01, 0.005)] +
         [(dt, vi, pi) for dt in (0.02, 0.01) for vi, pi in ((2, 1), (16, 6))])
     out = [{"dt": ref_dt, "vel_it": 8, "pos_it": 3, "seed": 1, "eta_mean_abs_err": "0",
             "eta_final": f"{ref[-1]:.4f}", "wall_s": f"{ref_wall:.3f}", "role": "reference"}]

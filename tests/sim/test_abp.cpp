@@ -35,7 +35,7 @@ double msd_euler(int n, double dt, double v, double tau, double dt_diff) {
 }
 
 void check_free_rods(double tau, double diffusion_cm2) {
-  const double dt = std::min(tau / 20.0, 0.025);
+  const double dt = std::min(tau / 20.0, 0.02);
   const int rods = 2000;
   const int steps = int(std::lround(10.0 * tau / dt));
   auto sc =
@@ -81,7 +81,7 @@ void check_free_rods(double tau, double diffusion_cm2) {
 TEST(ActiveBrownian, FreeRodsTauShort) { check_free_rods(0.016, 0.0); }
 TEST(ActiveBrownian, FreeRodsTauPaper) { check_free_rods(0.16, 0.0); }
 TEST(ActiveBrownian, FreeRodsTauLong) { check_free_rods(1.6, 0.0); }
-TEST(ActiveBrownian, FreeRodsWithTranslationalDiffusion) { check_free_rods(0.16, 1e-4); }
+TEST(ActiveBrownian, FreeRodsWithTranslationalDiffusion) { check_free_rods(0.16, 5e-5); }
 
 TEST(Inertial, FreeRodRelaxesToItsSpeedAndDiffusesInAngle) {
   // Momentum relaxation time tau_m = 0.05 s: the angular velocity is an

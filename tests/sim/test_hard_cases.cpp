@@ -121,8 +121,8 @@ TEST(HardCases, DenseOverlappingStart) {
 }
 
 TEST(HardCases, HundredTimesTheSpeedAtTheLargestAllowedStep) {
-  // dt = 0.25 x tip width / v = 0.25 x 0.035 / 34 s, the largest that is accepted.
-  run_stable(scene_from({"--trap.theta", "60", "--v", "34", "--dt", "0.000257", "--tau", "20"}),
+  // dt = 0.2 x tip width / v = 0.2 x 0.035 / 34 s, the largest that is accepted.
+  run_stable(scene_from({"--trap.theta", "60", "--v", "34", "--dt", "0.000205", "--tau", "20"}),
              1.0);
 }
 
@@ -135,9 +135,10 @@ TEST(HardCases, NoRotationalNoise) {
 }
 
 TEST(HardCases, LargestDocumentedTimeStep) {
-  // dt = 0.025 s: 0.0085 cm per step at v = 0.34 cm/s, just under a quarter
-  // of the tip width, the largest step accepted at this speed.
-  run_stable(scene_from({"--trap.theta", "90", "--dt", "0.025", "--tau", "20"}), 100.0);
+  // dt = 0.02 s: 0.0068 cm per step at v = 0.34 cm/s, just under a fifth of
+  // the tip width, the largest step accepted at this speed (at 0.025 s a
+  // jammed rod was once pushed through an arm: hence the bound).
+  run_stable(scene_from({"--trap.theta", "90", "--dt", "0.02", "--tau", "20"}), 100.0);
 }
 
 TEST(HardCases, RodOnACornerAndOnASeam) {

@@ -95,8 +95,8 @@ TEST(Effects, OnlyWhatTheSceneNames) {
 TEST(RodShapes, AreasOfTheOutlines) {
   // Tapered: l (w + t) / 2; bullet: l w s + l (1 - s) (w + t) / 2; stepped: l (s w + (1 - s) t).
   auto area = [](const char* kind) {
-    Sim sim(scene_from({"--trap.enabled", "false", "--count", "1", "--shape", kind, "--step",
-                        "0.6", "--box.side", "2"}));
+    Sim sim(scene_from({"--trap.enabled", "false", "--count", "1", "--shape", kind, "--step", "0.6",
+                        "--box.side", "2"}));
     return sim.species()[0].shape.area;
   };
   EXPECT_NEAR(area("tapered"), 4.5 * (1.1 + 0.35) / 2, 1e-9);

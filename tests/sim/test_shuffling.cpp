@@ -15,7 +15,7 @@ using abrods::Sim;
 using namespace abrods::testing;
 
 TEST(Shuffling, AxialSpeedVarianceAndCorrelationTime) {
-  const double v = 0.34, sigma = 0.1, tau_s = 0.1, dt = 0.01;
+  const double v = 0.34, sigma = 0.1, tau_s = 0.1, dt = 0.005;
   Sim sim(free_rods(3000, dt,
                     {"--v", std::to_string(v), "--shuffle", std::to_string(sigma), "--shuffle-time",
                      std::to_string(tau_s)}));
@@ -50,7 +50,7 @@ TEST(Shuffling, AxialSpeedVarianceAndCorrelationTime) {
 }
 
 TEST(Shuffling, DtBoundCountsTheFluctuation) {
-  // v + 4 sigma must not carry a rod a quarter of its tip width (0.035 cm) in dt.
+  // v + 4 sigma must not carry a rod a fifth of its tip width (0.035 cm) in dt.
   EXPECT_THROW(Sim(free_rods(10, 0.01, {"--shuffle", "0.5"})), abrods::SceneError);
-  EXPECT_NO_THROW(Sim(free_rods(10, 0.01, {"--shuffle", "0.1"})));
+  EXPECT_NO_THROW(Sim(free_rods(10, 0.01, {"--shuffle", "0.08"})));
 }

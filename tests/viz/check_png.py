@@ -27,7 +27,9 @@ with open(xyz) as f:
     head = f.readline()
     rows = [f.readline().split() for _ in range(n)]
 lx = float(head.split('Lattice="')[1].split()[0]) * 10  # mm, as abrods draws
-species = []
+# Colours go by the scene's species order (--species), not by which rod the
+# file happens to list first.
+species = flags[flags.index("--species") + 1].split(",") if "--species" in flags else []
 for r in rows:
     if r[0] not in species:
         species.append(r[0])
