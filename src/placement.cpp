@@ -14,7 +14,7 @@ namespace {
 class OverlapQuery : public b2QueryCallback {
  public:
   OverlapQuery(const Sim& sim, int species, b2Vec2 p, float a, bool rods_too)
-      : sim_(sim), shape_(sim.species()[size_t(species)].shape), rods_too_(rods_too) {
+      : shape_(sim.species()[size_t(species)].shape), rods_too_(rods_too) {
     xf_.Set(p, a);
   }
   bool ReportFixture(b2Fixture* f) override {
@@ -34,7 +34,6 @@ class OverlapQuery : public b2QueryCallback {
   bool hit = false;
 
  private:
-  [[maybe_unused]] const Sim& sim_;
   const RodShape& shape_;
   b2Transform xf_;
   bool rods_too_;

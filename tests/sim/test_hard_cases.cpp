@@ -6,7 +6,6 @@
 
 #include <cmath>
 
-#include "overlaps.h"
 #include "scene_args.h"
 #include "sim.h"
 #include "units.h"
@@ -96,7 +95,7 @@ void run_stable(abrods::Scene sc, double seconds, double max_overlap_mm = 1.1) {
   }
   for (const auto& row : sim.recorder().rows())
     for (double x : row) ASSERT_TRUE(std::isfinite(x));
-  const auto d = abrods::testing::overlap_depths(sim);
+  const auto d = sim.overlap_depths();
   if (!d.empty()) {
     EXPECT_LT(d.back(), max_overlap_mm) << "deepest overlap (mm)";
   }

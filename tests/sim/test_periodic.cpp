@@ -4,7 +4,6 @@
 
 #include <cmath>
 
-#include "overlaps.h"
 #include "scene_args.h"
 #include "sim.h"
 #include "units.h"
@@ -121,7 +120,7 @@ TEST(Periodic, DenseRunKeepsEveryRodAndOverlapsBounded) {
   // removes within one step; docs/model.md states the measured overlaps and
   // these bounds: 90 % of contacts within a third of a rod width, none deeper
   // than a full width (no rod passes through another).
-  const auto depth = abrods::testing::overlap_depths(sim);
+  const auto depth = sim.overlap_depths();
   ASSERT_GT(depth.size(), 100u);
   EXPECT_LT(depth[depth.size() * 9 / 10], 0.37) << "90th percentile overlap (mm)";
   EXPECT_LT(depth.back(), 1.1) << "deepest overlap (mm)";
