@@ -15,6 +15,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 
 add_library(abrods_core STATIC
   atomic_file.cpp
+  contact_geometry.cpp
   export_lammps.cpp
   placement.cpp
   recorder.cpp
@@ -25,6 +26,7 @@ add_library(abrods_core STATIC
   spatial_order.cpp
   effects/registry.cpp
   effects/periodic_box.cpp
+  effects/contact_projection.cpp
   effects/propulsion.cpp
   effects/rotational_diffusion.cpp
   effects/translational_diffusion.cpp

@@ -17,8 +17,16 @@ class Sim;
 class Effect {
  public:
   // Within a step: drive sets velocities, noise adds to them, boundary
-  // handles periodic images around Box2D's step, observe reads the result.
-  enum Stage { kGeometry = 0, kDrive = 10, kNoise = 20, kBoundary = 30, kObserve = 40 };
+  // handles periodic images around Box2D's step, contact corrects the poses
+  // Box2D left, observe reads the result.
+  enum Stage {
+    kGeometry = 0,
+    kDrive = 10,
+    kNoise = 20,
+    kBoundary = 30,
+    kContact = 35,
+    kObserve = 40
+  };
 
   virtual ~Effect() = default;
   virtual const char* name() const = 0;

@@ -81,6 +81,9 @@ po::options_description scene_options() {
     ("contact.rod-wall-restitution", po::value<double>()->default_value(0.65), "restitution e")
     ("contact.rods-collide", po::value<bool>()->default_value(true), "false: rods pass through each other (ideal active Brownian rods)")
     ("contact.restitution-threshold", po::value<double>()->default_value(0.1), "impacts slower than this are inelastic (cm/s)")
+    ("contact.projection", po::value<bool>()->default_value(false), "true: after each step, move overlapping shapes apart until none overlaps deeper than the tolerance")
+    ("contact.projection-tolerance", po::value<double>()->default_value(0.0005), "deepest overlap the projection leaves (cm) [Box2D's slop, 0.005 mm]")
+    ("contact.projection-sweeps", po::value<int>()->default_value(2000), "projection: Gauss-Seidel sweeps over the contacts per step, at most (1-100000)")
     ("output.timeseries", po::value<std::string>()->default_value(""), "time-series CSV path (empty = none)")
     ("output.snapshot", po::value<std::string>()->default_value(""), "extended-XYZ trajectory path (empty = none)")
     ("output.sample-every", po::value<double>()->default_value(1.0), "time-series interval (s)")
@@ -369,6 +372,13 @@ Scene read_scene(const po::variables_map& vm, const std::set<std::string>& cli) 
   c.restitution_threshold = vm["contact.restitution-threshold"].as<double>();
   check(c.restitution_threshold >= 0.0 && c.restitution_threshold <= 1e3,
         "contact.restitution-threshold", c.restitution_threshold, "0 to 1000 cm/s");
+  c.projection = vm["contact.projection"].as<bool>();
+  c.projection_tolerance = vm["contact.projection-tolerance"].as<double>();
+  check(c.projection_tolerance >= 1e-5 && c.projection_tolerance <= 0.01,
+        "contact.projection-tolerance", c.projection_tolerance, "1e-5 to 0.01 cm");
+  c.projection_sweeps = vm["contact.projection-sweeps"].as<int>();
+  check(c.projection_sweeps >= 1 && c.projection_sweeps <= 100000, "contact.projection-sweeps",
+        c.projection_sweeps, "1 to 100000");
 
   auto& o = sc.output;
   o.timeseries = vm["output.timeseries"].as<std::string>();

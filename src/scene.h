@@ -56,8 +56,11 @@ struct ContactDef {
   double rod_rod_friction = 0.05, rod_rod_restitution = 0.3;
   double rod_trap_friction = 0.03, rod_trap_restitution = 0.65;
   double rod_wall_friction = 0.03, rod_wall_restitution = 0.65;
-  double restitution_threshold = 0.1;  // cm/s: slower impacts are perfectly inelastic
-  bool rods_collide = true;            // false: ideal (non-interacting) rods
+  double restitution_threshold = 0.1;    // cm/s: slower impacts are perfectly inelastic
+  bool rods_collide = true;              // false: ideal (non-interacting) rods
+  bool projection = false;               // push overlaps apart after each step
+  double projection_tolerance = 0.0005;  // cm: deepest overlap left (Box2D's slop)
+  int projection_sweeps = 2000;          // Gauss-Seidel sweeps per step, at most
 };
 
 struct OutputDef {

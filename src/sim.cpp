@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "contact_geometry.h"
 #include "effect.h"
 #include "placement.h"
 #include "spatial_order.h"
@@ -217,13 +218,11 @@ double Sim::max_overlap() const {
 
 std::vector<double> Sim::overlap_depths() const {
   std::vector<double> d;
-  for (const b2Contact* c = world_->GetContactList(); c; c = c->GetNext()) {
-    if (!c->IsTouching() || !c->IsEnabled()) continue;
-    b2WorldManifold wm;
-    c->GetWorldManifold(&wm);
-    for (int k = 0; k < c->GetManifold()->pointCount; ++k)
-      d.push_back(std::max(0.0, -double(wm.separations[k])));
-  }
+  for_each_touching(
+      *this, [&d](b2Contact&, const ContactSide&, const ContactSide&, const FreshContact& f) {
+        for (int k = 0; k < f.manifold.pointCount; ++k)
+          d.push_back(std::max(0.0, -double(f.world.separations[k])));
+      });
   std::sort(d.begin(), d.end());
   return d;
 }

@@ -116,7 +116,8 @@ class Sim {
 
   // Deepest overlap among touching contacts (internal units, >= 0).
   double max_overlap() const;
-  // Overlap depth of every touching contact point, sorted (internal units).
+  // Overlap depth of every touching contact point at the current poses,
+  // sorted (internal units; contact_geometry.h).
   std::vector<double> overlap_depths() const;
 
   const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }

@@ -4,10 +4,5 @@
 # same phi_r/F = 1.2, hence the same rod count and a 4x more dilute bulk),
 # tau 20 s, dt 0.02 s, 300 s per run. Shard k/2 holds seed k+1.
 source "$(dirname "$0")/common.sh"
-args=(--grid trap.theta=130:160:10 --grid tau=20 --grid box.side=17.55 --seeds 2 --jobs "$JOBS"
-      --workdir "$DATA/eta_theta_39l.d")
-for k in 0 1; do
-  "$SWEEP" "${args[@]}" --shard "$k/2" --out "$DATA/eta_theta_39l.part$k.csv" -- --dt 0.02 --duration 300
-done
-"$SWEEP" --merge "$DATA"/eta_theta_39l.part{0,1}.csv --out "$DATA/eta_theta_39l.csv"
-rm -f "$DATA"/eta_theta_39l.part{0,1}.csv
+sharded_sweep eta_theta_39l 2 --grid trap.theta=130:160:10 --grid tau=20 --grid box.side=17.55 --seeds 2 \
+  -- --dt 0.02 --duration 300

@@ -6,12 +6,7 @@
 # Shard k/3 holds seed k+1 of every angle, so the shards run one after the
 # other give a whole curve after the first third of the time.
 source "$(dirname "$0")/common.sh"
-args=(--grid trap.theta=20:140:10,115,125 --grid tau=20 --seeds 3 --jobs "$JOBS"
-      --workdir "$DATA/eta_theta_19l.d")
-for k in 0 1 2; do
-  "$SWEEP" "${args[@]}" --shard "$k/3" --out "$DATA/eta_theta_19l.part$k.csv" -- --dt 0.02 --duration 300
-done
-"$SWEEP" --merge "$DATA"/eta_theta_19l.part{0,1,2}.csv --out "$DATA/eta_theta_19l.csv"
-rm -f "$DATA"/eta_theta_19l.part{0,1,2}.csv
+sharded_sweep eta_theta_19l 3 --grid trap.theta=20:140:10,115,125 --grid tau=20 --seeds 3 \
+  -- --dt 0.02 --duration 300
 "$THETAC" "$DATA/eta_theta_19l.csv" --param tau --out "$DATA/thetac_eta_theta_19l.csv"
 "$PY" "$ROOT/docs/plots/plot_eta_theta.py" "$FIG/eta_theta.png" "$DATA/eta_theta_19l.csv"

@@ -10,3 +10,21 @@ PY=/usr/bin/python3   # Debian's, with matplotlib
 JOBS="${JOBS:-$(nproc)}"
 mkdir -p "$DATA" "$FIG"
 [ -x "$ABRODS" ] || bash "$ROOT/scripts/build"
+
+# sharded_sweep NAME SHARDS SWEEP-ARGS... -- ABRODS-FLAGS...
+# Runs the sweep as SHARDS shards one after the other (with --seeds equal to
+# SHARDS, shard k holds seed k+1 of every point, so a whole curve exists after
+# the first shard), resumable from $DATA/NAME.d, and merges them into
+# $DATA/NAME.csv.
+sharded_sweep() {
+  local name=$1 shards=$2
+  shift 2
+  local parts=()
+  for ((k = 0; k < shards; k++)); do
+    "$SWEEP" --jobs "$JOBS" --workdir "$DATA/$name.d" --shard "$k/$shards" \
+      --out "$DATA/$name.part$k.csv" "$@"
+    parts+=("$DATA/$name.part$k.csv")
+  done
+  "$SWEEP" --merge "${parts[@]}" --out "$DATA/$name.csv"
+  rm -f "${parts[@]}"
+}

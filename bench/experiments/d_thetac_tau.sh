@@ -5,12 +5,7 @@
 # bootstrap interval, and the theory's fit of D_eff and alpha, drawn over the
 # points. Shard k/2 holds seed k+1 of every point (see a_eta_theta.sh).
 source "$(dirname "$0")/common.sh"
-args=(--grid tau=1,2,5,10,50 --grid trap.theta=20:140:20 --seeds 2 --jobs "$JOBS"
-      --workdir "$DATA/thetac_tau.d")
-for k in 0 1; do
-  "$SWEEP" "${args[@]}" --shard "$k/2" --out "$DATA/thetac_tau.part$k.csv" -- --dt 0.02 --duration 300
-done
-"$SWEEP" --merge "$DATA"/thetac_tau.part{0,1}.csv --out "$DATA/thetac_tau.csv"
-rm -f "$DATA"/thetac_tau.part{0,1}.csv
+sharded_sweep thetac_tau 2 --grid tau=1,2,5,10,50 --grid trap.theta=20:140:20 --seeds 2 \
+  -- --dt 0.02 --duration 300
 "$THETAC" "$DATA/thetac_tau.csv" "$DATA/eta_theta_19l.csv" --param tau --out "$DATA/thetac_vs_tau.csv"
 "$PY" "$ROOT/docs/plots/plot_thetac_fit.py" "$FIG/thetac_tau.png" "$DATA/thetac_vs_tau.csv" --alpha 2

@@ -52,6 +52,9 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"--length 0.001", "--A.length", "0.01 to 10"},
         Case{"--contact.rod-rod-restitution 2", "--contact.rod-rod-restitution", "0 to 1"},
         Case{"--output.average-last 0", "--output.average-last", "0 < share"},
+        Case{"--contact.projection-tolerance 0", "--contact.projection-tolerance",
+             "1e-5 to 0.01 cm"},
+        Case{"--contact.projection-sweeps 0", "--contact.projection-sweeps", "1 to 100000"},
         Case{"--placement file", "--placement-file", "PATH"}));
 
 TEST(BadInput, UnknownKeyInSceneFileNamesTheFile) {

@@ -66,7 +66,11 @@ class ArmWatch {
   int crossed_ = 0;
 };
 
-void run_stable(abrods::Scene sc, double seconds, double max_overlap_mm = 1.1) {
+// Overlaps are measured at the exact final poses (contact_geometry.h). Box2D's
+// soft solver, without --contact.projection, leaves jammed rods overlapping by
+// up to about one blunt-end width (1.1 mm) in these scenes (docs/model.md);
+// one and a half widths would mean a rod passing through another.
+void run_stable(abrods::Scene sc, double seconds, double max_overlap_mm = 1.65) {
   Sim sim(sc);
   const size_t n = sim.rods().size();
   ArmWatch watch(sim);
@@ -117,6 +121,15 @@ TEST(HardCases, DenseOverlappingStart) {
   run_stable(scene_from({"--trap.enabled", "false", "--box.side", "4", "--area-fraction", "0.6",
                          "--placement", "overlapping", "--tau", "1"}),
              10.0, 4.5);
+}
+
+TEST(HardCases, DenseOverlappingStartWithProjection) {
+  // The same pile with the contact projection: it must untangle it within
+  // the run and end with no overlap deeper than Box2D's slop (0.005 mm).
+  run_stable(
+      scene_from({"--trap.enabled", "false", "--box.side", "4", "--area-fraction", "0.6",
+                  "--placement", "overlapping", "--tau", "1", "--contact.projection", "true"}),
+      10.0, 0.005);
 }
 
 TEST(HardCases, HundredTimesTheSpeedAtTheLargestAllowedStep) {

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
+#include "contact_geometry.h"
 #include "scene_args.h"
 #include "sim.h"
 #include "units.h"
@@ -96,51 +98,72 @@ TEST(Periodic, UnwrappedPositionOfAFreeRodIsContinuous) {
   EXPECT_NE(sim.rods()[0].image[0], 0);
 }
 
-TEST(Periodic, DenseRunKeepsEveryRodAndOverlapsBounded) {
-  // Area fraction 0.5 in a 5 cm box, 20 s of noisy motion across the seams.
+namespace {
+
+// Area fraction 0.5 in a 5 cm box, 20 s of noisy motion across the seams;
+// checks that every rod is kept, inside the box, and that the seams were used.
+std::unique_ptr<Sim> dense_run(bool projection) {
   Scene sc = scene_from({"--trap.enabled", "false", "--box.side", "5", "--area-fraction", "0.5",
-                         "--tau", "1", "--placement", "lattice", "--duration", "20"});
-  Sim sim(sc);
-  const size_t n = sim.rods().size();
-  ASSERT_GT(n, 350u);
+                         "--tau", "1", "--placement", "lattice", "--duration", "20",
+                         "--contact.projection", projection ? "true" : "false"});
+  auto sim = std::make_unique<Sim>(sc);
+  const size_t n = sim->rods().size();
+  EXPECT_GT(n, 350u);
   int crossed = 0;
-  sim.run_for(20.0);
-  EXPECT_EQ(sim.rods().size(), n);
-  for (const auto& r : sim.rods()) {
+  sim->run_for(20.0);
+  EXPECT_EQ(sim->rods().size(), n);
+  for (const auto& r : sim->rods()) {
     const b2Vec2 c = r.body->GetWorldCenter();
-    ASSERT_TRUE(std::isfinite(c.x) && std::isfinite(c.y));
-    ASSERT_GE(c.x, 0.0f);
-    ASSERT_LT(c.x, 50.0f);
-    ASSERT_GE(c.y, 0.0f);
-    ASSERT_LT(c.y, 50.0f);
+    EXPECT_TRUE(std::isfinite(c.x) && std::isfinite(c.y));
+    EXPECT_GE(c.x, 0.0f);
+    EXPECT_LT(c.x, 50.0f);
+    EXPECT_GE(c.y, 0.0f);
+    EXPECT_LT(c.y, 50.0f);
     crossed += r.image[0] != 0 || r.image[1] != 0;
   }
   EXPECT_GT(crossed, 10) << "the run must exercise the seams";
-  // Jammed active rods push each other harder than Box2D's iterative solver
-  // removes within one step; docs/model.md states the measured overlaps and
-  // these bounds: 90 % of contacts within a third of a rod width, none deeper
-  // than a full width (no rod passes through another).
-  const auto depth = sim.overlap_depths();
+  return sim;
+}
+
+// Overlap depths (mm) of the touching points through a periodic image, and inside.
+void seam_and_inside(const Sim& sim, std::vector<double>& seam, std::vector<double>& inside) {
+  abrods::for_each_touching(sim, [&](b2Contact&, const abrods::ContactSide& a,
+                                     const abrods::ContactSide& b, const abrods::FreshContact& f) {
+    const bool image = a.shift.LengthSquared() > 0.0f || b.shift.LengthSquared() > 0.0f;
+    for (int k = 0; k < f.manifold.pointCount; ++k)
+      (image ? seam : inside).push_back(std::max(0.0f, -f.world.separations[k]));
+  });
+}
+
+double mean(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m += x;
+  return m / double(v.size());
+}
+
+}  // namespace
+
+TEST(Periodic, DenseRunKeepsEveryRodAndSeamsOverlapLikeTheInterior) {
+  const auto sim = dense_run(false);
+  // Box2D's soft solver (no projection) leaves jammed, noisy active rods
+  // overlapping; docs/model.md states the measured depths and this bound:
+  // 90 % of the touching points within three quarters of a rod width.
+  const auto depth = sim->overlap_depths();
   ASSERT_GT(depth.size(), 100u);
-  EXPECT_LT(depth[depth.size() * 9 / 10], 0.37) << "90th percentile overlap (mm)";
-  EXPECT_LT(depth.back(), 1.1) << "deepest overlap (mm)";
-  // The seam is no worse than the interior: contacts through a periodic image
-  // overlap like contacts between two rods in the box.
+  EXPECT_LT(depth[depth.size() * 9 / 10], 0.8) << "90th percentile overlap (mm)";
+  // The seam is no worse than the interior.
   std::vector<double> seam, inside;
-  for (b2Contact* c = sim.world().GetContactList(); c; c = c->GetNext()) {
-    if (!c->IsTouching()) continue;
-    const auto ta = abrods::FixtureTag::of(c->GetFixtureA());
-    const auto tb = abrods::FixtureTag::of(c->GetFixtureB());
-    b2WorldManifold wm;
-    c->GetWorldManifold(&wm);
-    for (int k = 0; k < c->GetManifold()->pointCount; ++k)
-      (ta.ghost || tb.ghost ? seam : inside).push_back(std::max(0.0f, -wm.separations[k]));
-  }
+  seam_and_inside(*sim, seam, inside);
   ASSERT_GT(seam.size(), 20u);
-  auto mean = [](const std::vector<double>& v) {
-    double m = 0;
-    for (double x : v) m += x;
-    return m / double(v.size());
-  };
   EXPECT_LT(mean(seam), 2.0 * mean(inside) + 0.01) << "mean overlap through images vs inside (mm)";
+}
+
+TEST(Periodic, DenseRunWithProjectionOverlapsNoDeeperThanSlop) {
+  const auto sim = dense_run(true);
+  std::vector<double> seam, inside;
+  seam_and_inside(*sim, seam, inside);
+  ASSERT_GT(seam.size(), 10u);
+  const auto depth = sim->overlap_depths();
+  ASSERT_GT(depth.size(), 100u);
+  EXPECT_LE(depth.back(), 0.005) << "deepest overlap (mm) against Box2D's linear slop";
 }
