@@ -52,6 +52,31 @@ class ShardsMerge(unittest.TestCase):
             # Each run really differs by its parameters and seed.
             self.assertEqual(len({(r["trap.theta"], r["tau"], r["seed"]) for r in a}), 8)
 
+    def test_more_seeds_reuse_the_runs_already_made(self):
+        with tempfile.TemporaryDirectory() as d:
+            work = os.path.join(d, "work")
+            common = ["--grid", "trap.theta=40,100", "--workdir", work, "--binary", BINARY,
+                      "--quiet", "--jobs", "2"]
+            extra = ["--", "--duration", "2", "--dt", "0.02"]
+            one = os.path.join(d, "one.csv")
+            p = run(SWEEP, *common, "--seeds", "1", "--out", one, *extra)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            # A workdir of the old layout (runs numbered in grid order) is
+            # renamed after each run's own parameters.
+            os.replace(os.path.join(work, "trap.theta=100,seed=1.csv"), os.path.join(work, "run000001.csv"))
+            two = os.path.join(d, "two.csv")
+            p = run(SWEEP, *common, "--seeds", "2", "--out", two, *extra)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertEqual(len(os.listdir(work)), 4)
+            old = {r["trap.theta"]: r for r in rows(one)}
+            new = rows(two)
+            self.assertEqual([(r["trap.theta"], r["seed"]) for r in new],
+                             [("40", "1"), ("40", "2"), ("100", "1"), ("100", "2")])
+            for r in new:
+                if r["seed"] == "1":  # reused, not run again: the same wall time
+                    self.assertEqual(r["wall_s"], old[r["trap.theta"]]["wall_s"])
+                    self.assertEqual(r["eta_mean"], old[r["trap.theta"]]["eta_mean"])
+
     def test_bad_shard_is_refused(self):
         p = run(SWEEP, "--grid", "trap.theta=40", "--shard", "3/2", "--out", "/tmp/x.csv")
         self.assertEqual(p.returncode, 2)
