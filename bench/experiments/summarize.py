@@ -2,7 +2,7 @@
 """Prints the tables of docs/experiments.md from the committed CSVs under
 docs/data/sweeps (rerun after any experiment script to refresh them).
 
-usage: bench/experiments/summarize.py [a|b|cd|e ...]   (default: all)
+usage: bench/experiments/summarize.py [a|b|cd|e|f ...]   (default: all)
 """
 import csv
 import glob
@@ -30,19 +30,27 @@ def mean_se(xs):
     return m, math.sqrt(v / len(xs))
 
 
-def eta_table(path, label):
-    by = defaultdict(list)
+def eta_table(path, label, order=False):
+    """eta per angle; with order, also the trapped rods' nematic S and smectic
+    order (seed means of their late-time means)."""
+    by, s_by, l_by = defaultdict(list), defaultdict(list), defaultdict(list)
     wall = []
     for r in rows(path):
-        by[float(r["trap.theta"])].append(float(r["eta_mean"]))
+        t = float(r["trap.theta"])
+        by[t].append(float(r["eta_mean"]))
+        if order:
+            s_by[t].append(float(r["trap_nematic_mean"]))
+            l_by[t].append(float(r["trap_smectic_mean"]))
         wall.append(float(r["wall_s"]))
     print(f"{label}\n")
-    print("| θ (deg) | η (mean ± s.e. over seeds; one seed: ± –) | seeds |")
-    print("| --- | --- | --- |")
+    extra = " trap S | trap smectic Λ |" if order else ""
+    print("| θ (deg) | η (mean ± s.e. over seeds; one seed: ± –) | seeds |" + extra)
+    print("| --- | --- | --- |" + (" --- | --- |" if order else ""))
     for t in sorted(by):
         m, se = mean_se(by[t])
         e = "–" if math.isnan(se) else f"{se:.3f}"
-        print(f"| {t:g} | {m:.3f} ± {e} | {len(by[t])} |")
+        cols = f" {mean_se(s_by[t])[0]:.2f} | {mean_se(l_by[t])[0]:.2f} |" if order else ""
+        print(f"| {t:g} | {m:.3f} ± {e} | {len(by[t])} |" + cols)
     return wall
 
 
@@ -58,10 +66,24 @@ def table_a():
         wall += eta_table(wide, "Periodic box 39ℓ (wide traps):")
     tc = os.path.join(DATA, "thetac_eta_theta_19l.csv")
     if os.path.exists(tc):
-        r = rows(tc)[0]
-        print(f"\nθ_c = {r['thetac_deg']}° (95 % bootstrap interval {r['thetac_lo_deg']}–{r['thetac_hi_deg']}°); "
-              f"trapped plateau η = {r['eta_trapped']}, free plateau η = {r['eta_free']}.")
+        thetac_line(tc)
     print(f"\n{len(wall)} runs in the two boxes, {sum(wall) / 60:.0f} min of run wall time in all (cores shared with other work).")
+
+
+def thetac_line(path):
+    r = rows(path)[0]
+    print(f"\nθ_c = {r['thetac_deg']}° (95 % bootstrap interval {r['thetac_lo_deg']}–{r['thetac_hi_deg']}°); "
+          f"trapped plateau η = {r['eta_trapped']}, free plateau η = {r['eta_free']}.")
+
+
+def table_f():
+    path = os.path.join(DATA, "eta_theta_bullet_19l.csv")
+    if not os.path.exists(path):
+        print("(f): no data yet")
+        return
+    wall = eta_table(path, "Bullet outline, periodic box 19.3ℓ:", order=True)
+    thetac_line(os.path.join(DATA, "thetac_eta_theta_bullet_19l.csv"))
+    print(f"\n{len(wall)} runs, {sum(wall) / 60:.0f} min of run wall time in all.")
 
 
 def table_cd():
@@ -133,7 +155,7 @@ def table_b():
         print(f"| {th} | {m:.3f} | {max(e):.3f} | {sum(dt for x in e if x > 0.3):.0f} s | {' | '.join(order)} |")
 
 
-parts = sys.argv[1:] or ["a", "b", "cd", "e"]
+parts = sys.argv[1:] or ["a", "b", "cd", "e", "f"]
 for p in parts:
     print(f"\n### ({p})\n")
-    {"a": table_a, "b": table_b, "cd": table_cd, "e": table_e}[p]()
+    {"a": table_a, "b": table_b, "cd": table_cd, "e": table_e, "f": table_f}[p]()
