@@ -35,6 +35,20 @@ bool to_number(const std::string& s, double& x) {
   return *end == '\0' && std::isfinite(x);
 }
 
+const char* param_name(SweepParam p) {
+  switch (p) {
+    case SweepParam::kTau:
+      return "tau";
+    case SweepParam::kV:
+      return "v";
+    case SweepParam::kPhi:
+      return "phi";
+    case SweepParam::kNoise:
+      return "noise";
+  }
+  return "?";
+}
+
 SweepParam param_from(const std::string& s, int line) {
   if (s == "tau") return SweepParam::kTau;
   if (s == "v") return SweepParam::kV;
@@ -115,6 +129,9 @@ double model_thetac_deg(const Params& p, SweepParam param, double value, const N
 
 namespace {
 
+// Beyond this the exponent is no longer the theory's (2 with dislocations, 3 without).
+constexpr double kMaxFittedAlpha = 20.0;
+
 struct FitData {
   const ThresholdData* data;
   Params p;
@@ -190,14 +207,25 @@ FitResult fit_thresholds(const ThresholdData& data, const Params& p, bool fit_al
   r.alpha = fit_alpha ? gsl_vector_get(best, 1) : p.alpha;
   r.alpha_err = fit_alpha ? scale * std::sqrt(gsl_matrix_get(cov, 1, 1)) : 0.0;
   r.iterations = static_cast<int>(gsl_multifit_nlinear_niter(w));
+  gsl_matrix_free(cov);
+  gsl_vector_free(x);
+  gsl_multifit_nlinear_free(w);
+  // Thresholds that hardly change with the parameter are fitted "best" by an
+  // exponent alpha -> infinity (theta_c -> 1 rad whatever the supply) or by
+  // D_eff -> 0: a converged fit of that kind is no measurement of either.
+  if (fit_alpha && !(r.alpha < kMaxFittedAlpha && std::isfinite(r.alpha_err)))
+    throw std::runtime_error(
+        "alpha ran off to " + std::to_string(r.alpha) +
+        ": the thresholds do not constrain alpha (theta_c hardly changes with " +
+        param_name(data.param) + "); fix it with --alpha");
+  if (!(r.deff > 0.0 && std::isfinite(r.deff) && std::isfinite(r.deff_err)))
+    throw std::runtime_error("D_eff ran off to " + std::to_string(r.deff) +
+                             ": the thresholds do not constrain it");
   Params q = p;
   q.deff = r.deff;
   q.alpha = r.alpha;
   for (const auto& pt : data.points)
     r.predicted_deg.push_back(model_thetac_deg(q, data.param, pt.value, nm));
-  gsl_matrix_free(cov);
-  gsl_vector_free(x);
-  gsl_multifit_nlinear_free(w);
   return r;
 }
 

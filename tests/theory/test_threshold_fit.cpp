@@ -103,3 +103,21 @@ TEST(ThresholdFit, TooFewPoints) {
   std::istringstream in("param,value,thetac_deg\nphi,0.1,70\n");
   EXPECT_THROW(fit_thresholds(read_thresholds(in), Params{}, false, {}), std::runtime_error);
 }
+
+TEST(ThresholdFit, FlatThresholdsDoNotPassForAnExponent) {
+  // theta_c the same at every tau: the least-squares optimum runs off to
+  // alpha -> infinity; the fit must say so rather than report it.
+  std::istringstream in(
+      "param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg\n"
+      "tau,2,125,120,130\ntau,5,124,119,129\ntau,10,126,121,131\ntau,20,125,120,130\n"
+      "tau,50,124,119,129\n");
+  const auto d = read_thresholds(in);
+  try {
+    fit_thresholds(d, Params{}, true, {});
+    FAIL() << "a fit of alpha to flat thresholds was reported";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("do not constrain alpha"), std::string::npos) << e.what();
+  }
+  // With alpha fixed the same data still give a D_eff.
+  EXPECT_GT(fit_thresholds(d, Params{}, false, {}).deff, 0.0);
+}
