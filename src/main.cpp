@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "contact_geometry.h"
 #include "export_lammps.h"
 #include "scene.h"
 #include "sim.h"
@@ -50,8 +51,21 @@ void print_summary(const abrods::Sim& sim, double wall) {
     auto q = [&](double f) {
       return abrods::units::to_cm(depth[size_t(f * double(depth.size() - 1))]);
     };
+    // The deepest overlap of each kind of pair: rods against rods, and
+    // rods against the static trap and walls.
+    double rods = 0.0, fixed = 0.0;
+    abrods::for_each_touching(
+        sim, [&](b2Contact&, const abrods::ContactSide& a, const abrods::ContactSide& b,
+                 const abrods::FreshContact& f) {
+          const bool both_move =
+              a.body->GetType() == b2_dynamicBody && b.body->GetType() == b2_dynamicBody;
+          double& deepest = both_move ? rods : fixed;
+          deepest = std::max(deepest, -double(f.min_separation()));
+        });
     std::cout << "contacts: " << depth.size() << " touching points, overlap median " << q(0.5)
-              << " cm, 90% " << q(0.9) << " cm, max " << q(1.0) << " cm\n";
+              << " cm, 90% " << q(0.9) << " cm, max " << q(1.0) << " cm (rod-rod "
+              << abrods::units::to_cm(rods) << " cm, rod-trap/wall " << abrods::units::to_cm(fixed)
+              << " cm)\n";
   }
   const auto& rec = sim.recorder();
   const double from = sim.time() * (1.0 - sc.output.average_last);
