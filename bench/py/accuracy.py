@@ -9,12 +9,14 @@ trap: eta(t) of a smaller copy of the default scene (90-degree trap with
 3 cm arms in a 6 cm periodic box, ~165 rods at fill 1.2, 100 s: the full
 scene's dt/8 reference alone would take ~15 minutes on this shared machine)
 against a reference run at dt/8 = 0.00125 s with 8/3 iterations, as a
-function of dt and of the velocity/position iterations; the same seed
-everywhere, so the difference is the integration error plus the divergence
-of chaotic trajectories. The floor of that divergence: the default setting
-(dt 0.01, 8/3) at another seed."""
+function of dt and of the velocity/position iterations, six seeds per
+setting (the same six everywhere). Trajectories are chaotic, so settings are
+compared through their seed means: of the eta(t) curve (with the noise floor
+that the seed-to-seed spread alone would give) and of eta over the last half."""
 import math
 import os
+import subprocess
+from concurrent.futures import ThreadPoolExecutor
 
 from common import csv_rows, median, read_csv, run, say
 
@@ -45,46 +47,76 @@ def free_rod(ctx):
     return out
 
 
-def eta_series(ctx, tag, flags):
-    """eta(t) of one abrods run, and its CPU time (the machine is shared)."""
+def eta_run(ctx, tag, flags):
+    """One abrods run: eta(t), the wall time of its steps and the
+    90th-percentile overlap (mm) that its summary reports."""
     path = ctx.tmp(f"eta-{tag}.csv")
-    c0 = os.times()
-    run([ctx.bin("abrods"), "-q", *flags, "--output.timeseries", path], ctx.log)
-    c1 = os.times()
-    cpu = (c1.children_user + c1.children_system) - (c0.children_user + c0.children_system)
+    cmd = [ctx.bin("abrods"), "-q", *flags, "--output.timeseries", path]
+    ctx.log.append(" ".join(cmd))
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    out = p.stdout
+    if p.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} failed: {p.stderr.strip()}")
+    # Runs go two at a time on the two cores, so each run's cost is the wall
+    # time of its steps that abrods reports (placement excluded).
+    wall = float(out.split(" s simulated in ")[1].split(" s")[0])
+    p90 = float(out.split("overlap median ")[1].split("90% ")[1].split(" cm")[0]) * 10.0
     rows = read_csv(path)
-    return [float(r["eta[1]"]) for r in rows], cpu
+    return [float(r["eta[1]"]) for r in rows], wall, p90
 
 
 def trap(ctx):
+    """eta(t) over several seeds per setting against the dt/8 reference."""
     dur = "4" if ctx.quick else "100"
+    seeds = 2 if ctx.quick else 6
     # --momentum-time must be >= dt even when overdamped (where it plays no part).
     base = ["--duration", dur, "--output.sample-every", "1", "--momentum-time", "1"]
     base += ["--trap.arm", "2", "--box.side", "4"] if ctx.quick else ["--trap.arm", "3", "--box.side", "6"]
     ref_dt = 0.01 / 8
-    ref, ref_wall = eta_series(ctx, "ref", base + ["--dt", str(ref_dt)])
-    settings = [(0.01, 8, 3), (0.02, 8, 3)] if ctx.quick else (
+    settings = [(ref_dt, 8, 3)] + ([(0.01, 8, 3), (0.02, 8, 3)] if ctx.quick else (
         [(dt, 8, 3) for dt in (0.02, 0.01, 0.005)] +
-        [(dt, vi, pi) for dt in (0.02, 0.01) for vi, pi in ((2, 1), (16, 6))])
-    out = [{"dt": ref_dt, "vel_it": 8, "pos_it": 3, "seed": 1, "eta_mean_abs_err": "0",
-            "eta_final": f"{ref[-1]:.4f}", "wall_s": f"{ref_wall:.3f}", "role": "reference"}]
-    eta_at_default = None
-    for dt, vi, pi in settings:
-        eta, wall = eta_series(ctx, f"{dt}-{vi}-{pi}", base + [
-            "--dt", str(dt), "--velocity-iterations", str(vi), "--position-iterations", str(pi)])
-        if (dt, vi, pi) == (0.01, 8, 3):
-            eta_at_default = eta
-        err = sum(abs(a - b) for a, b in zip(eta, ref)) / len(ref)
-        say(f"trap dt={dt} it={vi}/{pi}: mean |d eta| {err:.4f}, {wall:.1f} s")
-        out.append({"dt": dt, "vel_it": vi, "pos_it": pi, "seed": 1,
-                    "eta_mean_abs_err": f"{err:.5f}", "eta_final": f"{eta[-1]:.4f}",
-                    "wall_s": f"{wall:.3f}", "role": "setting"})
-    # The chaos floor: the default setting, seed 2 against seed 1.
-    if eta_at_default is None:
-        eta_at_default, _ = eta_series(ctx, "seed1", base + ["--dt", "0.01"])
-    other, wall = eta_series(ctx, "seed2", base + ["--dt", "0.01", "--seed", "2"])
-    err = sum(abs(a - b) for a, b in zip(other, eta_at_default)) / len(eta_at_default)
-    out.append({"dt": 0.01, "vel_it": 8, "pos_it": 3, "seed": 2,
-                "eta_mean_abs_err": f"{err:.5f}", "eta_final": f"{other[-1]:.4f}",
-                "wall_s": f"{wall:.3f}", "role": "seed floor"})
+        [(dt, vi, pi) for dt in (0.02, 0.01) for vi, pi in ((2, 1), (16, 6))]))
+    jobs = [(st, seed) for st in settings for seed in range(1, seeds + 1)]
+
+    def one(job):
+        (dt, vi, pi), seed = job
+        return job, eta_run(ctx, f"{dt}-{vi}-{pi}-{seed}", base + [
+            "--dt", str(dt), "--velocity-iterations", str(vi), "--position-iterations", str(pi),
+            "--seed", str(seed)])
+
+    # Two at a time on the two cores; each run's cost is its own wall clock.
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        results = dict(pool.map(one, jobs))
+    late = int(0.5 * float(dur))
+
+    def stats(st):
+        runs = [results[(st, s)] for s in range(1, seeds + 1)]
+        curves = [r[0] for r in runs]
+        n = min(len(c) for c in curves)
+        mean = [sum(c[t] for c in curves) / seeds for t in range(n)]
+        var = [sum((c[t] - mean[t]) ** 2 for c in curves) / (seeds - 1) for t in range(n)]
+        lates = [sum(c[late:n]) / (n - late) for c in curves]
+        lm = sum(lates) / seeds
+        lse = math.sqrt(sum((x - lm) ** 2 for x in lates) / (seeds - 1) / seeds)
+        return {"mean": mean, "var": var, "late": lm, "late_se": lse,
+                "wall": sum(r[1] for r in runs) / seeds, "p90": sum(r[2] for r in runs) / seeds}
+
+    ref = stats(settings[0])
+    out = []
+    for st in settings:
+        s = stats(st)
+        n = min(len(s["mean"]), len(ref["mean"]))
+        err = sum(abs(s["mean"][t] - ref["mean"][t]) for t in range(n)) / n
+        # E|x| of a zero-mean Gaussian difference of two seed means, averaged over t.
+        floor = sum(math.sqrt(2 / math.pi * (s["var"][t] + ref["var"][t]) / seeds) for t in range(n)) / n
+        dt, vi, pi = st
+        say(f"trap dt={dt} it={vi}/{pi}: mean |d eta(t)| {err:.4f} (floor {floor:.4f}), late eta "
+            f"{s['late']:.3f} +- {s['late_se']:.3f}, {s['wall']:.1f} s")
+        out.append({"dt": dt, "vel_it": vi, "pos_it": pi, "seeds": seeds,
+                    "role": "reference" if st == settings[0] else "setting",
+                    "eta_curve_err": f"{err:.4f}", "eta_curve_floor": f"{floor:.4f}",
+                    "eta_late": f"{s['late']:.4f}", "eta_late_se": f"{s['late_se']:.4f}",
+                    "eta_late_diff": f"{s['late'] - ref['late']:+.4f}",
+                    "eta_late_diff_se": f"{math.hypot(s['late_se'], ref['late_se']):.4f}",
+                    "overlap_p90_mm": f"{s['p90']:.4f}", "wall_s_per_run": f"{s['wall']:.2f}"})
     return out

@@ -21,6 +21,8 @@ VARIANTS = [
                                                             "--output.snapshot-every", "1"]),
     ("+ snapshots every step", "--output.snapshot-every 0.01",
      ["--output.snapshot", "@xyz", "--output.snapshot-every", "0.01"]),
+    ("+ contact projection", "--contact.projection true: overlaps pushed below the slop",
+     ["--contact.projection", "true"]),
     ("inertial, v = 0.34", "--dynamics inertial (propulsion as a force)", ["--dynamics", "inertial"]),
     ("inertial, v = 0", "--dynamics inertial --v 0: propulsion not created",
      ["--dynamics", "inertial", "--v", "0"]),

@@ -38,18 +38,21 @@ def work_precision(free, trap, path):
     ax[0].set_ylabel("error")
     ax[0].set_title("free rod, tau = 0.16 s", fontsize=9)
     settings = [r for r in trap if r["role"] == "setting"]
-    floor = [float(r["eta_mean_abs_err"]) for r in trap if r["role"] == "seed floor"]
     for it, mark in (("2/1", "v"), ("8/3", "o"), ("16/6", "^")):
         sel = [r for r in settings if f"{r['vel_it']}/{r['pos_it']}" == it]
-        ax[1].loglog([float(r["wall_s"]) for r in sel], [max(1e-4, float(r["eta_mean_abs_err"])) for r in sel],
-                     mark + "-", label=f"iterations {it}")
+        xs = [float(r["wall_s_per_run"]) for r in sel]
+        line, = ax[1].loglog(xs, [max(1e-4, float(r["eta_curve_err"])) for r in sel], mark + "-",
+                             label=f"iterations {it}")
+        ax[1].loglog(xs, [float(r["eta_curve_floor"]) for r in sel], mark, mfc="none",
+                     color=line.get_color(), alpha=0.6)
         for r in sel:
-            ax[1].annotate(r["dt"], (float(r["wall_s"]), max(1e-4, float(r["eta_mean_abs_err"]))), fontsize=6)
-    if floor:
-        ax[1].axhline(floor[0], color="k", ls=":", lw=1, label="seed 2 vs seed 1 at dt 0.01")
-    ax[1].set_xlabel("CPU time of the run (s)")
-    ax[1].set_ylabel("mean |eta(t) - eta_ref(t)|")
-    ax[1].set_title("small trap scene vs dt/8 (one seed each)", fontsize=9)
+            ax[1].annotate(r["dt"], (float(r["wall_s_per_run"]), max(1e-4, float(r["eta_curve_err"]))),
+                           fontsize=6)
+    ax[1].plot([], [], "ko", mfc="none", alpha=0.6, label="noise floor of the seed means")
+    ax[1].set_xlabel("wall time of one 100 s run (s)")
+    ax[1].set_ylabel("mean |<eta(t)> - <eta_ref(t)>|")
+    seeds = trap[0].get("seeds", "?")
+    ax[1].set_title(f"small trap scene vs dt/8 ({seeds} seeds each)", fontsize=9)
     for a in ax:
         a.legend(fontsize=7)
         a.grid(alpha=0.3, which="both")

@@ -34,14 +34,36 @@ def machine(data):
                            capture_output=True, text=True).stdout or "?"
     gxx = subprocess.run(["g++", "-dumpfullversion"], capture_output=True, text=True).stdout.strip()
     loads = ", ".join(f"{r['part']} {r['loadavg_start']}->{r['loadavg_end']}" for r in rows)
+    # trap_accuracy and sweep run two processes themselves; the rest one.
+    own = {"trap_accuracy": 2, "sweep": 2}
+    busy = [r["part"] for r in rows
+            if max(float(r["loadavg_start"]), float(r["loadavg_end"])) > own.get(r["part"], 1) + 0.5]
+    shared = (f"Parts measured while another job ran beside them (load more than 0.5 above the "
+              f"part's own processes): {', '.join(busy)}; their figures carry that job's cache and "
+              "memory-bandwidth contention (and, above 2, a share of a core). " if busy else
+              "No part ran with other jobs on the cores beyond the benchmark's own. ")
     return (f"- Machine: {cpu}, {os.cpu_count()} cores (a VM), {platform.system()} {platform.release()}; "
             f"g++ {gxx} -O3 (CMake Release), Debian Box2D {box2d}.\n"
-            f"- **Contention.** The two cores were shared with two other developers' builds and runs "
-            f"while these numbers were taken (1-minute load average at the start and end of each part: "
-            f"{loads}). Costs are therefore CPU time of the process (getrusage; LAMMPS: loop time x its "
-            f"CPU share), not wall time, and comparisons are ratios of runs alternated in one session. "
-            f"CPU time still carries the cache and memory-bandwidth contention: absolute figures are "
-            f"pessimistic for a quiet machine.")
+            f"- **Load.** 1-minute load average at the start and end of each part: {loads}. " + shared +
+            "Costs are CPU time of the process (getrusage; LAMMPS: loop time x its CPU share) unless a "
+            "table says wall, and comparisons are ratios of runs alternated in one session.")
+
+
+def spread_note(ef):
+    """What the effect table resolves, from its own min/max columns: a cost is
+    resolved when every round falls on the same side of the base."""
+    base = [r for r in ef if r["variant"] != "base"]
+    big = [f"{r['variant']} {float(r['time_vs_base']):.2f}x" for r in base
+           if float(r["min"]) > 1 or float(r["max"]) < 1]
+    small = [r["variant"] for r in base if not (float(r["min"]) > 1 or float(r["max"]) < 1)]
+    return ("Resolved (every round on the same side of the base): " + "; ".join(big) +
+            ". Within the rounds' spread, so not told apart from the base: " + "; ".join(small) + ".")
+
+
+def absent_note(ef):
+    r = pick(ef, variant="translational diffusion D=0")
+    return (f"--diffusion 0 {100 * (float(r['time_vs_base']) - 1):+.1f} % "
+            f"(rounds {100 * (float(r['min']) - 1):+.0f} to {100 * (float(r['max']) - 1):+.0f} %)") if r else "-"
 
 
 def pick(rows, **kw):
@@ -93,10 +115,11 @@ def write(data, out, quick=False):
                   "yes" if float(r["cpu_2700_s_extrapolated"]) < 30 else "no"))
     if sw:
         r = sw[0]
-        w = float(r["sweep_wall_s_two_free_cores_estimated"])
+        w, sp = float(r["sweep_wall_s_two_cores_estimated"]), float(r["speedup_P2"])
         t.append(("4b. 15 angles x 4 seeds < 10 min on two cores, >= 1.8x one core",
-                  f"~{w:.0f} s estimated from the CPU time of 4 runs; speed-up not measurable on the "
-                  "loaded machine", "yes (estimate)" if w < 600 else "no (estimate)"))
+                  f"~{w:.0f} s (x75 the wall time of 4 runs of 60 s); two cores {sp:.2f}x one",
+                  ("yes" if w < 600 else "no") + " (time, estimate); " + ("yes" if sp >= 1.8 else "no")
+                  + " (speed-up)"))
     if pe:
         for r in pe:
             t.append((f"5. >= 1.2x faster than LAMMPS per rod-step, N = {r['n']}", f"{r['abrods_speedup']}x",
@@ -107,7 +130,9 @@ def write(data, out, quick=False):
                  if "SimStep" in n and n.replace("SimStep", "RawBox2D") in k]
         shown = ", ".join(f"{100 * d:+.1f} %" for d in diffs)
         t.append(("6. an effect left out costs <= 1 %", "never constructed, so no code of it runs; "
-                  f"Sim::step vs a bare Box2D loop: {shown} (noise here is ~2 %)", "yes, by construction"))
+                  f"Sim::step vs a bare Box2D loop: {shown}, and an absent effect in the effect table: "
+                  f"{absent_note(ef)} - all within the run-to-run spread (each loop's world evolves "
+                  "its own way as it runs)", "yes, by construction"))
     L += [table(t, [0, 1, 2], ["target", "measured", "met"]), ""]
 
     if sc:
@@ -161,13 +186,7 @@ def write(data, out, quick=False):
               "`--diffusion 0` against the base (which has no translational diffusion either) and the "
               "bare-loop kernel above measure that path; their difference from 1 is the run-to-run "
               "noise of this shared machine.", "",
-              "On this loaded machine the rounds spread by +-10-15 % (min and max columns), so only "
-              "large costs are resolved: snapshots every step (2.1x: a text frame of every rod), "
-              "periodic ghosts against walls (the walled box runs at 0.63x: ghosts are extra bodies "
-              "and contacts; walls also change where rods gather), and motion itself (passive "
-              "inertial rods, which never move their broad-phase boxes, cost 0.14x). Translational "
-              "diffusion (1.35x) costs through the physics: random kicks move every rod's box more "
-              "often. The observables' cost (every step vs never) is within the noise.", ""]
+              spread_note(ef), ""]
     if fr or tr:
         wp_fig = os.path.join(figdir, "bench-work-precision.png")
         try:
@@ -190,20 +209,25 @@ def write(data, out, quick=False):
               "The orientation increments are exact Gaussians at any dt, so the correlation error is "
               "noise only. The MSD is an Euler sum of v e(a_n) dt: its error is O(dt / tau) at lags of a "
               "few steps (one step: MSD = v^2 dt^2 against v^2 dt^2 (1 - dt / 3 tau)), and vanishes at "
-              "long lags. Without contacts a step costs about the same whatever dt (the wall column, "
-              "taken under load, is flat within its noise), so the time per simulated second scales "
-              "as 1/dt.", ""]
+              "long lags. Without contacts a step costs a little more the larger dt (broad-phase boxes "
+              "are left more often), so the time per simulated second falls a little slower than 1/dt.", ""]
     if tr:
         L += ["### eta(t) in the reference trap run against dt/8", "",
               "A smaller copy of the default scene (90-degree trap with 3 cm arms in a 6 cm periodic box, "
-              "~165 rods at fill 1.2; the full scene's reference alone would take ~15 min here) for 100 s, "
-              "eta sampled every 1 s, against the same seed at dt = 0.00125 s with 8/3 iterations. Trajectories are chaotic and a different "
-              "dt draws the noise at other times, so the difference is integration error plus "
-              "realization noise; the `seed floor` row (dt 0.01 with 8/3, seed 2 against seed 1) is the "
-              "size of realization noise alone. " + source("trap_accuracy"), "",
-              table(tr, ["role", "dt", "vel_it", "pos_it", "eta_mean_abs_err", "eta_final", "wall_s"],
-                    ["run", "dt (s)", "vel. it.", "pos. it.", "mean abs(eta - eta_ref)", "eta at 100 s",
-                     "CPU (s)"]), ""]
+              "~165 rods at fill 1.2) for 100 s, eta sampled every 1 s, "
+              f"{tr[0].get('seeds', '?')} seeds per setting (the same seeds everywhere), against the "
+              "reference dt = 0.00125 s with 8/3 iterations. Trajectories are chaotic, so a setting is "
+              "judged by its seed means: the mean over t of |<eta(t)> - <eta_ref(t)>| next to the noise "
+              "floor that the seed-to-seed spread alone gives it (E|x| of the difference of two seed "
+              "means), and the mean eta over the last 50 s against the reference's, with its standard "
+              "error. Overlap: the 90th percentile over touching points at the end (exact poses). "
+              "Time: wall time of a run's steps, two runs at a time on the two cores. "
+              + source("trap_accuracy"), "",
+              table(tr, ["role", "dt", "vel_it", "pos_it", "eta_curve_err", "eta_curve_floor",
+                         lambda r: f"{r['eta_late']} ({r['eta_late_diff']} +- {r['eta_late_diff_se']})",
+                         "overlap_p90_mm", "wall_s_per_run"],
+                    ["run", "dt (s)", "vel. it.", "pos. it.", "mean abs(<eta> - <eta_ref>)",
+                     "noise floor", "late eta (minus ref +- s.e.)", "overlap p90 (mm)", "wall (s)"]), ""]
     if fr or tr:
         L += ["![work-precision](figures/bench-work-precision.png)", "",
               open(os.path.join(os.path.dirname(__file__), "notes_defaults.md")).read(), "",
@@ -225,14 +249,12 @@ def write(data, out, quick=False):
               f"{r['eta_t']}. " + source("long_run"), ""]
     if sw:
         r = sw[0]
-        L += [f"Sweep of 15 angles x 4 seeds of the default scene, 300 s each: measured, the CPU time of "
-              f"{r['subset_runs']} runs (20, 70, 110, 140 degrees, {r['subset_duration_s']} s each) through "
-              f"`xargs -P2`: {r['subset_cpu_s']} s; estimated, the sweep's CPU time "
-              f"~{r['sweep_cpu_s_estimated']} s and its wall time on two free cores "
-              f"~{r['sweep_wall_s_two_free_cores_estimated']} s (runs are independent processes, so CPU/2). "
-              "The two cores were never free while this was measured (load average 7-9), so neither the "
-              "sweep's wall time nor the -P2 speed-up over -P1 could be measured honestly. " + source("sweep"),
-              ""]
+        L += [f"Sweep of 15 angles x 4 seeds of the default scene, 300 s each. Measured: "
+              f"{r['subset_runs']} runs (20, 70, 110, 140 degrees, {r['subset_duration_s']} s each) "
+              f"through `xargs -P1`: {r['subset_wall_P1']} s wall, and `-P2`: {r['subset_wall_P2']} s "
+              f"(two cores {r['speedup_P2']}x one; runs are independent processes). Estimated "
+              f"(x75): the sweep's wall time on two cores ~{r['sweep_wall_s_two_cores_estimated']} s, "
+              f"its CPU time ~{r['sweep_cpu_s_estimated']} s. " + source("sweep"), ""]
     if pe:
         L += ["## Against a peer: LAMMPS", "",
               "`bench/peer`: Debian's LAMMPS, each rod a rigid body of 4 WCA beads (diameter 1.1 mm, "
