@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
     const double d = abrods::units::area_to_cm2(sp.trans_diff);
     const long origin_every = std::lround(args.num("origin-every", 0.5) / dt);
     std::vector<long> lag_steps;
+    lag_steps.reserve(lags.size());
     for (double t : lags) lag_steps.push_back(std::lround(t / dt));
     const long span = lag_steps.back();
     const long total = std::lround(sim.scene().duration / dt);

@@ -193,9 +193,9 @@ LammpsExport export_lammps(const Sim& sim, const std::string& dir) {
     << wall_type << " atom types\n\n"
     << xlo << " " << xhi << " xlo xhi\n"
     << ylo << " " << yhi << " ylo yhi\n-0.5 0.5 zlo zhi\n\nMasses\n\n";
-  for (size_t s = 0; s < sp.size(); ++s)
-    for (size_t k = 0; k < sp[s].chain.size(); ++k)
-      o << sp[s].first_type + int(k) << " " << bead_mass(sp[s].chain[k].d) << "\n";
+  for (const auto& species : sp)
+    for (size_t k = 0; k < species.chain.size(); ++k)
+      o << species.first_type + int(k) << " " << bead_mass(species.chain[k].d) << "\n";
   o << wall_type << " " << bead_mass(kWallBead) << "\n\n";
   o << "Atoms # hybrid (id type x y z molecule q mux muy muz)\n\n";
   int id = 0;

@@ -169,7 +169,7 @@ void place_rods(Sim& sim) {
     const int nx = int(ex / (1.02 * l)), ny = int(ey / (1.05 * w));
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i)
-        sites.push_back({float(x0 + (i + 0.5) * ex / nx), float(y0 + (j + 0.5) * ey / ny)});
+        sites.emplace_back(float(x0 + (i + 0.5) * ex / nx), float(y0 + (j + 0.5) * ey / ny));
     for (size_t i = sites.size(); i > 1; --i)
       std::swap(sites[i - 1], sites[size_t(rng.uniform() * double(i))]);
   }

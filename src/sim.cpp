@@ -229,7 +229,7 @@ std::vector<double> Sim::overlap_depths() const {
 
 std::vector<std::string> Sim::effect_names() const {
   std::vector<std::string> out;
-  for (const auto& e : effects_) out.push_back(e->name());
+  for (const auto& e : effects_) out.emplace_back(e->name());
   return out;
 }
 

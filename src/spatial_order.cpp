@@ -62,6 +62,7 @@ void order_rods_spatially(Sim& sim) {
   // Freed in descending address order, Box2D's free lists hand the memory
   // back in ascending order, so the new bodies lie along the curve.
   std::vector<b2Body*> old;
+  old.reserve(rods.size());
   for (const auto& r : rods) old.push_back(r.body);
   std::sort(old.begin(), old.end(), std::greater<b2Body*>());
   for (b2Body* b : old) sim.world().DestroyBody(b);

@@ -28,9 +28,10 @@ Report run_ode(const Args& a) {
   r.add_text("stepper", opt.stepper);
   r.add("rhs_evals", static_cast<double>(s.rhs_evals));
   if (s.outcome == Outcome::kMarginal)
-    r.notes.push_back("theta = theta_c to rounding: zero net rate, r stays at r0");
+    r.notes.emplace_back("theta = theta_c to rounding: zero net rate, r stays at r0");
   if (s.outcome == Outcome::kCollapses)
-    r.notes.push_back("the aggregate dissolves at t_collapse (dr/dt diverges there); r = 0 after");
+    r.notes.emplace_back(
+        "the aggregate dissolves at t_collapse (dr/dt diverges there); r = 0 after");
   r.columns = {"t_s", "r_cm", "r_exact_cm", "drdt_cm_per_s"};
   for (size_t i = 0; i < s.t.size(); ++i)
     r.rows.push_back({s.t[i], s.r[i], exact_radius(p, theta, r0, s.t[i]), s.drdt[i]});

@@ -26,7 +26,7 @@ Report run_predict(const Args& a) {
     char line[160];
     std::snprintf(line, sizeof line, "alpha = %g: theta_c = %.3f rad (%.1f deg)", alpha, th,
                   rad_to_deg(th));
-    r.notes.push_back(line);
+    r.notes.emplace_back(line);
   }
   return r;
 }

@@ -58,7 +58,7 @@ Report run_supply(const Args& a) {
   r.title = "theta_fill(phi_r/F): the trap fills completely below this angle";
   r.add("alpha", base.alpha);
   r.add("theta_c", rad_to_deg(theta_c(base)), "deg (phi_r/F -> inf)");
-  r.notes.push_back("the last row is the unlimited supply, phi_r/F = inf (printed empty)");
+  r.notes.emplace_back("the last row is the unlimited supply, phi_r/F = inf (printed empty)");
   r.columns = {"supply", "phi_full", "theta_fill_rad", "theta_fill_deg"};
   for (int i = 0; i <= n; ++i) {
     Params p = base;

@@ -16,7 +16,7 @@ const std::vector<Command>& commands() {
   static const std::vector<std::string> phys = {"phi", "v", "tau", "deff", "alpha", "w", "ell"};
   auto with = [](std::vector<std::string> base, const std::vector<std::string>& more) {
     base.insert(base.end(), more.begin(), more.end());
-    base.push_back("format");
+    base.emplace_back("format");
     return base;
   };
   static const std::vector<Command> c = {

@@ -77,6 +77,7 @@ void render_csv(const Report& r, std::ostream& out) {
     line(r.columns);
     for (const auto& row : r.rows) {
       std::vector<std::string> cells;
+      cells.reserve(row.size());
       for (double v : row) cells.push_back(num(v, 12));
       line(cells);
     }

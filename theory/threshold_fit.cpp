@@ -24,7 +24,7 @@ std::vector<std::string> split(const std::string& line) {
     while (!c.empty() && c.front() == ' ') c.erase(c.begin());
     cells.push_back(c);
   }
-  if (!line.empty() && line.back() == ',') cells.push_back("");
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
   return cells;
 }
 

@@ -188,7 +188,7 @@ class PeriodicBox : public Effect, public b2ContactFilter {
   }
 
   // The rod's centre left the box: it moves by (wx, wy) box lengths.
-  void wrap(Rod& rod, std::vector<Ghost>& gs, int wx, int wy) {
+  void wrap(Rod& rod, std::vector<Ghost>& gs, int wx, int wy) const {
     b2Body* old = rod.body;
     const b2Vec2 shift(float(wx * lx_), float(wy * ly_));
     rod.image[0] -= wx;

@@ -112,6 +112,7 @@ void draw_rods(cairo_t* cr, const View& v, const Sim& sim, const PngStyle& style
     for (const b2Vec2& s : shifts) {
       for (const auto& piece : sp.shape.pieces) {
         std::vector<b2Vec2> pts;
+        pts.reserve(piece.size());
         for (const Vec2d& q : piece) pts.push_back(b2Mul(xf, b2Vec2(float(q.x), float(q.y))) + s);
         polygon(cr, v, pts);
       }
