@@ -38,15 +38,21 @@ struct Particle {
   b2Body* body = nullptr;
   b2Vec2 c;  // centre of mass
   float a = 0.0f;
+  b2Rot q;  // of a, kept alongside: poses are taken far more often than angles change
   float inv_m = 0.0f, inv_i = 0.0f;
   int version = 0;     // bumped by every move, so that a settled pair is not looked at again
   bool moved = false;  // since the last commit
   bool dirty = false;  // committed since the last gather
   b2Transform pose(b2Vec2 shift) const {
     b2Transform xf;
-    xf.q.Set(a);
-    xf.p = c - b2Mul(xf.q, body->GetLocalCenter()) + shift;
+    xf.q = q;
+    xf.p = c - b2Mul(q, body->GetLocalCenter()) + shift;
     return xf;
+  }
+  void turn(float da) {
+    if (da == 0.0f) return;  // static bodies, and pushes through the centre
+    a += da;
+    q.Set(a);
   }
 };
 
@@ -102,6 +108,7 @@ class ContactProjection : public Effect {
       p.body = b;
       p.c = b->GetWorldCenter();
       p.a = b->GetAngle();
+      p.q = b->GetTransform().q;
       if (b->GetType() == b2_dynamicBody) {
         p.inv_m = 1.0f / b->GetMass();
         const b2Vec2 lc = b->GetLocalCenter();
@@ -182,9 +189,9 @@ class ContactProjection : public Effect {
       if (K <= 0.0f) continue;
       const b2Vec2 P = (-(s + target) / K) * n;
       pa.c -= pa.inv_m * P;
-      pa.a -= pa.inv_i * b2Cross(ra, P);
+      pa.turn(-pa.inv_i * b2Cross(ra, P));
       pb.c += pb.inv_m * P;
-      pb.a += pb.inv_i * b2Cross(rb, P);
+      pb.turn(pb.inv_i * b2Cross(rb, P));
       moved = true;
     }
     if (moved) {
