@@ -2,7 +2,7 @@
 """Prints the tables of docs/experiments.md from the committed CSVs under
 docs/data/sweeps (rerun after any experiment script to refresh them).
 
-usage: bench/experiments/summarize.py [a|b|cd|e|f ...]   (default: all)
+usage: bench/experiments/summarize.py [a|b|cd|e|f|g ...]   (default: all)
 """
 import csv
 import glob
@@ -86,10 +86,10 @@ def table_f():
     print(f"\n{len(wall)} runs, {sum(wall) / 60:.0f} min of run wall time in all.")
 
 
-def table_cd():
-    path = os.path.join(DATA, "thetac_vs_tau.csv")
+def table_cd(name="thetac_vs_tau.csv"):
+    path = os.path.join(DATA, name)
     if not os.path.exists(path):
-        print("(c, d): no data yet")
+        print(f"{name}: no data yet")
         return
     print("| τ (s) | D_r = 1/τ (1/s) | ε with the same D_r (cm⁻¹, kick model, peak) | θ_c (deg) | 95 % interval | η trapped / free |")
     print("| --- | --- | --- | --- | --- | --- |")
@@ -155,7 +155,11 @@ def table_b():
         print(f"| {th} | {m:.3f} | {max(e):.3f} | {sum(dt for x in e if x > 0.3):.0f} s | {' | '.join(order)} |")
 
 
-parts = sys.argv[1:] or ["a", "b", "cd", "e", "f"]
+def table_g():
+    table_cd("thetac_vs_tau_bullet.csv")
+
+
+parts = sys.argv[1:] or ["a", "b", "cd", "e", "f", "g"]
 for p in parts:
     print(f"\n### ({p})\n")
-    {"a": table_a, "b": table_b, "cd": table_cd, "e": table_e, "f": table_f}[p]()
+    {"a": table_a, "b": table_b, "cd": table_cd, "e": table_e, "f": table_f, "g": table_g}[p]()
