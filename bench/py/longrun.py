@@ -47,18 +47,18 @@ def xargs(ctx, jobs, procs, dur):
 
 
 def sweep(ctx):
-    """The 60-run sweep is 20-50 CPU-minutes; measured here: 4 runs spread over
+    """The 60-run sweep is 20-50 CPU-minutes; measured here: 8 runs spread over
     the angles (a filled trap costs more than an empty one), each 60 s of the
     300 s, through xargs -P1 and then -P2 (the speed-up of two cores over
-    one). Estimated: the sweep's wall time on two cores, x75 (4 -> 60 runs,
+    one). Estimated: the sweep's wall time on two cores, x37.5 (8 -> 60 runs,
     60 s -> 300 s; the later, fuller part of a run costs more, so this is low)."""
     dur = "5" if ctx.quick else "60"
     # 150 degrees does not fit the default 8.685 cm box (the trap spans 8.8 cm).
-    sub = [(20, 1), (70, 2), (110, 3), (140, 4)]
+    sub = [(20, 1), (40, 2), (60, 3), (80, 4), (100, 1), (110, 2), (120, 3), (140, 4)]
     wall1, cpu1 = xargs(ctx, sub, 1, dur)
     wall2, cpu2 = xargs(ctx, sub, 2, dur)
     say(f"sweep subset: -P1 {wall1:.1f} s, -P2 {wall2:.1f} s wall")
-    scale = 15 * 300 / float(dur)
+    scale = 60 / len(sub) * 300 / float(dur)
     return [{"runs": 60, "duration_s": 300, "subset_runs": len(sub), "subset_duration_s": dur,
              "subset_wall_P1": f"{wall1:.2f}", "subset_wall_P2": f"{wall2:.2f}",
              "speedup_P2": f"{wall1 / wall2:.2f}", "subset_cpu_s": f"{cpu2:.2f}",

@@ -117,7 +117,8 @@ def write(data, out, quick=False):
         r = sw[0]
         w, sp = float(r["sweep_wall_s_two_cores_estimated"]), float(r["speedup_P2"])
         t.append(("4b. 15 angles x 4 seeds < 10 min on two cores, >= 1.8x one core",
-                  f"~{w:.0f} s (x75 the wall time of 4 runs of 60 s); two cores {sp:.2f}x one",
+                  f"~{w:.0f} s (x{60 / int(r['subset_runs']) * 300 / float(r['subset_duration_s']):g} the wall "
+                  f"time of {r['subset_runs']} runs of {r['subset_duration_s']} s); two cores {sp:.2f}x one",
                   ("yes" if w < 600 else "no") + " (time, estimate); " + ("yes" if sp >= 1.8 else "no")
                   + " (speed-up)"))
     if pe:
@@ -250,10 +251,10 @@ def write(data, out, quick=False):
     if sw:
         r = sw[0]
         L += [f"Sweep of 15 angles x 4 seeds of the default scene, 300 s each. Measured: "
-              f"{r['subset_runs']} runs (20, 70, 110, 140 degrees, {r['subset_duration_s']} s each) "
+              f"{r['subset_runs']} runs (spread over 20-140 degrees, {r['subset_duration_s']} s each) "
               f"through `xargs -P1`: {r['subset_wall_P1']} s wall, and `-P2`: {r['subset_wall_P2']} s "
               f"(two cores {r['speedup_P2']}x one; runs are independent processes). Estimated "
-              f"(x75): the sweep's wall time on two cores ~{r['sweep_wall_s_two_cores_estimated']} s, "
+              f"(scaled to 60 runs of 300 s): the sweep's wall time on two cores ~{r['sweep_wall_s_two_cores_estimated']} s, "
               f"its CPU time ~{r['sweep_cpu_s_estimated']} s. " + source("sweep"), ""]
     if pe:
         L += ["## Against a peer: LAMMPS", "",
