@@ -6,7 +6,11 @@ machine and abrods has no restart, so 2700 s is 3x the 900 s run: the trap
 fills within the first few hundred seconds and a filled trap is the costly
 state (see hotspots), so the extrapolation does not flatter.
 
-sweep: 15 angles x 4 seeds of the default scene, each run an independent abrods process through xargs, timed on 4 of them."""
+sweep: 15 angles x 4 seeds of the default scene, each run an independent
+abrods process through xargs: 8 of them timed on one core and on two.
+
+sweep_full: the whole sweep at dt 0.02 s through scripts/abrods-sweep on two
+cores, timed."""
 import os
 import subprocess
 import time
@@ -64,3 +68,25 @@ def sweep(ctx):
              "speedup_P2": f"{wall1 / wall2:.2f}", "subset_cpu_s": f"{cpu2:.2f}",
              "sweep_cpu_s_estimated": f"{cpu2 * scale:.0f}",
              "sweep_wall_s_two_cores_estimated": f"{wall2 * scale:.0f}", "cores": os.cpu_count()}]
+
+
+def sweep_full(ctx):
+    """The whole sweep, measured rather than estimated, at dt 0.02 s (the
+    setting of the science sweeps, on the eta Pareto front of the accuracy
+    study): 15 angles x 4 seeds of the default scene, 300 s each, through
+    scripts/abrods-sweep --jobs 2. Its wall time is the target's number."""
+    grid, seeds, dur = ("trap.theta=40,120", "1", "5") if ctx.quick else (
+        "trap.theta=20:140:10,115,125", "4", "300")
+    out = ctx.tmp("sweep_full.csv")
+    sweep = os.path.join(os.path.dirname(ctx.bin("abrods")), "..", "..", "scripts", "abrods-sweep")
+    cmd = [sweep, "--grid", grid, "--seeds", seeds, "--jobs", "2", "--quiet",
+           "--binary", ctx.bin("abrods"), "--out", out, "--", "--dt", "0.02", "--duration", dur]
+    ctx.log.append(" ".join(cmd))
+    t0 = time.monotonic()
+    subprocess.run(cmd, check=True, capture_output=True, text=True)
+    wall = time.monotonic() - t0
+    rows = read_csv(out)
+    run_wall = sum(float(r["wall_s"]) for r in rows)
+    say(f"sweep (dt 0.02): {len(rows)} runs in {wall:.0f} s wall")
+    return [{"runs": len(rows), "duration_s": dur, "dt": 0.02, "jobs": 2, "wall_s": f"{wall:.1f}",
+             "sum_of_run_walls_s": f"{run_wall:.1f}", "busy_cores": f"{run_wall / wall:.2f}"}]

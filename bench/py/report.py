@@ -87,6 +87,7 @@ def write(data, out, quick=False):
           "/ (rods x steps), after a warm-up, setup (placement) excluded.", ""]
     sc, ef, fr, tr = (load(data, n) for n in ("scaling", "effects", "free_rod", "trap_accuracy"))
     lr, sw, pe, ke, hs = (load(data, n) for n in ("long_run", "sweep", "peer", "kernels", "hotspots"))
+    sf = load(data, "sweep_full")
 
     L += ["## Targets (issue 5)", ""]
     t = []
@@ -118,9 +119,16 @@ def write(data, out, quick=False):
         w, sp = float(r["sweep_wall_s_two_cores_estimated"]), float(r["speedup_P2"])
         t.append(("4b. 15 angles x 4 seeds < 10 min on two cores, >= 1.8x one core",
                   f"~{w:.0f} s (x{60 / int(r['subset_runs']) * 300 / float(r['subset_duration_s']):g} the wall "
-                  f"time of {r['subset_runs']} runs of {r['subset_duration_s']} s); two cores {sp:.2f}x one",
+                  f"time of {r['subset_runs']} runs of {r['subset_duration_s']} s; low, since a run's first "
+                  f"minute, before the trap fills, is its cheapest); two cores {sp:.2f}x one",
                   ("yes" if w < 600 else "no") + " (time, estimate); " + ("yes" if sp >= 1.8 else "no")
                   + " (speed-up)"))
+    if sf:
+        r = sf[0]
+        w = float(r["wall_s"])
+        t.append(("4b. the same sweep, measured whole at dt 0.02 (the science sweeps' setting)",
+                  f"{r['runs']} runs in {w:.0f} s wall on two cores (the runs' own wall times sum to "
+                  f"{r['busy_cores']}x that: both cores busy)", "yes" if w < 600 else "no"))
     if pe:
         for r in pe:
             t.append((f"5. >= 1.2x faster than LAMMPS per rod-step, N = {r['n']}", f"{r['abrods_speedup']}x",

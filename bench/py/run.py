@@ -31,6 +31,7 @@ PARTS = {
     "trap_accuracy": accuracy.trap,
     "long_run": longrun.long_run,
     "sweep": longrun.sweep,
+    "sweep_full": longrun.sweep_full,
 }
 
 
