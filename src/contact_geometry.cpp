@@ -31,23 +31,18 @@ ContactSide side_of(const Sim& sim, b2Fixture* f) {
   return s;
 }
 
-}  // namespace
-
-void contact_sides(const Sim& sim, const b2Contact& c, ContactSide& a, ContactSide& b) {
-  a = side_of(sim, const_cast<b2Contact&>(c).GetFixtureA());
-  b = side_of(sim, const_cast<b2Contact&>(c).GetFixtureB());
+void evaluate(b2Contact& c, const b2Transform& xa, const b2Transform& xb, float ra, float rb,
+              FreshContact& out) {
+  c.Evaluate(&out.manifold, xa, xb);
+  if (out.manifold.pointCount > 0) out.world.Initialize(&out.manifold, xa, ra, xb, rb);
 }
+
+}  // namespace
 
 float FreshContact::min_separation() const {
   float s = INFINITY;
   for (int k = 0; k < manifold.pointCount; ++k) s = std::min(s, world.separations[k]);
   return s;
-}
-
-void evaluate(b2Contact& c, const b2Transform& xa, const b2Transform& xb, float ra, float rb,
-              FreshContact& out) {
-  c.Evaluate(&out.manifold, xa, xb);
-  if (out.manifold.pointCount > 0) out.world.Initialize(&out.manifold, xa, ra, xb, rb);
 }
 
 void for_each_touching(const Sim& sim, const TouchingVisitor& f) {
@@ -62,7 +57,8 @@ void for_each_touching(const Sim& sim, const SidesFilter& wanted, const Touching
   FreshContact fresh;
   for (; c; c = c->GetNext()) {
     if (!c->IsEnabled() || c->GetFixtureA()->IsSensor() || c->GetFixtureB()->IsSensor()) continue;
-    contact_sides(sim, *c, a, b);
+    a = side_of(sim, c->GetFixtureA());
+    b = side_of(sim, c->GetFixtureB());
     if (a.body->GetType() != b2_dynamicBody && b.body->GetType() != b2_dynamicBody) continue;
     if (wanted && !wanted(a, b)) continue;
     const b2Transform xa = a.pose(), xb = b.pose();

@@ -25,18 +25,13 @@ struct ContactSide {
   b2Transform pose() const;  // of the image, at the body's current pose
 };
 
-// Resolves both fixtures of a contact to the bodies that move.
-void contact_sides(const Sim& sim, const b2Contact& c, ContactSide& a, ContactSide& b);
-
-// A fresh manifold of the two shapes at the given poses (Box2D's narrow
-// phase), with its world points and separations (< 0: overlap).
+// A fresh manifold of the two shapes at their current poses (Box2D's
+// narrow phase), with its world points and separations (< 0: overlap).
 struct FreshContact {
   b2Manifold manifold;
   b2WorldManifold world;
   float min_separation() const;
 };
-void evaluate(b2Contact& c, const b2Transform& xa, const b2Transform& xb, float ra, float rb,
-              FreshContact& out);
 
 // Calls f for every enabled contact whose shapes touch at their current
 // poses, with its sides and fresh geometry (sensors and static pairs
