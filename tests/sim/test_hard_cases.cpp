@@ -111,6 +111,13 @@ TEST(HardCases, NarrowTrapJamsAtTheApex) {
   run_stable(scene_from({"--trap.theta", "20", "--tau", "20"}), 40.0);
 }
 
+TEST(HardCases, NarrowTrapWithProjectionKeepsRodsOutOfTheArms) {
+  // The jam at the apex pressed against two static arms: the projection must
+  // leave no rod-rod or rod-arm overlap beyond Box2D's slop (0.005 mm).
+  run_stable(scene_from({"--trap.theta", "20", "--tau", "20", "--contact.projection", "true"}),
+             40.0, 0.005);
+}
+
 TEST(HardCases, NearlyFlatTrap) {
   run_stable(scene_from({"--trap.theta", "170", "--box.side", "17.55", "--tau", "20"}), 20.0);
 }
