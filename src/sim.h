@@ -73,6 +73,11 @@ struct BoxGeometry {
   double lx = 0.0, ly = 0.0;  // periodic/square side, internal
   double radius = 0.0;        // circle, internal
   bool periodic() const { return type == "periodic"; }
+  // Box lengths to add to a centre at c to bring it back into [0, l) (periodic box).
+  std::array<int, 2> wrap_count(b2Vec2 c) const {
+    return {c.x < 0.0f ? 1 : (c.x >= float(lx) ? -1 : 0),
+            c.y < 0.0f ? 1 : (c.y >= float(ly) ? -1 : 0)};
+  }
   double area() const;
   b2Vec2 center() const;
 };

@@ -225,8 +225,7 @@ class ContactProjection : public Effect {
   static void rewrap(Sim& sim, Particle& p) {
     const BoxGeometry& box = sim.box();
     if (!box.periodic()) return;
-    const int wx = p.c.x < 0.0f ? 1 : (p.c.x >= float(box.lx) ? -1 : 0);
-    const int wy = p.c.y < 0.0f ? 1 : (p.c.y >= float(box.ly) ? -1 : 0);
+    const auto [wx, wy] = box.wrap_count(p.c);
     if (wx == 0 && wy == 0) return;
     const b2Vec2 shift(float(wx * box.lx), float(wy * box.ly));
     p.c += shift;

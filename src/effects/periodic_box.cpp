@@ -106,9 +106,7 @@ class PeriodicBox : public Effect, public b2ContactFilter {
       auto& gs = ghosts_[i];
       b2Body* b = rods[i].body;
       if (!gs.empty()) merge(b, gs, h);
-      const b2Vec2 c = b->GetWorldCenter();
-      const int wx = c.x < 0.0f ? 1 : (c.x >= float(lx_) ? -1 : 0);
-      const int wy = c.y < 0.0f ? 1 : (c.y >= float(ly_) ? -1 : 0);
+      const auto [wx, wy] = sim.box().wrap_count(b->GetWorldCenter());
       if (wx != 0 || wy != 0) wrap(rods[i], gs, wx, wy);
     }
   }
