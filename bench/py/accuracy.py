@@ -14,11 +14,9 @@ setting (the same six everywhere). Trajectories are chaotic, so settings are
 compared through their seed means: of the eta(t) curve (with the noise floor
 that the seed-to-seed spread alone would give) and of eta over the last half."""
 import math
-import os
-import subprocess
 from concurrent.futures import ThreadPoolExecutor
 
-from common import csv_rows, median, read_csv, run, say
+from common import csv_rows, read_csv, run, say, summary_wall
 
 
 def free_rod(ctx):
@@ -51,15 +49,10 @@ def eta_run(ctx, tag, flags):
     """One abrods run: eta(t), the wall time of its steps and the
     90th-percentile overlap (mm) that its summary reports."""
     path = ctx.tmp(f"eta-{tag}.csv")
-    cmd = [ctx.bin("abrods"), "-q", *flags, "--output.timeseries", path]
-    ctx.log.append(" ".join(cmd))
-    p = subprocess.run(cmd, capture_output=True, text=True)
-    out = p.stdout
-    if p.returncode != 0:
-        raise RuntimeError(f"{' '.join(cmd)} failed: {p.stderr.strip()}")
+    out = run([ctx.bin("abrods"), "-q", *flags, "--output.timeseries", path], ctx.log)
     # Runs go two at a time on the two cores, so each run's cost is the wall
     # time of its steps that abrods reports (placement excluded).
-    wall = float(out.split(" s simulated in ")[1].split(" s")[0])
+    wall = summary_wall(out)
     p90 = float(out.split("overlap median ")[1].split("90% ")[1].split(" cm")[0]) * 10.0
     rows = read_csv(path)
     return [float(r["eta[1]"]) for r in rows], wall, p90

@@ -21,6 +21,11 @@ def run(cmd, log=None):
     return out.stdout
 
 
+def summary_wall(text):
+    """Wall time of the steps, from abrods' summary line ("... s simulated in W s")."""
+    return float(text.split(" s simulated in ")[1].split(" s")[0])
+
+
 def csv_rows(text):
     return list(csv.DictReader(text.strip().splitlines()))
 

@@ -15,7 +15,7 @@ import os
 import subprocess
 import time
 
-from common import read_csv, say
+from common import read_csv, say, summary_wall
 
 
 def long_run(ctx):
@@ -25,7 +25,7 @@ def long_run(ctx):
                            "--output.timeseries", ctx.tmp("eta115.csv")])
     c1 = os.times()
     cpu = (c1.children_user + c1.children_system) - (c0.children_user + c0.children_system)
-    wall = float(text.split(" s simulated in ")[1].split(" s")[0])
+    wall = summary_wall(text)
     rods = int(text.split("abrods: ")[1].split(" rods")[0])
     steps = round(float(dur) / 0.01)
     eta = text.split("eta = ")[1].split(" ")[0] if "eta = " in text else ""
@@ -59,7 +59,7 @@ def sweep(ctx):
     dur = "5" if ctx.quick else "60"
     # 150 degrees does not fit the default 8.685 cm box (the trap spans 8.8 cm).
     sub = [(20, 1), (40, 2), (60, 3), (80, 4), (100, 1), (110, 2), (120, 3), (140, 4)]
-    wall1, cpu1 = xargs(ctx, sub, 1, dur)
+    wall1, _ = xargs(ctx, sub, 1, dur)
     wall2, cpu2 = xargs(ctx, sub, 2, dur)
     say(f"sweep subset: -P1 {wall1:.1f} s, -P2 {wall2:.1f} s wall")
     scale = 60 / len(sub) * 300 / float(dur)

@@ -5,6 +5,16 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
+def save(fig, ax, path, legend_size):
+    """Legends and grids on every panel, then the PNG."""
+    for a in ax:
+        a.legend(fontsize=legend_size)
+        a.grid(alpha=0.3, which="both")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def scaling(rows, path):
     fig, ax = plt.subplots(1, 2, figsize=(9, 3.6))
     for phi, mark in (("0.1", "o"), ("0.4", "s")):
@@ -19,12 +29,7 @@ def scaling(rows, path):
     ax[1].set_xlabel("rods N")
     ax[1].set_ylabel("peak RSS per rod (bytes)")
     ax[1].axhline(2048, color="gray", ls=":", lw=1)
-    for a in ax:
-        a.legend(fontsize=8)
-        a.grid(alpha=0.3, which="both")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save(fig, ax, path, legend_size=8)
 
 
 def work_precision(free, trap, path):
@@ -53,9 +58,4 @@ def work_precision(free, trap, path):
     ax[1].set_ylabel("mean |<eta(t)> - <eta_ref(t)>|")
     seeds = trap[0].get("seeds", "?")
     ax[1].set_title(f"small trap scene vs dt/8 ({seeds} seeds each)", fontsize=9)
-    for a in ax:
-        a.legend(fontsize=7)
-        a.grid(alpha=0.3, which="both")
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
+    save(fig, ax, path, legend_size=7)
