@@ -1,5 +1,5 @@
-cmake_minimum_required(VERSION 3.20)
-project(abrods VERSION 0.1.0 LANGUAGES CXX)
+cmake_minimum_required(VERSION 3.22)
+project(abrods VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -16,6 +16,7 @@ option(ABRODS_BUILD_SIM "Build the Box2D simulator (theory builds without it)" O
 add_subdirectory(theory)
 
 if(ABRODS_BUILD_SIM)
+  include(cmake/box2d.cmake)
   add_subdirectory(src)
   add_subdirectory(bench)
 endif()

@@ -1,4 +1,4 @@
-find_package(box2d REQUIRED)
+find_package(Threads REQUIRED)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(GSL REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -15,8 +15,12 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 
 add_library(abrods_core STATIC
   atomic_file.cpp
-  contact_geometry.cpp
+  engine/box2d_engine.cpp
+  engine/contact_query.cpp
+  engine/periodic_images.cpp
+  engine/task_pool.cpp
   export_lammps.cpp
+  integrator.cpp
   placement.cpp
   recorder.cpp
   render/png_render.cpp
@@ -25,15 +29,13 @@ add_library(abrods_core STATIC
   sim.cpp
   spatial_order.cpp
   effects/registry.cpp
-  effects/periodic_box.cpp
-  effects/contact_projection.cpp
+  effects/noise_effect.cpp
   effects/propulsion.cpp
   effects/rotational_diffusion.cpp
   effects/translational_diffusion.cpp
   effects/kick_noise.cpp
   effects/shuffling.cpp
   effects/run_and_tumble.cpp
-  effects/turn.cpp
   effects/trap.cpp
   effects/walls.cpp
   observables/bulk_order.cpp
@@ -43,11 +45,12 @@ add_library(abrods_core STATIC
   observables/trap_efficiency.cpp
   observables/trap_order.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
-# Compiled into every program that links abrods_core (not archived in it: a
-# static library member is not pulled in for a symbol only libbox2d needs).
-target_sources(abrods_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/box2d_clock.cpp)
 target_include_directories(abrods_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-target_link_libraries(abrods_core PUBLIC box2d::box2d Boost::program_options GSL::gsl PkgConfig::CAIRO)
+# Box2D is private to the engine (engine/*.cpp): no other file includes it.
+target_link_libraries(abrods_core PUBLIC Boost::program_options GSL::gsl PkgConfig::CAIRO Threads::Threads
+                      PRIVATE box2d::box2d)
+set_source_files_properties(engine/box2d_engine.cpp PROPERTIES
+                            COMPILE_DEFINITIONS ABRODS_BOX2D_SIMD="${ABRODS_BOX2D_SIMD}")
 
 add_executable(abrods main.cpp)
 target_link_libraries(abrods PRIVATE abrods_core)

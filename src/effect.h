@@ -16,23 +16,16 @@ class Sim;
 
 class Effect {
  public:
-  // Within a step: drive sets velocities, noise adds to them, boundary
-  // handles periodic images around Box2D's step, contact corrects the poses
-  // Box2D left, observe reads the result.
-  enum Stage {
-    kGeometry = 0,
-    kDrive = 10,
-    kNoise = 20,
-    kBoundary = 30,
-    kContact = 35,
-    kObserve = 40
-  };
+  // Within a step: geometry is declared once at set-up, drive and noise
+  // write the rods' requests for the step (Rods::push), the integrator and
+  // the engine move the rods, observe reads the result.
+  enum Stage { kGeometry = 0, kDrive = 10, kNoise = 20, kObserve = 40 };
 
   virtual ~Effect() = default;
   virtual const char* name() const = 0;
   virtual int stage() const = 0;
 
-  virtual void setup(Sim&) {}         // before the rods exist (static bodies)
+  virtual void setup(Sim&) {}         // before the rods exist (static geometry)
   virtual void rods_created(Sim&) {}  // after the initial placement
   virtual bool acts_before_step() const { return false; }
   virtual bool acts_after_step() const { return false; }

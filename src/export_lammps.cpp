@@ -83,11 +83,11 @@ struct Point {
 
 // Frozen beads along every edge of every static fixture, set in by half a
 // bead on the solid side, so that a rod stops where it stops in Box2D.
-std::vector<Point> wall_beads(const b2World& world) {
+std::vector<Point> wall_beads(const std::vector<StaticShape>& statics) {
   std::vector<Point> out;
-  auto edge = [&](b2Vec2 a, b2Vec2 b, double side) {
-    const b2Vec2 t = b - a;
-    const double len = t.Length();
+  auto edge = [&](Vec2d a, Vec2d b, double side) {
+    const Vec2d t = b - a;
+    const double len = length(t);
     if (len <= 0) return;
     const double nx = -t.y / len * side, ny = t.x / len * side;  // toward the solid
     const int n = std::max(1, int(std::ceil(len / (0.5 * kWallBead))));
@@ -96,28 +96,17 @@ std::vector<Point> wall_beads(const b2World& world) {
       out.push_back({a.x + s * t.x + 0.5 * kWallBead * nx, a.y + s * t.y + 0.5 * kWallBead * ny});
     }
   };
-  for (const b2Body* b = world.GetBodyList(); b; b = b->GetNext()) {
-    if (b->GetType() != b2_staticBody) continue;
-    const b2Transform& xf = b->GetTransform();
-    for (const b2Fixture* f = b->GetFixtureList(); f; f = f->GetNext()) {
-      if (f->GetType() == b2Shape::e_polygon) {
-        const auto* p = static_cast<const b2PolygonShape*>(f->GetShape());
-        for (int k = 0; k < p->m_count; ++k)  // counter-clockwise: the solid is on the left
-          edge(b2Mul(xf, p->m_vertices[k]), b2Mul(xf, p->m_vertices[(k + 1) % p->m_count]), 1.0);
-      } else if (f->GetType() == b2Shape::e_chain) {
-        const auto* c = static_cast<const b2ChainShape*>(f->GetShape());
-        // The cell's rim, rods inside, solid outside: outside is on the left
-        // of each edge for a clockwise loop (as walls.cpp winds it), on the
-        // right for a counter-clockwise one.
-        double area2 = 0.0;
-        for (int k = 0; k < c->m_count; ++k)
-          area2 += b2Cross(c->m_vertices[k], c->m_vertices[(k + 1) % c->m_count]);
-        const double side = area2 < 0.0 ? 1.0 : -1.0;
-        for (int k = 0; k + 1 < c->m_count; ++k)
-          edge(b2Mul(xf, c->m_vertices[k]), b2Mul(xf, c->m_vertices[k + 1]), side);
-        edge(b2Mul(xf, c->m_vertices[c->m_count - 1]), b2Mul(xf, c->m_vertices[0]), side);
-      }
-    }
+  for (const StaticShape& s : statics) {
+    const auto& p = s.points;
+    const size_t n = p.size();
+    // A polygon's solid is on the inside, the left of each edge when walked
+    // counter-clockwise; a cell's rim (a loop, rods inside) has its solid
+    // outside. Either way the winding tells the side.
+    double area2 = 0.0;
+    for (size_t k = 0; k < n; ++k) area2 += cross(p[k], p[(k + 1) % n]);
+    const double left = area2 > 0.0 ? 1.0 : -1.0;
+    const double side = s.loop ? -left : left;
+    for (size_t k = 0; k < n; ++k) edge(p[k], p[(k + 1) % n], side);
   }
   return out;
 }
@@ -159,7 +148,7 @@ LammpsExport export_lammps(const Sim& sim, const std::string& dir) {
     sp.push_back(b);
   }
   const int wall_type = types + 1;
-  const std::vector<Point> walls = wall_beads(sim.world());
+  const std::vector<Point> walls = wall_beads(sim.statics());
 
   // Stiff enough that a rod's whole drive (or the bath) squeezes a contact by
   // a few per cent of the smallest bead; the step then resolves the contact's
@@ -183,7 +172,7 @@ LammpsExport export_lammps(const Sim& sim, const std::string& dir) {
   LammpsExport result;
   result.rods = int(sim.rods().size());
   result.wall_beads = int(walls.size());
-  for (const Rod& r : sim.rods()) result.beads += int(sp[size_t(r.species)].chain.size());
+  for (int s : sim.rods().species) result.beads += int(sp[size_t(s)].chain.size());
 
   AtomicFile data(dir + "/data.abrods");
   std::ostream& o = data.out();
@@ -200,13 +189,13 @@ LammpsExport export_lammps(const Sim& sim, const std::string& dir) {
   o << "Atoms # hybrid (id type x y z molecule q mux muy muz)\n\n";
   int id = 0;
   for (size_t i = 0; i < sim.rods().size(); ++i) {
-    const Rod& r = sim.rods()[i];
-    const b2Transform& xf = r.body->GetTransform();
-    const SpeciesBeads& b = sp[size_t(r.species)];
+    const Rods& rods = sim.rods();
+    const SpeciesBeads& b = sp[size_t(rods.species[i])];
+    const Vec2d e = rods.axis(i);
     for (size_t k = 0; k < b.chain.size(); ++k) {
-      const b2Vec2 p = b2Mul(xf, b2Vec2(float(b.chain[k].x), 0.0f));
+      const Vec2d p = rods.position[i] + b.chain[k].x * e;
       o << ++id << " " << b.first_type + int(k) << " " << p.x << " " << p.y << " 0 " << i + 1
-        << " 0 " << xf.q.c << " " << xf.q.s << " 0\n";
+        << " 0 " << e.x << " " << e.y << " 0\n";
     }
   }
   for (const Point& p : walls)

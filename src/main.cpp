@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <iostream>
 
-#include "contact_geometry.h"
 #include "export_lammps.h"
 #include "scene.h"
 #include "sim.h"
@@ -29,9 +28,10 @@ void report_progress(const abrods::Sim& sim, double duration, double wall) {
 }
 
 void check_finite(const abrods::Sim& sim) {
-  for (const auto& r : sim.rods()) {
-    const b2Vec2 c = r.body->GetWorldCenter();
-    if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(r.body->GetAngle()))
+  const abrods::Rods& rods = sim.rods();
+  for (size_t i = 0; i < rods.size(); ++i) {
+    const abrods::Vec2d c = rods.position[i];
+    if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(rods.angle[i]))
       throw std::runtime_error("numerical failure: a rod's position became non-finite");
   }
 }
@@ -54,14 +54,10 @@ void print_summary(const abrods::Sim& sim, double wall) {
     // The deepest overlap of each kind of pair: rods against rods, and
     // rods against the static trap and walls.
     double rods = 0.0, fixed = 0.0;
-    abrods::for_each_touching(
-        sim, [&](b2Contact&, const abrods::ContactSide& a, const abrods::ContactSide& b,
-                 const abrods::FreshContact& f) {
-          const bool both_move =
-              a.body->GetType() == b2_dynamicBody && b.body->GetType() == b2_dynamicBody;
-          double& deepest = both_move ? rods : fixed;
-          deepest = std::max(deepest, -double(f.min_separation()));
-        });
+    for (const auto& c : sim.contacts()) {
+      double& deepest = c.rod_rod ? rods : fixed;
+      deepest = std::max(deepest, c.depth);
+    }
     std::cout << "contacts: " << depth.size() << " touching points, overlap median " << q(0.5)
               << " cm, 90% " << q(0.9) << " cm, max " << q(1.0) << " cm (rod-rod "
               << abrods::units::to_cm(rods) << " cm, rod-trap/wall " << abrods::units::to_cm(fixed)

@@ -9,58 +9,18 @@
 namespace abrods {
 namespace {
 
-// Does a rod of species s at (p, a) overlap anything already in the world?
-// In a periodic box its images near the edges are tested too.
-class OverlapQuery : public b2QueryCallback {
- public:
-  OverlapQuery(const Sim& sim, int species, b2Vec2 p, float a, bool rods_too)
-      : shape_(sim.species()[size_t(species)].shape), rods_too_(rods_too) {
-    xf_.Set(p, a);
-  }
-  bool ReportFixture(b2Fixture* f) override {
-    if (!rods_too_ && FixtureTag::of(f).material == Material::Rod) return true;
-    for (const auto& piece : shape_.pieces) {
-      b2PolygonShape poly;
-      b2Vec2 v[b2_maxPolygonVertices];
-      for (size_t k = 0; k < piece.size(); ++k) v[k].Set(float(piece[k].x), float(piece[k].y));
-      poly.Set(v, int(piece.size()));
-      if (b2TestOverlap(&poly, 0, f->GetShape(), 0, xf_, f->GetBody()->GetTransform())) {
-        hit = true;
-        return false;
-      }
-    }
-    return true;
-  }
-  bool hit = false;
+bool overlaps(Sim& sim, int species, Vec2d p, double a, bool rods_too) {
+  return sim.engine().overlaps(sim.species()[size_t(species)].shape, p, a, rods_too);
+}
 
- private:
-  const RodShape& shape_;
-  b2Transform xf_;
-  bool rods_too_;
-};
-
-bool overlaps(Sim& sim, int species, b2Vec2 p, float a, bool rods_too) {
-  const double r = sim.species()[size_t(species)].shape.radius + 0.05;
-  const BoxGeometry& box = sim.box();
-  const int images = box.periodic() ? 1 : 0;
-  for (int ix = -images; ix <= images; ++ix)
-    for (int iy = -images; iy <= images; ++iy) {
-      b2Vec2 q(float(p.x + ix * box.lx), float(p.y + iy * box.ly));
-      if (box.periodic() && (q.x < -r || q.x > box.lx + r || q.y < -r || q.y > box.ly + r))
-        continue;
-      OverlapQuery cb(sim, species, q, a, rods_too);
-      b2AABB aabb;
-      aabb.lowerBound.Set(float(q.x - r), float(q.y - r));
-      aabb.upperBound.Set(float(q.x + r), float(q.y + r));
-      sim.world().QueryAABB(&cb, aabb);
-      if (cb.hit) return true;
-    }
-  return false;
+void add_rod(Sim& sim, int species, Vec2d p, double a) {
+  sim.engine_for_setup().add_rod(sim.species()[size_t(species)].shape, p, a);
+  sim.rods().species.push_back(species);
 }
 
 // Whether p is somewhere a rod's centre may start: inside the box or cell,
 // out of the trap (so eta starts from zero).
-bool allowed(const Sim& sim, int species, b2Vec2 p) {
+bool allowed(const Sim& sim, int species, Vec2d p) {
   const BoxGeometry& box = sim.box();
   const double r = sim.species()[size_t(species)].shape.radius;
   if (sim.trap() && sim.trap()->contains(p)) return false;
@@ -79,13 +39,13 @@ bool allowed(const Sim& sim, int species, b2Vec2 p) {
   return true;
 }
 
-b2Vec2 uniform_point(const BoxGeometry& box, Rng& rng) {
+Vec2d uniform_point(const BoxGeometry& box, Rng& rng) {
   if (box.type == "circle") {
     const double rr = box.radius * std::sqrt(rng.uniform());
     const double ph = 2.0 * units::kPi * rng.uniform();
-    return {float(rr * std::cos(ph)), float(rr * std::sin(ph))};
+    return {rr * std::cos(ph), rr * std::sin(ph)};
   }
-  return {float(rng.uniform() * box.lx), float(rng.uniform() * box.ly)};
+  return {rng.uniform() * box.lx, rng.uniform() * box.ly};
 }
 
 [[noreturn]] void cannot_place(int placed, int total, const char* why) {
@@ -109,7 +69,7 @@ void place_given(Sim& sim) {
     if (g.species < 0 || g.species >= int(sim.species().size()))
       throw SceneError("initial rod " + std::to_string(k) + ": no species " +
                        std::to_string(g.species));
-    b2Vec2 p(float(units::to_internal(g.x)), float(units::to_internal(g.y)));
+    Vec2d p{units::to_internal(g.x), units::to_internal(g.y)};
     const bool inside = box.type == "circle"
                             ? std::hypot(p.x, p.y) < box.radius
                             : p.x >= 0 && p.x <= box.lx && p.y >= 0 && p.y <= box.ly;
@@ -117,14 +77,10 @@ void place_given(Sim& sim) {
       throw SceneError("initial rod " + std::to_string(k) + " at (" + std::to_string(g.x) + ", " +
                        std::to_string(g.y) + ") cm is outside the box");
     if (box.periodic()) {  // the seam itself belongs to the low side
-      if (p.x >= box.lx) p.x -= float(box.lx);
-      if (p.y >= box.ly) p.y -= float(box.ly);
+      if (p.x >= box.lx) p.x -= box.lx;
+      if (p.y >= box.ly) p.y -= box.ly;
     }
-    Rod rod;
-    rod.species = g.species;
-    rod.body =
-        sim.create_rod_body(g.species, p, float(g.angle), FixtureTag{Material::Rod, false, int(k)});
-    sim.rods().push_back(rod);
+    add_rod(sim, g.species, p, g.angle);
   }
 }
 
@@ -137,10 +93,8 @@ void place_rods(Sim& sim) {
   }
   Rng rng = sim.make_rng("placement");
   const std::string& how = sim.scene().placement;
-  auto& rods = sim.rods();
   int total = 0;
   for (const auto& s : sim.species()) total += s.count;
-  rods.reserve(size_t(total));
 
   std::vector<int> order;  // species of each rod, interleaved at random for mixtures
   for (int s = 0; s < int(sim.species().size()); ++s)
@@ -148,7 +102,7 @@ void place_rods(Sim& sim) {
   for (size_t i = order.size(); i > 1; --i)
     std::swap(order[i - 1], order[size_t(rng.uniform() * double(i))]);
 
-  std::vector<b2Vec2> sites;
+  std::vector<Vec2d> sites;
   if (how == "lattice") {
     // Rows along x; spacing from the largest rod of the scene.
     // Pitch from the farthest reach of any rod about its centre of mass, so
@@ -169,7 +123,7 @@ void place_rods(Sim& sim) {
     const int nx = int(ex / (1.02 * l)), ny = int(ey / (1.05 * w));
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i)
-        sites.emplace_back(float(x0 + (i + 0.5) * ex / nx), float(y0 + (j + 0.5) * ey / ny));
+        sites.push_back({x0 + (i + 0.5) * ex / nx, y0 + (j + 0.5) * ey / ny});
     for (size_t i = sites.size(); i > 1; --i)
       std::swap(sites[i - 1], sites[size_t(rng.uniform() * double(i))]);
   }
@@ -177,13 +131,13 @@ void place_rods(Sim& sim) {
   size_t next_site = 0;
   for (int k = 0; k < total; ++k) {
     const int s = order[size_t(k)];
-    b2Vec2 p;
-    float a = 0.0f;
+    Vec2d p;
+    double a = 0.0;
     bool ok = false;
     if (how == "lattice") {
       while (next_site < sites.size() && !ok) {
         p = sites[next_site++];
-        a = rng.uniform() < 0.5 ? 0.0f : float(units::kPi);
+        a = rng.uniform() < 0.5 ? 0.0 : units::kPi;
         ok = allowed(sim, s, p) && !overlaps(sim, s, p, a, true);
       }
       if (!ok) cannot_place(k, total, "the lattice ran out of free sites");
@@ -191,15 +145,12 @@ void place_rods(Sim& sim) {
       const bool avoid_rods = how == "random";
       for (int attempt = 0; attempt < 20000 && !ok; ++attempt) {
         p = uniform_point(sim.box(), rng);
-        a = float(2.0 * units::kPi * rng.uniform() - units::kPi);
+        a = 2.0 * units::kPi * rng.uniform() - units::kPi;
         ok = allowed(sim, s, p) && !overlaps(sim, s, p, a, avoid_rods);
       }
       if (!ok) cannot_place(k, total, "20000 attempts found no free spot");
     }
-    Rod rod;
-    rod.species = s;
-    rod.body = sim.create_rod_body(s, p, a, FixtureTag{Material::Rod, false, k});
-    rods.push_back(rod);
+    add_rod(sim, s, p, a);
   }
 }
 

@@ -5,11 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "vec2.h"
+
 namespace abrods {
 
-struct Vec2d {
-  double x = 0.0, y = 0.0;
-};
 
 struct RodShapeDef {
   // "tapered": blunt end of full width narrowing linearly to tip_width (type-A

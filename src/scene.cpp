@@ -1,6 +1,5 @@
 #include "scene.h"
 
-#include <box2d/b2_common.h>
 #include <gsl/gsl_version.h>
 
 #include <boost/program_options.hpp>
@@ -12,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "engine/engine.h"
 #include "version.h"
 
 namespace po = boost::program_options;
@@ -57,8 +57,9 @@ po::options_description scene_options() {
     ("seed", po::value<uint64_t>()->default_value(1), "random seed")
     ("dynamics", po::value<std::string>()->default_value("overdamped"), "overdamped | inertial")
     ("momentum-time", po::value<double>()->default_value(0.01), "inertial: momentum relaxation time (s)")
-    ("velocity-iterations", po::value<int>()->default_value(8), "Box2D velocity iterations (1-100)")
-    ("position-iterations", po::value<int>()->default_value(3), "Box2D position iterations (1-100)")
+    ("substeps", po::value<int>()->default_value(16), "Box2D soft-step substeps per step (1-256)")
+    ("threads", po::value<int>()->default_value(0), "worker threads for Box2D's step (0 = the machine's cores; results are the same for any count)")
+    ("engine.length-units", po::value<double>()->default_value(1.0), "Box2D length units per internal unit (1 mm): scales its slop (0.005), speculative distance (0.02) and AABB margin (0.05) (0.1-10)")
     ("continuous", po::value<bool>()->default_value(false), "Box2D time of impact against trap and walls (true|false); off: dt is bounded instead")
     ("placement", po::value<std::string>()->default_value("random"), "initial rods: random (no overlaps) | lattice | overlapping | file")
     ("placement-file", po::value<std::string>()->default_value(""), "placement = file: CSV with a header and rows species,x,y,angle (species name, cm, cm, rad)")
@@ -81,9 +82,9 @@ po::options_description scene_options() {
     ("contact.rod-wall-restitution", po::value<double>()->default_value(0.65), "restitution e")
     ("contact.rods-collide", po::value<bool>()->default_value(true), "false: rods pass through each other (ideal active Brownian rods)")
     ("contact.restitution-threshold", po::value<double>()->default_value(0.1), "impacts slower than this are inelastic (cm/s)")
-    ("contact.projection", po::value<bool>()->default_value(false), "true: after each step, move overlapping shapes apart until none overlaps deeper than the tolerance")
-    ("contact.projection-tolerance", po::value<double>()->default_value(0.0005), "deepest overlap the projection leaves (cm) [Box2D's slop, 0.005 mm]")
-    ("contact.projection-sweeps", po::value<int>()->default_value(2000), "projection: Gauss-Seidel sweeps over the contacts per step, at most (1-100000)")
+    ("contact.hertz", po::value<std::string>()->default_value("auto"), "contact stiffness (Hz; auto = Box2D's cap, 0.125 substeps / dt)")
+    ("contact.damping-ratio", po::value<double>()->default_value(10.0), "contact damping ratio (0.1-100)")
+    ("contact.push-speed", po::value<double>()->default_value(2.0), "fastest overlap recovery (cm/s; 0.01-100)")
     ("output.timeseries", po::value<std::string>()->default_value(""), "time-series CSV path (empty = none)")
     ("output.snapshot", po::value<std::string>()->default_value(""), "extended-XYZ trajectory path (empty = none)")
     ("output.sample-every", po::value<double>()->default_value(1.0), "time-series interval (s)")
@@ -302,8 +303,9 @@ Scene read_scene(const po::variables_map& vm, const std::set<std::string>& cli) 
   sc.seed = vm["seed"].as<uint64_t>();
   sc.dynamics = vm["dynamics"].as<std::string>();
   sc.momentum_time = vm["momentum-time"].as<double>();
-  sc.velocity_iterations = vm["velocity-iterations"].as<int>();
-  sc.position_iterations = vm["position-iterations"].as<int>();
+  sc.substeps = vm["substeps"].as<int>();
+  sc.threads = vm["threads"].as<int>();
+  sc.length_units = vm["engine.length-units"].as<double>();
   sc.continuous = vm["continuous"].as<bool>();
   sc.placement = vm["placement"].as<std::string>();
   check(sc.dt > 0.0 && sc.dt <= 0.1, "dt", sc.dt, "0 < dt <= 0.1 s");
@@ -313,10 +315,11 @@ Scene read_scene(const po::variables_map& vm, const std::set<std::string>& cli) 
   if (sc.dynamics == "inertial")
     check(sc.momentum_time >= sc.dt && sc.momentum_time <= 1e3, "momentum-time", sc.momentum_time,
           "dt to 1000 s");
-  check(sc.velocity_iterations >= 1 && sc.velocity_iterations <= 100, "velocity-iterations",
-        sc.velocity_iterations, "1 to 100");
-  check(sc.position_iterations >= 1 && sc.position_iterations <= 100, "position-iterations",
-        sc.position_iterations, "1 to 100");
+  check(sc.substeps >= 1 && sc.substeps <= 256, "substeps", sc.substeps, "1 to 256");
+  check(sc.threads >= 0 && sc.threads <= 256, "threads", sc.threads,
+        "0 (the machine's cores) to 256");
+  check(sc.length_units >= 0.1 && sc.length_units <= 10.0, "engine.length-units", sc.length_units,
+        "0.1 to 10");
   if (sc.placement != "random" && sc.placement != "lattice" && sc.placement != "overlapping" &&
       sc.placement != "file")
     fail("--placement = " + sc.placement +
@@ -372,13 +375,31 @@ Scene read_scene(const po::variables_map& vm, const std::set<std::string>& cli) 
   c.restitution_threshold = vm["contact.restitution-threshold"].as<double>();
   check(c.restitution_threshold >= 0.0 && c.restitution_threshold <= 1e3,
         "contact.restitution-threshold", c.restitution_threshold, "0 to 1000 cm/s");
-  c.projection = vm["contact.projection"].as<bool>();
-  c.projection_tolerance = vm["contact.projection-tolerance"].as<double>();
-  check(c.projection_tolerance >= 1e-5 && c.projection_tolerance <= 0.01,
-        "contact.projection-tolerance", c.projection_tolerance, "1e-5 to 0.01 cm");
-  c.projection_sweeps = vm["contact.projection-sweeps"].as<int>();
-  check(c.projection_sweeps >= 1 && c.projection_sweeps <= 100000, "contact.projection-sweeps",
-        c.projection_sweeps, "1 to 100000");
+  {
+    const std::string h = vm["contact.hertz"].as<std::string>();
+    // Box2D would silently cap a stiffer contact: refuse it instead.
+    const double cap = 0.125 * sc.substeps / sc.dt;
+    if (h == "auto") {
+      c.hertz = cap;
+    } else {
+      try {
+        size_t used = 0;
+        c.hertz = std::stod(h, &used);
+        if (used != h.size()) throw std::invalid_argument(h);
+      } catch (const std::exception&) {
+        fail("--contact.hertz = '" + h + "' is not a number: give Hz, or auto");
+      }
+      std::ostringstream range;
+      range << "0 < hertz <= 0.125 substeps / dt = " << cap << " Hz (Box2D's cap), or auto";
+      check(c.hertz > 0.0 && c.hertz <= cap * (1.0 + 1e-9), "contact.hertz", c.hertz, range.str());
+    }
+  }
+  c.damping_ratio = vm["contact.damping-ratio"].as<double>();
+  check(c.damping_ratio >= 0.1 && c.damping_ratio <= 100.0, "contact.damping-ratio",
+        c.damping_ratio, "0.1 to 100");
+  c.push_speed = vm["contact.push-speed"].as<double>();
+  check(c.push_speed >= 0.01 && c.push_speed <= 100.0, "contact.push-speed", c.push_speed,
+        "0.01 to 100 cm/s");
 
   auto& o = sc.output;
   o.timeseries = vm["output.timeseries"].as<std::string>();
@@ -405,8 +426,7 @@ Scene read_scene(const po::variables_map& vm, const std::set<std::string>& cli) 
 
 void print_version() {
   std::cout << "abrods " << kAbrodsVersion << "\n"
-            << "  Box2D " << kBox2dPackageVersion << " (the library reports " << b2_version.major
-            << "." << b2_version.minor << "." << b2_version.revision << "), GSL " << gsl_version
+            << "  " << Engine::version() << ", GSL " << gsl_version
             << ", Boost " << BOOST_VERSION / 100000 << "." << BOOST_VERSION / 100 % 1000 << "."
             << BOOST_VERSION % 100 << "\n";
 }

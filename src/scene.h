@@ -58,9 +58,9 @@ struct ContactDef {
   double rod_wall_friction = 0.03, rod_wall_restitution = 0.65;
   double restitution_threshold = 0.1;    // cm/s: slower impacts are perfectly inelastic
   bool rods_collide = true;              // false: ideal (non-interacting) rods
-  bool projection = false;               // push overlaps apart after each step
-  double projection_tolerance = 0.0005;  // cm: deepest overlap left (Box2D's slop)
-  int projection_sweeps = 2000;          // Gauss-Seidel sweeps per step, at most
+  double hertz = 200.0;         // Hz, contact stiffness of Box2D's soft step
+  double damping_ratio = 10.0;  // of the soft contact
+  double push_speed = 2.0;      // cm/s, fastest overlap recovery
 };
 
 struct OutputDef {
@@ -92,8 +92,9 @@ struct Scene {
   uint64_t seed = 1;
   std::string dynamics = "overdamped";  // overdamped | inertial
   double momentum_time = 0.01;          // s, inertial only
-  int velocity_iterations = 8;
-  int position_iterations = 3;
+  int substeps = 16;           // Box2D soft-step substeps per step
+  int threads = 0;             // 0 = the machine's cores
+  double length_units = 1.0;   // b2SetLengthUnitsPerMeter per internal unit (1 mm)
   bool continuous = false;               // Box2D time of impact against static bodies
   std::string placement = "random";      // random | lattice | overlapping | file
   std::string placement_file;            // CSV: species,x,y,angle (cm, rad)

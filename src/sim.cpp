@@ -3,47 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <thread>
 
-#include "contact_geometry.h"
 #include "effect.h"
 #include "placement.h"
 #include "spatial_order.h"
 #include "units.h"
 
 namespace abrods {
-namespace {
 
-// Per-pair friction and restitution (Box2D would mix per-fixture values).
-class ContactMaterials : public b2ContactListener {
- public:
-  explicit ContactMaterials(const ContactDef& c) : c_(c) {}
-  void BeginContact(b2Contact* contact) override {
-    const Material a = FixtureTag::of(contact->GetFixtureA()).material;
-    const Material b = FixtureTag::of(contact->GetFixtureB()).material;
-    const Material other = a == Material::Rod ? b : a;
-    switch (other) {
-      case Material::Rod:
-        contact->SetFriction(float(c_.rod_rod_friction));
-        contact->SetRestitution(float(c_.rod_rod_restitution));
-        break;
-      case Material::Trap:
-        contact->SetFriction(float(c_.rod_trap_friction));
-        contact->SetRestitution(float(c_.rod_trap_restitution));
-        break;
-      case Material::Wall:
-        contact->SetFriction(float(c_.rod_wall_friction));
-        contact->SetRestitution(float(c_.rod_wall_restitution));
-        break;
-    }
-  }
-
- private:
-  ContactDef c_;
-};
-
-}  // namespace
-
-bool TrapGeometry::contains(b2Vec2 p) const {
+bool TrapGeometry::contains(Vec2d p) const {
   const double dx = p.x - apex.x, dy = p.y - apex.y;
   const double along = dx * axis.x + dy * axis.y;
   const double across = std::fabs(-dx * axis.y + dy * axis.x);
@@ -56,33 +25,28 @@ double BoxGeometry::area() const {
   return type == "circle" ? units::kPi * radius * radius : lx * ly;
 }
 
-b2Vec2 BoxGeometry::center() const {
-  return type == "circle" ? b2Vec2(0.0f, 0.0f) : b2Vec2(float(0.5 * lx), float(0.5 * ly));
+Vec2d BoxGeometry::center() const {
+  return type == "circle" ? Vec2d{0.0, 0.0} : Vec2d{0.5 * lx, 0.5 * ly};
 }
 
-Sim::Sim(const Scene& scene) : scene_(scene) {
+Sim::Sim(const Scene& scene)
+    : scene_(scene),
+      integrator_(scene.dynamics == "inertial", scene.momentum_time, scene.dt) {
   box_.type = scene_.box.type;
   box_.lx = box_.ly = units::to_internal(scene_.box.side);
   box_.radius = units::to_internal(0.5 * scene_.box.diameter);
-
-  world_ = std::make_unique<b2World>(b2Vec2(0.0f, 0.0f));
-  world_->SetAllowSleeping(false);
-  world_->SetContinuousPhysics(scene_.continuous);
-  // Overdamped rods are driven by velocities, never forces: no force to clear
-  // after each step (b2World::ClearForces walks every body, ~2 % of a step).
-  world_->SetAutoClearForces(scene_.dynamics == "inertial");
-  materials_ = std::make_unique<ContactMaterials>(scene_.contact);
-  world_->SetContactListener(materials_.get());
 
   // Static geometry first: the rod count may follow from the trap's area,
   // and placement must avoid the trap and the walls.
   effects_ = make_effects(scene_);
   for (auto& e : effects_) e->setup(*this);
   build_species();
+  engine_ = std::make_unique<Engine>(engine_def());
+  for (const auto& s : statics_) engine_->add_static(s);
   place_rods(*this);
-  // Memory locality for Box2D (spatial_order.cpp); rods the user gave one by
-  // one keep their numbering.
-  if (scene_.initial_rods.empty()) order_rods_spatially(*this);
+  // Memory locality for Box2D (spatial_order.cpp); rod ids do not change.
+  order_rods_spatially(*this);
+  engine_->read(rods_);
   for (auto& e : effects_) e->rods_created(*this);
   recorder_.start(*this);
   for (auto& e : effects_) {
@@ -91,9 +55,36 @@ Sim::Sim(const Scene& scene) : scene_(scene) {
   }
 }
 
-Sim::~Sim() {
-  // Effects may own Box2D callbacks that the world points to.
-  world_.reset();
+Sim::~Sim() = default;
+
+void Sim::add_static(const StaticShape& s) { statics_.push_back(s); }
+
+EngineDef Sim::engine_def() const {
+  EngineDef d;
+  d.dt = scene_.dt;
+  d.substeps = scene_.substeps;
+  d.contact_hertz = scene_.contact.hertz;
+  d.damping_ratio = scene_.contact.damping_ratio;
+  d.push_speed = units::to_internal(scene_.contact.push_speed);
+  d.length_units = scene_.length_units;
+  d.threads = scene_.threads > 0 ? scene_.threads
+                                 : std::max(1, int(std::thread::hardware_concurrency()));
+  d.continuous = scene_.continuous;
+  d.rods_collide = scene_.contact.rods_collide;
+  d.momentum_time = scene_.dynamics == "inertial" ? scene_.momentum_time : 0.0;
+  d.restitution_threshold = units::to_internal(scene_.contact.restitution_threshold);
+  const ContactDef& c = scene_.contact;
+  d.friction[0] = c.rod_rod_friction;
+  d.friction[1] = c.rod_trap_friction;
+  d.friction[2] = c.rod_wall_friction;
+  d.restitution[0] = c.rod_rod_restitution;
+  d.restitution[1] = c.rod_trap_restitution;
+  d.restitution[2] = c.rod_wall_restitution;
+  for (const auto& s : species_) d.max_speed = std::max(d.max_speed, std::max(s.v, s.tumble_speed));
+  d.periodic = box_.periodic();
+  d.lx = box_.lx;
+  d.ly = box_.ly;
+  return d;
 }
 
 void Sim::build_species() {
@@ -125,7 +116,7 @@ void Sim::build_species() {
       s.count = int(std::lround(phi * units::area_to_cm2(box_.area()) / rod_area_cm2));
     }
     // A step must not carry a rod across a sizeable part of its own width:
-    // Box2D would then resolve contacts from the wrong side.
+    // the solver would then resolve contacts from the wrong side.
     const double speed = std::max(s.v, s.tumble_speed) + 4.0 * s.shuffle +
                          4.0 * std::sqrt(2.0 * s.trans_diff / scene_.dt);
     if (speed * scene_.dt > max_step * s.shape.min_width) {
@@ -152,49 +143,17 @@ void Sim::build_species() {
   }
 }
 
-b2Body* Sim::create_rod_body(int species, b2Vec2 pos, float angle, FixtureTag tag) {
-  const Species& sp = species_[size_t(species)];
-  b2BodyDef bd;
-  bd.type = b2_dynamicBody;
-  bd.position = pos;
-  bd.angle = angle;
-  bd.allowSleep = false;
-  if (scene_.dynamics == "inertial" && !tag.ghost) {
-    bd.linearDamping = float(1.0 / scene_.momentum_time);
-    bd.angularDamping = float(1.0 / scene_.momentum_time);
-  }
-  b2Body* body = world_->CreateBody(&bd);
-  for (const auto& piece : sp.shape.pieces) {
-    b2Vec2 v[b2_maxPolygonVertices];
-    for (size_t k = 0; k < piece.size(); ++k) v[k].Set(float(piece[k].x), float(piece[k].y));
-    b2PolygonShape poly;
-    poly.Set(v, int(piece.size()));
-    b2FixtureDef fd;
-    fd.shape = &poly;
-    fd.density = 1.0f;
-    fd.friction = float(scene_.contact.rod_rod_friction);
-    fd.restitution = float(scene_.contact.rod_rod_restitution);
-    fd.restitutionThreshold = float(units::to_internal(scene_.contact.restitution_threshold));
-    fd.userData.pointer = tag.pack();
-    if (!scene_.contact.rods_collide) {
-      // Rods (category 2) then meet only the trap and walls (category 1).
-      fd.filter.categoryBits = 0x2;
-      fd.filter.maskBits = 0x1;
-    }
-    body->CreateFixture(&fd);
-  }
-  return body;
-}
-
-b2Vec2 Sim::unwrapped_position(int i) const {
-  const Rod& r = rods_[size_t(i)];
-  b2Vec2 p = r.body->GetWorldCenter();
-  return {float(p.x + r.image[0] * box_.lx), float(p.y + r.image[1] * box_.ly)};
+Vec2d Sim::unwrapped_position(int i) const {
+  const Vec2d p = rods_.position[size_t(i)];
+  const auto& im = rods_.image[size_t(i)];
+  return {p.x + im[0] * box_.lx, p.y + im[1] * box_.ly};
 }
 
 void Sim::step() {
+  std::fill(rods_.push.begin(), rods_.push.end(), RodPush{});
   for (Effect* e : before_) e->before_step(*this);
-  world_->Step(float(scene_.dt), scene_.velocity_iterations, scene_.position_iterations);
+  integrator_.apply(*this, rods_, *engine_);
+  engine_->step(rods_);
   ++steps_;
   time_ = double(steps_) * scene_.dt;
   for (Effect* e : after_) e->after_step(*this);
@@ -211,20 +170,16 @@ void Sim::run_for(double seconds) {
   for (long k = 0; k < n; ++k) step();
 }
 
+std::vector<double> Sim::overlap_depths() const {
+  std::vector<double> d;
+  for (const ContactPoint& c : engine_->contacts()) d.push_back(c.depth);
+  std::sort(d.begin(), d.end());
+  return d;
+}
+
 double Sim::max_overlap() const {
   const auto d = overlap_depths();
   return d.empty() ? 0.0 : d.back();
-}
-
-std::vector<double> Sim::overlap_depths() const {
-  std::vector<double> d;
-  for_each_touching(
-      *this, [&d](b2Contact&, const ContactSide&, const ContactSide&, const FreshContact& f) {
-        for (int k = 0; k < f.manifold.pointCount; ++k)
-          d.push_back(std::max(0.0, -double(f.world.separations[k])));
-      });
-  std::sort(d.begin(), d.end());
-  return d;
 }
 
 std::vector<std::string> Sim::effect_names() const {

@@ -1,10 +1,10 @@
 // The simulation state and the step loop. The loop knows no effect by name:
 // it calls, in stage order, exactly the effects and observables that the
 // scene switched on (see effect.h), so an effect a scene leaves out costs
-// nothing.
+// nothing. Effects see the rods (rods.h) and declare static geometry; the
+// engine (engine/engine.h) and the integrator (integrator.h) are the only
+// code that moves them.
 #pragma once
-
-#include <box2d/box2d.h>
 
 #include <array>
 #include <memory>
@@ -12,33 +12,19 @@
 #include <string>
 #include <vector>
 
+#include "engine/engine.h"
+#include "integrator.h"
+#include "keyed_rng.h"
 #include "random.h"
 #include "recorder.h"
 #include "rod_shape.h"
+#include "rods.h"
 #include "scene.h"
+#include "static_geometry.h"
 
 namespace abrods {
 
 class Effect;
-
-// What a fixture is, for contact materials and for the periodic filter.
-enum class Material : uint8_t { Rod, Trap, Wall };
-
-struct FixtureTag {
-  Material material = Material::Rod;
-  bool ghost = false;  // a periodic image of rod `rod`, not the rod itself
-  int rod = -1;
-
-  // Packed into the fixture's user data, so that a contact costs no lookup.
-  uintptr_t pack() const {
-    return (static_cast<uintptr_t>(rod + 1) << 3) | (ghost ? 4u : 0u) |
-           static_cast<uintptr_t>(material);
-  }
-  static FixtureTag unpack(uintptr_t u) {
-    return {static_cast<Material>(u & 3u), (u & 4u) != 0, static_cast<int>(u >> 3) - 1};
-  }
-  static FixtureTag of(b2Fixture* f) { return unpack(f->GetUserData().pointer); }
-};
 
 struct Species {
   SpeciesDef def;
@@ -51,21 +37,15 @@ struct Species {
   int count = 0;
 };
 
-struct Rod {
-  b2Body* body = nullptr;
-  int species = 0;
-  std::array<int, 2> image{0, 0};  // periodic images crossed: unwrapped = wrapped + image * L
-};
-
 // A V-shaped trap: apex, unit bisector pointing into the opening, half-angle.
 struct TrapGeometry {
-  b2Vec2 apex;
-  b2Vec2 axis;
+  Vec2d apex;
+  Vec2d axis;
   double half_angle = 0.0;
   double arm = 0.0;               // internal units
   double area = 0.0;              // A_t = L^2 sin(theta) / 2, internal units^2
   double rest_speed = 0.0;        // internal units/s
-  bool contains(b2Vec2 p) const;  // inside the triangle apex + the two arm tips
+  bool contains(Vec2d p) const;  // inside the triangle apex + the two arm tips
 };
 
 struct BoxGeometry {
@@ -73,13 +53,8 @@ struct BoxGeometry {
   double lx = 0.0, ly = 0.0;  // periodic/square side, internal
   double radius = 0.0;        // circle, internal
   bool periodic() const { return type == "periodic"; }
-  // Box lengths to add to a centre at c to bring it back into [0, l) (periodic box).
-  std::array<int, 2> wrap_count(b2Vec2 c) const {
-    return {c.x < 0.0f ? 1 : (c.x >= float(lx) ? -1 : 0),
-            c.y < 0.0f ? 1 : (c.y >= float(ly) ? -1 : 0)};
-  }
   double area() const;
-  b2Vec2 center() const;
+  Vec2d center() const;
 };
 
 class Sim {
@@ -96,52 +71,61 @@ class Sim {
   const Recorder& recorder() const { return recorder_; }
 
   const Scene& scene() const { return scene_; }
-  b2World& world() { return *world_; }
-  const b2World& world() const { return *world_; }
   double time() const { return time_; }
   long steps() const { return steps_; }
   double dt() const { return scene_.dt; }
 
-  std::vector<Rod>& rods() { return rods_; }
-  std::vector<Species>& mutable_species() { return species_; }
-  const std::vector<Rod>& rods() const { return rods_; }
+  Rods& rods() { return rods_; }
+  const Rods& rods() const { return rods_; }
   const std::vector<Species>& species() const { return species_; }
+  const RodShape& shape_of(int rod) const {
+    return species_[size_t(rods_.species[size_t(rod)])].shape;
+  }
   const BoxGeometry& box() const { return box_; }
   const std::optional<TrapGeometry>& trap() const { return trap_; }
   void set_trap(const TrapGeometry& t) { trap_ = t; }
 
+  // Static geometry, declared by the effects that own it (trap, walls).
+  void add_static(const StaticShape& s);
+  const std::vector<StaticShape>& statics() const { return statics_; }
+
   // Rod i's centre of mass without periodic wrapping (internal units).
-  b2Vec2 unwrapped_position(int i) const;
+  Vec2d unwrapped_position(int i) const;
 
-  // Creates the Box2D body of a rod of species s (also used for periodic images).
-  b2Body* create_rod_body(int species, b2Vec2 pos, float angle, FixtureTag tag);
-
-  // A random stream of its own for each named user, seeded from the run seed.
+  // A sequential stream for set-up work (placement), seeded from the run seed.
   Rng make_rng(const std::string& name) const { return Rng(Rng::stream_seed(scene_.seed, name)); }
+  // The key of an effect's per-rod, per-step stream (keyed_rng.h).
+  uint64_t rng_key(const std::string& name) const {
+    return KeyedRng::stream_key(scene_.seed, name);
+  }
 
-  // Deepest overlap among touching contacts (internal units, >= 0).
-  double max_overlap() const;
-  // Overlap depth of every touching contact point at the current poses,
-  // sorted (internal units; contact_geometry.h).
+  // Every touching contact point at the exact current poses.
+  std::vector<ContactPoint> contacts() const { return engine_->contacts(); }
+  // Their overlap depths, sorted (internal units).
   std::vector<double> overlap_depths() const;
+  double max_overlap() const;
+
+  const Engine& engine() const { return *engine_; }
+  Engine& engine_for_setup() { return *engine_; }  // placement only: before the first step
 
   const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
-  // Effects by stage, for the step loop and for tests of "costs nothing".
   std::vector<std::string> effect_names() const;
 
  private:
   void build_species();
+  EngineDef engine_def() const;
 
   Scene scene_;
-  std::unique_ptr<b2World> world_;
+  std::unique_ptr<Engine> engine_;
+  Integrator integrator_;
   std::vector<Species> species_;
-  std::vector<Rod> rods_;
+  Rods rods_;
   BoxGeometry box_;
   std::optional<TrapGeometry> trap_;
+  std::vector<StaticShape> statics_;
   std::vector<std::unique_ptr<Effect>> effects_;
   std::vector<Effect*> before_;
   std::vector<Effect*> after_;
-  std::unique_ptr<b2ContactListener> materials_;
   Recorder recorder_;
   double time_ = 0.0;
   long steps_ = 0;

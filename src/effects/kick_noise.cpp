@@ -8,7 +8,6 @@
 
 #include "effects/noise_effect.h"
 #include "effects/registry.h"
-#include "effects/turn.h"
 #include "sim.h"
 #include "units.h"
 
@@ -31,22 +30,22 @@ namespace {
 
 class KickNoise : public NoiseEffect {
  public:
-  using NoiseEffect::NoiseEffect;
   const char* name() const override { return "kick-noise"; }
 
   void rods_created(Sim& sim) override {
-    rng_ = sim.make_rng(name());
+    set_key(sim);
     rods_.clear();
-    for (const auto& r : sim.rods()) {
-      const SpeciesDef& d = sim.species()[size_t(r.species)].def;
+    for (size_t i = 0; i < sim.rods().size(); ++i) {
+      const SpeciesDef& d = sim.species()[size_t(sim.rods().species[i])].def;
       State st;
       st.epsilon = d.epsilon;
       st.period = 1.0 / d.drive_frequency;
       st.v0 = kick_plate_speed(d);
       st.phase = d.kick_speed == "phase";
       if (st.epsilon > 0.0) {
-        st.omega = draw(st);
-        st.to_next = st.period * rng_.uniform();
+        KeyedRng rng = initial_draws(i);
+        st.omega = draw(st, rng);
+        st.to_next = st.period * rng.uniform();
       }
       rods_.push_back(st);
     }
@@ -54,20 +53,21 @@ class KickNoise : public NoiseEffect {
 
   void before_step(Sim& sim) override {
     const double dt = sim.dt();
-    auto& rods = sim.rods();
-    for (size_t i = 0; i < rods.size(); ++i) {
+    auto& push = sim.rods().push;
+    for (size_t i = 0; i < push.size(); ++i) {
       State& st = rods_[i];
       if (st.epsilon == 0.0) continue;
+      KeyedRng rng = draws(sim, i);
       double left = dt, da = 0.0;
       while (st.to_next <= left) {
         da += st.omega * st.to_next;
         left -= st.to_next;
-        st.omega = draw(st);
+        st.omega = draw(st, rng);
         st.to_next = st.period;
       }
       da += st.omega * left;
       st.to_next -= left;
-      turn_rod(sim, rods[i].body, da, damping());
+      push[i].turn += da;
     }
   }
 
@@ -79,10 +79,10 @@ class KickNoise : public NoiseEffect {
     double to_next = 0.0;  // s to the next impact
   };
 
-  double draw(const State& st) {
-    const double sign = rng_.uniform() < 0.5 ? -1.0 : 1.0;
+  static double draw(const State& st, KeyedRng& rng) {
+    const double sign = rng.uniform() < 0.5 ? -1.0 : 1.0;
     const double v =
-        st.phase ? st.v0 * std::fabs(std::sin(2.0 * units::kPi * rng_.uniform())) : st.v0;
+        st.phase ? st.v0 * std::fabs(std::sin(2.0 * units::kPi * rng.uniform())) : st.v0;
     return sign * st.epsilon * v;
   }
 
@@ -93,7 +93,7 @@ class KickNoise : public NoiseEffect {
 
 std::unique_ptr<Effect> make_kick_noise(const Scene& sc) {
   if (!any_species(sc, [](const SpeciesDef& s) { return s.epsilon > 0.0; })) return nullptr;
-  return std::make_unique<KickNoise>(sc);
+  return std::make_unique<KickNoise>();
 }
 
 }  // namespace abrods

@@ -1,42 +1,27 @@
 // The common frame of a per-step noise effect: it acts before each step in
-// the noise stage (after the drive has set velocities), knows the run's
-// dynamics, and owns a random stream of its own.
+// the noise stage (after the drive), writes its requests into Rods::push, and
+// draws its random numbers from a stream keyed by (seed, its name, rod, step).
 #pragma once
 
-#include <box2d/box2d.h>
-
 #include "effect.h"
-#include "random.h"
+#include "keyed_rng.h"
 #include "scene.h"
 
 namespace abrods {
 
 class NoiseEffect : public Effect {
  public:
-  explicit NoiseEffect(const Scene& sc)
-      : inertial_(sc.dynamics == "inertial"), gamma_(1.0 / sc.momentum_time) {}
   int stage() const override { return kNoise; }
   bool acts_before_step() const override { return true; }
 
  protected:
-  // Adds dv (internal units/s) to a rod's speed along its axis: directly when
-  // overdamped; as the force m dv / tau_m against the damping when inertial,
-  // the propulsion's own form, so dv is a speed at times >> tau_m.
-  void push_along_axis(b2Body* b, double dv) const {
-    const b2Rot& q = b->GetTransform().q;
-    const b2Vec2 e(q.c, q.s);
-    if (inertial_)
-      b->ApplyForceToCenter(float(gamma_ * dv) * b->GetMass() * e, false);
-    else
-      b->SetLinearVelocity(b->GetLinearVelocity() + float(dv) * e);
-  }
-  // The damping rate that impulses and forces act against: 1/tau_m when
-  // inertial; 0 when overdamped, where effects set velocities instead.
-  double damping() const { return inertial_ ? gamma_ : 0.0; }
+  // Rod i's draws at the coming step (step numbers count from 0).
+  KeyedRng draws(const Sim& sim, size_t i) const;
+  // Rod i's draws before the first step, for initial states.
+  KeyedRng initial_draws(size_t i) const { return KeyedRng(key_, uint32_t(i), ~uint64_t(0)); }
+  void set_key(const Sim& sim);
 
-  bool inertial_;
-  double gamma_;
-  Rng rng_;
+  uint64_t key_ = 0;
 };
 
 // Whether any species of the scene calls for an effect.

@@ -16,8 +16,6 @@ std::vector<std::unique_ptr<Effect>> make_effects(const Scene& scene) {
       make_kick_noise,
       make_shuffling,
       make_run_and_tumble,
-      make_periodic_box,
-      make_contact_projection,
       make_snapshots,
       make_png_frames,
   };

@@ -19,7 +19,6 @@
 
 #include "effects/noise_effect.h"
 #include "effects/registry.h"
-#include "effects/turn.h"
 #include "sim.h"
 #include "units.h"
 
@@ -28,24 +27,25 @@ namespace {
 
 class RunAndTumble : public NoiseEffect {
  public:
-  using NoiseEffect::NoiseEffect;
   const char* name() const override { return "run-and-tumble"; }
 
   void rods_created(Sim& sim) override {
-    rng_ = sim.make_rng(name());
+    set_key(sim);
     rods_.clear();
-    for (const auto& r : sim.rods()) {
-      const Species& s = sim.species()[size_t(r.species)];
+    const Rods& rods = sim.rods();
+    for (size_t i = 0; i < rods.size(); ++i) {
+      const Species& s = sim.species()[size_t(rods.species[i])];
       State st;
       st.run = s.def.run_time;
       st.tumble = s.def.tumble_time;
       st.slowdown = s.v - s.tumble_speed;
       if (std::isfinite(st.run)) {
-        const bool running = rng_.uniform() < st.run / (st.run + st.tumble);
+        KeyedRng rng = initial_draws(i);
+        const bool running = rng.uniform() < st.run / (st.run + st.tumble);
         if (running)
-          st.left = exponential(st.run);
+          st.left = exponential(st.run, rng);
         else
-          start_tumble(st, r.body->GetAngle());
+          start_tumble(st, rods.angle[i], rng);
       }
       rods_.push_back(st);
     }
@@ -53,11 +53,11 @@ class RunAndTumble : public NoiseEffect {
 
   void before_step(Sim& sim) override {
     const double dt = sim.dt();
-    auto& rods = sim.rods();
+    Rods& rods = sim.rods();
     for (size_t i = 0; i < rods.size(); ++i) {
       State& st = rods_[i];
       if (!std::isfinite(st.run)) continue;
-      b2Body* b = rods[i].body;
+      KeyedRng rng = draws(sim, i);
       double left = dt, tumbling = 0.0, da = 0.0;
       while (st.left <= left) {
         if (st.tumbling) {
@@ -67,9 +67,9 @@ class RunAndTumble : public NoiseEffect {
         left -= st.left;
         if (st.tumbling) {
           st.tumbling = false;
-          st.left = exponential(st.run);
+          st.left = exponential(st.run, rng);
         } else {
-          start_tumble(st, b->GetAngle() + da);
+          start_tumble(st, rods.angle[i] + da, rng);
         }
       }
       if (st.tumbling) {
@@ -77,8 +77,8 @@ class RunAndTumble : public NoiseEffect {
         da += st.rate * left;
       }
       st.left -= left;
-      if (tumbling > 0.0) push_along_axis(b, -st.slowdown * tumbling / dt);
-      if (da != 0.0) turn_rod(sim, b, da, damping());
+      if (tumbling > 0.0) rods.push[i].axial -= st.slowdown * tumbling / dt;
+      rods.push[i].turn += da;
     }
   }
 
@@ -90,12 +90,14 @@ class RunAndTumble : public NoiseEffect {
     double rate = 0.0;  // rad/s, the current tumble's turning rate
   };
 
-  double exponential(double mean) { return -mean * std::log(1.0 - rng_.uniform()); }
+  static double exponential(double mean, KeyedRng& rng) {
+    return -mean * std::log(1.0 - rng.uniform());
+  }
 
-  void start_tumble(State& st, double angle) {
+  static void start_tumble(State& st, double angle, KeyedRng& rng) {
     st.tumbling = true;
-    st.left = exponential(st.tumble);
-    const double target = units::kPi * (2.0 * rng_.uniform() - 1.0);
+    st.left = exponential(st.tumble, rng);
+    const double target = units::kPi * (2.0 * rng.uniform() - 1.0);
     st.rate = std::remainder(target - angle, 2.0 * units::kPi) / st.left;
   }
 
@@ -107,7 +109,7 @@ class RunAndTumble : public NoiseEffect {
 std::unique_ptr<Effect> make_run_and_tumble(const Scene& sc) {
   if (!any_species(sc, [](const SpeciesDef& s) { return std::isfinite(s.run_time); }))
     return nullptr;
-  return std::make_unique<RunAndTumble>(sc);
+  return std::make_unique<RunAndTumble>();
 }
 
 }  // namespace abrods

@@ -18,30 +18,29 @@ namespace {
 
 class Shuffling : public NoiseEffect {
  public:
-  using NoiseEffect::NoiseEffect;
   const char* name() const override { return "shuffling"; }
 
   void rods_created(Sim& sim) override {
-    rng_ = sim.make_rng(name());
+    set_key(sim);
     rods_.clear();
-    for (const auto& r : sim.rods()) {
-      const Species& s = sim.species()[size_t(r.species)];
+    for (size_t i = 0; i < sim.rods().size(); ++i) {
+      const Species& s = sim.species()[size_t(sim.rods().species[i])];
       State st;
       st.sigma = s.shuffle;
       st.q = std::exp(-sim.dt() / s.def.shuffle_time);
       st.kick = st.sigma * std::sqrt(1.0 - st.q * st.q);
-      st.u = st.sigma * rng_.normal();
+      st.u = st.sigma * initial_draws(i).normal();
       rods_.push_back(st);
     }
   }
 
   void before_step(Sim& sim) override {
-    auto& rods = sim.rods();
-    for (size_t i = 0; i < rods.size(); ++i) {
+    auto& push = sim.rods().push;
+    for (size_t i = 0; i < push.size(); ++i) {
       State& st = rods_[i];
       if (st.sigma == 0.0) continue;
-      push_along_axis(rods[i].body, st.u);
-      st.u = st.q * st.u + st.kick * rng_.normal();
+      push[i].axial += st.u;
+      st.u = st.q * st.u + st.kick * draws(sim, i).normal();
     }
   }
 
@@ -56,7 +55,7 @@ class Shuffling : public NoiseEffect {
 
 std::unique_ptr<Effect> make_shuffling(const Scene& sc) {
   if (!any_species(sc, [](const SpeciesDef& s) { return s.shuffle > 0.0; })) return nullptr;
-  return std::make_unique<Shuffling>(sc);
+  return std::make_unique<Shuffling>();
 }
 
 }  // namespace abrods

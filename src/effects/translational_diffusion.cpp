@@ -13,29 +13,22 @@ namespace {
 
 class TranslationalDiffusion : public NoiseEffect {
  public:
-  using NoiseEffect::NoiseEffect;
   const char* name() const override { return "translational-diffusion"; }
 
   void rods_created(Sim& sim) override {
-    rng_ = sim.make_rng(name());
+    set_key(sim);
     sigma_.clear();
-    for (const auto& r : sim.rods()) {
-      const double d = sim.species()[size_t(r.species)].trans_diff;
-      sigma_.push_back(inertial_ ? gamma_ * std::sqrt(2.0 * d * sim.dt())
-                                 : std::sqrt(2.0 * d / sim.dt()));
-    }
+    for (int s : sim.rods().species)
+      sigma_.push_back(std::sqrt(2.0 * sim.species()[size_t(s)].trans_diff / sim.dt()));
   }
 
   void before_step(Sim& sim) override {
-    auto& rods = sim.rods();
-    for (size_t i = 0; i < rods.size(); ++i) {
+    auto& push = sim.rods().push;
+    for (size_t i = 0; i < push.size(); ++i) {
       if (sigma_[i] == 0.0) continue;
-      b2Body* b = rods[i].body;
-      const b2Vec2 kick(float(sigma_[i] * rng_.normal()), float(sigma_[i] * rng_.normal()));
-      if (inertial_)
-        b->ApplyLinearImpulseToCenter(b->GetMass() * kick, false);
-      else
-        b->SetLinearVelocity(b->GetLinearVelocity() + kick);
+      KeyedRng rng = draws(sim, i);
+      const double kx = rng.normal(), ky = rng.normal();
+      push[i].velocity += Vec2d{sigma_[i] * kx, sigma_[i] * ky};
     }
   }
 
@@ -47,7 +40,7 @@ class TranslationalDiffusion : public NoiseEffect {
 
 std::unique_ptr<Effect> make_translational_diffusion(const Scene& sc) {
   if (!any_species(sc, [](const SpeciesDef& s) { return s.diffusion > 0.0; })) return nullptr;
-  return std::make_unique<TranslationalDiffusion>(sc);
+  return std::make_unique<TranslationalDiffusion>();
 }
 
 }  // namespace abrods

@@ -1,5 +1,5 @@
 // The V-shaped trap: two straight arms of length L meeting at the apex with
-// opening angle theta, a static Box2D body. The trap region used by the
+// opening angle theta, static geometry. The trap region used by the
 // observables is the triangle of the apex and the two arm tips, area
 // A_t = L^2 sin(theta) / 2. The trap sits at the centre of the box with its
 // opening toward +x. The inner faces of the arms lie exactly on the triangle's
@@ -29,7 +29,7 @@ class Trap : public Effect {
     const double span = 2.0 * (l * std::sin(half) + t * std::cos(half));
 
     const BoxGeometry& box = sim.box();
-    const b2Vec2 c = box.center();
+    const Vec2d c = box.center();
     std::ostringstream why;
     if (box.type == "circle") {
       const double reach = std::hypot(0.5 * depth + t, 0.5 * span);
@@ -47,43 +47,30 @@ class Trap : public Effect {
                        "; use a larger --box.side or --box.diameter");
 
     TrapGeometry g;
-    g.apex.Set(float(c.x - 0.5 * l * std::cos(half)), c.y);
-    g.axis.Set(1.0f, 0.0f);
+    g.apex = {c.x - 0.5 * l * std::cos(half), c.y};
+    g.axis = {1.0, 0.0};
     g.half_angle = half;
     g.arm = l;
     g.area = 0.5 * l * l * std::sin(2.0 * half);
     g.rest_speed = units::to_internal(def_.rest_speed);
     sim.set_trap(g);
 
-    b2BodyDef bd;
-    bd.type = b2_staticBody;
-    b2Body* body = sim.world().CreateBody(&bd);
     for (int side : {-1, 1}) {
       const double a = side * half;
-      const b2Vec2 dir(float(std::cos(a)), float(std::sin(a)));
-      const b2Vec2 out(float(-std::sin(a) * side),
-                       float(std::cos(a) * side));  // away from the axis
-      const b2Vec2 mid = g.apex + float(0.5 * l) * dir + float(0.5 * t) * out;
-      b2PolygonShape arm;
-      arm.SetAsBox(float(0.5 * l), float(0.5 * t), mid, float(a));
-      add(body, arm);
+      const Vec2d dir{std::cos(a), std::sin(a)};
+      const Vec2d out{-std::sin(a) * side, std::cos(a) * side};  // away from the axis
+      const Vec2d tip = g.apex + l * dir;
+      StaticShape arm{Material::Trap, {g.apex, tip, tip + t * out, g.apex + t * out}, false};
+      if (side < 0) arm.points = {g.apex, g.apex + t * out, tip + t * out, tip};
+      sim.add_static(arm);
     }
     // Close the notch behind the apex between the two arms' outer corners.
-    const b2Vec2 outa(float(-std::sin(half)), float(std::cos(half)));
-    const b2Vec2 outb(float(-std::sin(half)), float(-std::cos(half)));
-    b2Vec2 cap[3] = {g.apex, g.apex + float(t) * outb, g.apex + float(t) * outa};
-    b2PolygonShape notch;
-    notch.Set(cap, 3);
-    add(body, notch);
+    const Vec2d outa{-std::sin(half), std::cos(half)};
+    const Vec2d outb{-std::sin(half), -std::cos(half)};
+    sim.add_static({Material::Trap, {g.apex, g.apex + t * outa, g.apex + t * outb}, false});
   }
 
  private:
-  static void add(b2Body* body, const b2PolygonShape& shape) {
-    b2FixtureDef fd;
-    fd.shape = &shape;
-    fd.userData.pointer = FixtureTag{Material::Trap, false, -1}.pack();
-    body->CreateFixture(&fd);
-  }
   static std::string fmt(double x) {
     std::ostringstream os;
     os << x;

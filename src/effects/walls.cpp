@@ -24,45 +24,29 @@ class Walls : public Effect {
   int stage() const override { return kGeometry; }
 
   void setup(Sim& sim) override {
-    b2BodyDef bd;
-    bd.type = b2_staticBody;
-    b2Body* body = sim.world().CreateBody(&bd);
-    b2FixtureDef fd;
-    fd.userData.pointer = FixtureTag{Material::Wall, false, -1}.pack();
     if (def_.type == "square") {
-      const float l = float(sim.box().lx), t = 2.0f;
-      const b2Vec2 mids[4] = {{-0.5f * t, 0.5f * l},
-                              {l + 0.5f * t, 0.5f * l},
-                              {0.5f * l, -0.5f * t},
-                              {0.5f * l, l + 0.5f * t}};
-      for (int k = 0; k < 4; ++k) {
-        b2PolygonShape wall;
-        if (k < 2)
-          wall.SetAsBox(0.5f * t, 0.5f * l + t, mids[k], 0.0f);
-        else
-          wall.SetAsBox(0.5f * l + t, 0.5f * t, mids[k], 0.0f);
-        fd.shape = &wall;
-        body->CreateFixture(&fd);
-      }
+      // Four slabs 2 mm thick outside [0, L]^2, overlapping at the corners.
+      const double l = sim.box().lx, t = 2.0;
+      auto slab = [&](double x0, double y0, double x1, double y1) {
+        sim.add_static({Material::Wall, {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, false});
+      };
+      slab(-t, -t, 0.0, l + t);
+      slab(l, -t, l + t, l + t);
+      slab(-t, -t, l + t, 0.0);
+      slab(-t, l, l + t, l + t);
       return;
     }
     const double r = sim.box().radius;
     const double d = units::to_internal(def_.scallop_depth);
     const int n = def_.scallops;
     const int pts = n > 0 ? 16 * n : std::max(64, int(2.0 * units::kPi * r / 1.0));
-    std::vector<b2Vec2> v;
+    StaticShape rim{Material::Wall, {}, true};
     for (int k = 0; k < pts; ++k) {
       const double ph = 2.0 * units::kPi * k / pts;
       const double rr = n > 0 ? r - d * (1.0 - std::fabs(std::sin(0.5 * n * ph))) : r;
-      v.emplace_back(float(rr * std::cos(ph)), float(rr * std::sin(ph)));
+      rim.points.push_back({rr * std::cos(ph), rr * std::sin(ph)});
     }
-    // Box2D 2.4 chains collide on one side only, the right of each edge:
-    // wound clockwise, that side faces the inside of the cell, where the rods are.
-    std::reverse(v.begin(), v.end());
-    b2ChainShape chain;
-    chain.CreateLoop(v.data(), int(v.size()));
-    fd.shape = &chain;
-    body->CreateFixture(&fd);
+    sim.add_static(rim);  // counter-clockwise: it collides on the inside
   }
 
  private:

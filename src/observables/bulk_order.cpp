@@ -20,14 +20,14 @@ class BulkOrder : public Observable {
     const auto& rods = sim.rods();
     double px = 0, py = 0, qx = 0, qy = 0, speed = 0;
     for (size_t i = 0; i < rods.size(); ++i) {
-      const double a = rods[i].body->GetAngle();
+      const double a = rods.angle[i];
       px += std::cos(a);
       py += std::sin(a);
       qx += std::cos(2 * a);
       qy += std::sin(2 * a);
       speed += track_.speed(sim, i, interval);
     }
-    const double n = rods.empty() ? 1.0 : double(rods.size());
+    const double n = rods.size() == 0 ? 1.0 : double(rods.size());
     out.push_back(std::hypot(px, py) / n);
     out.push_back(std::hypot(qx, qy) / n);
     out.push_back(units::to_cm(speed / n));

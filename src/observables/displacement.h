@@ -17,12 +17,12 @@ class DisplacementTracker {
   }
   // Rod i's mean speed since the last remember() (internal units/s).
   double speed(const Sim& sim, size_t i, double interval) const {
-    const b2Vec2 p = sim.unwrapped_position(int(i));
+    const Vec2d p = sim.unwrapped_position(int(i));
     return std::hypot(p.x - last_[i].x, p.y - last_[i].y) / interval;
   }
 
  private:
-  std::vector<b2Vec2> last_;
+  std::vector<Vec2d> last_;
 };
 
 }  // namespace abrods

@@ -52,14 +52,14 @@ class Snapshots : public Effect {
     if (circle) o << " Origin=\"" << -0.5 * lx << " " << -0.5 * ly << " 0\"";
     o << " Properties=type:S:1:pos:R:3:orientation:R:4:dipole:R:3:velo:R:3:image:I:2"
       << " Time=" << sim.time() << " pbc=\"" << (box.periodic() ? "T T F" : "F F F") << "\"\n";
-    for (const auto& r : sim.rods()) {
-      const b2Vec2 c = r.body->GetWorldCenter();
-      const b2Vec2 v = r.body->GetLinearVelocity();
-      const double a = r.body->GetAngle();
-      o << sim.species()[size_t(r.species)].def.name << " " << units::to_cm(c.x) << " "
+    const Rods& rods = sim.rods();
+    for (size_t i = 0; i < rods.size(); ++i) {
+      const Vec2d c = rods.position[i], v = rods.velocity[i];
+      const double a = rods.angle[i];
+      o << sim.species()[size_t(rods.species[i])].def.name << " " << units::to_cm(c.x) << " "
         << units::to_cm(c.y) << " 0 0 0 " << std::sin(0.5 * a) << " " << std::cos(0.5 * a) << " "
         << std::cos(a) << " " << std::sin(a) << " 0 " << units::to_cm(v.x) << " "
-        << units::to_cm(v.y) << " 0 " << r.image[0] << " " << r.image[1] << "\n";
+        << units::to_cm(v.y) << " 0 " << rods.image[i][0] << " " << rods.image[i][1] << "\n";
     }
     last_frame_step_ = sim.steps();
   }

@@ -25,10 +25,10 @@ class TrapEfficiency : public Observable {
     std::vector<double> in(ns, 0.0), rest(ns, 0.0);
     const auto& rods = sim.rods();
     for (size_t i = 0; i < rods.size(); ++i) {
-      if (!trap.contains(rods[i].body->GetWorldCenter())) continue;
+      if (!trap.contains(rods.position[i])) continue;
       const double speed = track_.speed(sim, i, interval);
-      in[size_t(rods[i].species)] += 1.0;
-      if (speed < trap.rest_speed) rest[size_t(rods[i].species)] += 1.0;
+      in[size_t(rods.species[i])] += 1.0;
+      if (speed < trap.rest_speed) rest[size_t(rods.species[i])] += 1.0;
     }
     double covered = 0.0;
     for (size_t s = 0; s < ns; ++s) covered += rest[s] * sim.species()[s].shape.area;

@@ -17,7 +17,7 @@ constexpr double kSpacingLo = 0.8, kSpacingHi = 1.2;
 constexpr int kSpacings = 41;
 
 struct TrapRod {
-  b2Vec2 p;  // relative to the apex
+  Vec2d p;  // relative to the apex
   double angle;
   double length;
   int side;  // +1 or -1: which side of the bisector
@@ -54,13 +54,13 @@ TrapOrder measure_trap_order(const Sim& sim) {
   if (!sim.trap()) return o;
   const TrapGeometry& trap = *sim.trap();
   std::vector<TrapRod> in;
-  for (const auto& r : sim.rods()) {
-    const b2Vec2 c = r.body->GetWorldCenter();
+  const Rods& rods = sim.rods();
+  for (size_t i = 0; i < rods.size(); ++i) {
+    const Vec2d c = rods.position[i];
     if (!trap.contains(c)) continue;
-    const b2Vec2 p = c - trap.apex;
+    const Vec2d p = c - trap.apex;
     const double cross = trap.axis.x * p.y - trap.axis.y * p.x;
-    in.push_back({p, r.body->GetAngle(), sim.species()[size_t(r.species)].shape.length,
-                  cross >= 0.0 ? 1 : -1});
+    in.push_back({p, rods.angle[i], sim.shape_of(int(i)).length, cross >= 0.0 ? 1 : -1});
   }
   o.rods = int(in.size());
   if (o.rods < TrapOrder::kMinRods) return o;

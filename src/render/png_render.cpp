@@ -42,7 +42,7 @@ struct View {
   }
 };
 
-void polygon(cairo_t* cr, const View& v, const std::vector<b2Vec2>& pts) {
+void polygon(cairo_t* cr, const View& v, const std::vector<Vec2d>& pts) {
   for (size_t k = 0; k < pts.size(); ++k) {
     double px, py;
     v.to_px(pts[k].x, pts[k].y, px, py);
@@ -51,26 +51,15 @@ void polygon(cairo_t* cr, const View& v, const std::vector<b2Vec2>& pts) {
   cairo_close_path(cr);
 }
 
-void draw_static_bodies(cairo_t* cr, const View& v, const b2World& world) {
+void draw_static_geometry(cairo_t* cr, const View& v, const std::vector<StaticShape>& statics) {
   cairo_set_source_rgb(cr, 0.35, 0.35, 0.38);
-  for (const b2Body* b = world.GetBodyList(); b; b = b->GetNext()) {
-    if (b->GetType() != b2_staticBody) continue;
-    for (const b2Fixture* f = b->GetFixtureList(); f; f = f->GetNext()) {
-      std::vector<b2Vec2> pts;
-      if (f->GetType() == b2Shape::e_polygon) {
-        const auto* p = static_cast<const b2PolygonShape*>(f->GetShape());
-        for (int k = 0; k < p->m_count; ++k)
-          pts.push_back(b2Mul(b->GetTransform(), p->m_vertices[k]));
-        polygon(cr, v, pts);
-        cairo_fill(cr);
-      } else if (f->GetType() == b2Shape::e_chain) {
-        const auto* c = static_cast<const b2ChainShape*>(f->GetShape());
-        for (int k = 0; k < c->m_count; ++k)
-          pts.push_back(b2Mul(b->GetTransform(), c->m_vertices[k]));
-        polygon(cr, v, pts);
-        cairo_set_line_width(cr, 2.0);
-        cairo_stroke(cr);
-      }
+  for (const StaticShape& s : statics) {
+    polygon(cr, v, s.points);
+    if (s.loop) {
+      cairo_set_line_width(cr, 2.0);
+      cairo_stroke(cr);
+    } else {
+      cairo_fill(cr);
     }
   }
 }
@@ -78,10 +67,10 @@ void draw_static_bodies(cairo_t* cr, const View& v, const b2World& world) {
 void draw_trap_region(cairo_t* cr, const View& v, const TrapGeometry& t) {
   const double ca = std::cos(t.half_angle), sa = std::sin(t.half_angle);
   const double ax = t.axis.x, ay = t.axis.y;
-  std::vector<b2Vec2> tri = {t.apex};
+  std::vector<Vec2d> tri = {t.apex};
   for (int side : {-1, 1}) {
     const double dx = ax * ca - side * ay * sa, dy = ay * ca + side * ax * sa;
-    tri.emplace_back(float(t.apex.x + t.arm * dx), float(t.apex.y + t.arm * dy));
+    tri.push_back({t.apex.x + t.arm * dx, t.apex.y + t.arm * dy});
   }
   polygon(cr, v, tri);
   cairo_set_source_rgba(cr, 0.2, 0.3, 0.9, 0.07);
@@ -92,28 +81,29 @@ void draw_rods(cairo_t* cr, const View& v, const Sim& sim, const PngStyle& style
   const BoxGeometry& box = sim.box();
   const double line = std::max(0.6, 0.04 * units::to_internal(0.1) * v.scale);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  for (const Rod& r : sim.rods()) {
-    const Species& sp = sim.species()[size_t(r.species)];
-    const b2Transform& xf = r.body->GetTransform();
+  const Rods& rods = sim.rods();
+  for (size_t i = 0; i < rods.size(); ++i) {
+    const int species = rods.species[i];
+    const Species& sp = sim.species()[size_t(species)];
+    const Vec2d c = rods.position[i];
     // A periodic rod near an edge is also drawn where its images show.
-    std::vector<b2Vec2> shifts = {b2Vec2(0, 0)};
+    std::vector<Vec2d> shifts = {{0.0, 0.0}};
     if (box.periodic()) {
-      const b2Vec2 c = r.body->GetPosition();
       const double m = sp.shape.radius;
       const int sx = c.x < m ? 1 : (c.x > box.lx - m ? -1 : 0);
       const int sy = c.y < m ? 1 : (c.y > box.ly - m ? -1 : 0);
-      if (sx) shifts.emplace_back(float(sx * box.lx), 0.0f);
-      if (sy) shifts.emplace_back(0.0f, float(sy * box.ly));
-      if (sx && sy) shifts.emplace_back(float(sx * box.lx), float(sy * box.ly));
+      if (sx) shifts.push_back({sx * box.lx, 0.0});
+      if (sy) shifts.push_back({0.0, sy * box.ly});
+      if (sx && sy) shifts.push_back({sx * box.lx, sy * box.ly});
     }
     const Rgb col = style.color_by_orientation
-                        ? hue(r.body->GetAngle())
-                        : kSpecies[size_t(r.species) % (sizeof kSpecies / sizeof kSpecies[0])];
-    for (const b2Vec2& s : shifts) {
+                        ? hue(rods.angle[i])
+                        : kSpecies[size_t(species) % (sizeof kSpecies / sizeof kSpecies[0])];
+    for (const Vec2d& s : shifts) {
       for (const auto& piece : sp.shape.pieces) {
-        std::vector<b2Vec2> pts;
+        std::vector<Vec2d> pts;
         pts.reserve(piece.size());
-        for (const Vec2d& q : piece) pts.push_back(b2Mul(xf, b2Vec2(float(q.x), float(q.y))) + s);
+        for (const Vec2d& q : piece) pts.push_back(c + s + rotate(q, rods.angle[i]));
         polygon(cr, v, pts);
       }
       // Outline first, fill over it: the seams between pieces vanish and
@@ -223,7 +213,7 @@ void render_png(const Sim& sim, const PngStyle& style, const std::string& path) 
   cairo_clip(cr);
   if (sim.trap()) draw_trap_region(cr, v, *sim.trap());
   draw_rods(cr, v, sim, style);
-  draw_static_bodies(cr, v, sim.world());
+  draw_static_geometry(cr, v, sim.statics());
   cairo_reset_clip(cr);
   if (!circle) {
     // A periodic box is drawn dashed: its edge is a seam, not a wall.

@@ -1,0 +1,87 @@
+// The contact engine behind a narrow interface: Box2D v3.1 and its world, ids
+// and callbacks live in engine/*.cpp only. The engine owns the rods' bodies,
+// the static geometry, the periodic images and the worker threads; it takes
+// velocities, impulses and poses from the integrator and writes the state
+// after each step back into Rods.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rod_shape.h"
+#include "rods.h"
+#include "static_geometry.h"
+
+namespace abrods {
+
+struct EngineDef {
+  double dt = 0.01;              // s
+  int substeps = 16;             // soft-step substeps per step
+  double contact_hertz = 200.0;  // contact stiffness (Hz); Box2D caps it at 0.125 substeps / dt
+  double damping_ratio = 10.0;   // contact damping ratio
+  double push_speed = 20.0;      // internal units/s: fastest overlap recovery
+  double length_units = 1.0;     // b2SetLengthUnitsPerMeter: tolerances per internal unit
+  int threads = 1;
+  bool continuous = false;  // time of impact against static bodies
+  bool rods_collide = true;
+  double momentum_time = 0.0;  // s; > 0: inertial, rods get linear and angular damping 1/tau_m
+  double restitution_threshold = 1.0;  // internal units/s
+  // Friction and restitution of a rod against a rod, the trap, a wall.
+  double friction[3] = {0.05, 0.03, 0.03};
+  double restitution[3] = {0.3, 0.65, 0.65};
+  double max_speed = 0.0;  // internal units/s: the fastest a rod is driven (periodic margin)
+  bool periodic = false;
+  double lx = 0.0, ly = 0.0;  // periodic box sides, internal units
+};
+
+// One touching pair at the exact current poses (periodic images resolved).
+struct ContactPoint {
+  double depth = 0.0;  // overlap, internal units, >= 0
+  bool rod_rod = true;
+  int a = -1, b = -1;  // rods (b = -1 against static geometry)
+};
+
+class Engine {
+ public:
+  explicit Engine(const EngineDef& def);
+  ~Engine();
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
+  void add_static(const StaticShape& s);
+  // Creates rod `id`'s body (ids are 0, 1, 2, ... in order of creation).
+  void add_rod(const RodShape& shape, Vec2d position, double angle);
+  // Would a rod of this shape at (position, angle) overlap static geometry
+  // (and, with rods_too, another rod)? Periodic images are tested too.
+  bool overlaps(const RodShape& shape, Vec2d position, double angle, bool rods_too) const;
+  // Recreates every rod's body in the given order, so that bodies close in
+  // space are close in the engine's memory; rod ids stay as they are.
+  void recreate_rods(const std::vector<int>& order);
+  // Reads the state of every rod into `rods` (also sizes it).
+  void read(Rods& rods) const;
+
+  // What the integrator sets before a step.
+  void set_velocity(int rod, Vec2d v, double omega);
+  void apply_impulse(int rod, Vec2d impulse, double angular_impulse);
+  void set_angle(int rod, double angle);  // a turn applied directly, not through the solver
+  double mass(int rod) const;
+  double inertia(int rod) const;
+
+  // One step of dt: periodic images, Box2D's soft step, state into `rods`.
+  void step(Rods& rods);
+
+  // Every touching contact point at the exact current poses.
+  std::vector<ContactPoint> contacts() const;
+
+  const EngineDef& def() const { return def_; }
+  static std::string version();  // "Box2D 3.1.1 (SSE2)"
+
+  struct Impl;  // engine/box2d_internal.h
+
+ private:
+  EngineDef def_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace abrods

@@ -1,0 +1,41 @@
+// The one place that knows the dynamics mode. Drive and noise effects say
+// what they want of each rod for the coming step (Rods::push, in overdamped
+// terms: an axial speed u, a velocity w, a turn da); the integrator turns it
+// into what the engine is given.
+//
+// Overdamped (default): the rod's velocity is set to u e + w and its angular
+// velocity to da / dt; the contact solver then removes what contacts forbid,
+// so contact forces act within the step and leave no momentum behind (the
+// overdamped limit of hard, frictional rods). A turn larger than pi/4 in one
+// step (a tumble, a kick) is applied to the orientation directly, unless the
+// turned rod would overlap the trap or a wall: a wall blocks such a turn as
+// the solver blocks a small one.
+//
+// Inertial (`dynamics = inertial`): rods carry momentum with linear and
+// angular damping gamma = 1 / tau_m; the request becomes the impulse
+// m gamma dt (u e + w) and the angular impulse I gamma da, so that a free rod
+// relaxes to speed u and a turn da is completed once the damping has acted.
+#pragma once
+
+#include "rods.h"
+
+namespace abrods {
+
+class Engine;
+class Sim;
+
+class Integrator {
+ public:
+  Integrator(bool inertial, double momentum_time, double dt)
+      : inertial_(inertial), gamma_(inertial ? 1.0 / momentum_time : 0.0), dt_(dt) {}
+  bool inertial() const { return inertial_; }
+  // Hands this step's requests to the engine.
+  void apply(const Sim& sim, const Rods& rods, Engine& engine) const;
+
+ private:
+  bool inertial_;
+  double gamma_;
+  double dt_;
+};
+
+}  // namespace abrods
