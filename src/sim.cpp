@@ -152,6 +152,7 @@ Vec2d Sim::unwrapped_position(int i) const {
 void Sim::step() {
   std::fill(rods_.push.begin(), rods_.push.end(), RodPush{});
   for (Effect* e : before_) e->before_step(*this);
+  engine_->begin_step();
   integrator_.apply(*this, rods_, *engine_);
   engine_->step(rods_);
   ++steps_;

@@ -179,6 +179,8 @@ void Engine::add_rod(const RodShape& shape, Vec2d p, double a) {
   e.angle.push_back(a);
   e.image.push_back({0, 0});
   e.body.push_back(e.create_body(shape, p, a, ShapeTag{Material::Rod, false, id}, true));
+  e.mass.push_back(b2Body_GetMass(e.body.back()));
+  e.inertia.push_back(b2Body_GetRotationalInertia(e.body.back()));
 }
 
 void Engine::recreate_rods(const std::vector<int>& order) {
@@ -205,53 +207,71 @@ void Engine::read(Rods& rods) const {
     const b2Vec2 p = b2Body_GetPosition(b);
     const b2Vec2 v = b2Body_GetLinearVelocity(b);
     rods.position[i] = {p.x, p.y};
+    rods.image[i] = e.image[i];
+    if (def_.periodic) {  // a body may stray a little beyond an edge (periodic_images.h)
+      const int wx = p.x < 0.0f ? 1 : (p.x >= float(def_.lx) ? -1 : 0);
+      const int wy = p.y < 0.0f ? 1 : (p.y >= float(def_.ly) ? -1 : 0);
+      rods.position[i] = {p.x + wx * def_.lx, p.y + wy * def_.ly};
+      rods.image[i] = {e.image[i][0] - wx, e.image[i][1] - wy};
+    }
     rods.angle[i] = e.angle[i];
     rods.velocity[i] = {v.x, v.y};
     rods.omega[i] = b2Body_GetAngularVelocity(b);
-    rods.image[i] = e.image[i];
   }
 }
 
+// A rod's images move with it (periodic_images.h): what is set on a rod is
+// set on every copy, and an impulse is shared as the mass is.
+template <class F>
+void Engine::Impl::each_copy(int rod, F f) const {
+  f(body[size_t(rod)]);
+  if (periodic) periodic->for_each_ghost(rod, [&](b2BodyId g, int, int) { f(g); });
+}
+
 void Engine::set_velocity(int rod, Vec2d v, double omega) {
-  const b2BodyId b = impl_->body[size_t(rod)];
-  b2Body_SetLinearVelocity(b, {float(v.x), float(v.y)});
-  b2Body_SetAngularVelocity(b, float(omega));
+  impl_->each_copy(rod, [&](b2BodyId b) {
+    b2Body_SetLinearVelocity(b, {float(v.x), float(v.y)});
+    b2Body_SetAngularVelocity(b, float(omega));
+  });
 }
 
 void Engine::apply_impulse(int rod, Vec2d j, double angular) {
-  const b2BodyId b = impl_->body[size_t(rod)];
-  b2Body_ApplyLinearImpulseToCenter(b, {float(j.x), float(j.y)}, false);
-  if (angular != 0.0) b2Body_ApplyAngularImpulse(b, float(angular), false);
+  const float share = impl_->periodic ? 1.0f / float(impl_->periodic->copies(rod)) : 1.0f;
+  impl_->each_copy(rod, [&](b2BodyId b) {
+    b2Body_ApplyLinearImpulseToCenter(b, {share * float(j.x), share * float(j.y)}, false);
+    if (angular != 0.0) b2Body_ApplyAngularImpulse(b, share * float(angular), false);
+  });
 }
 
 void Engine::set_angle(int rod, double a) {
   Impl& e = *impl_;
-  const b2BodyId b = e.body[size_t(rod)];
-  b2Body_SetTransform(b, b2Body_GetPosition(b), rot_of(a));
+  e.each_copy(rod, [&](b2BodyId b) { b2Body_SetTransform(b, b2Body_GetPosition(b), rot_of(a)); });
   e.angle[size_t(rod)] = a;
 }
 
-double Engine::mass(int rod) const { return b2Body_GetMass(impl_->body[size_t(rod)]); }
-double Engine::inertia(int rod) const {
-  return b2Body_GetRotationalInertia(impl_->body[size_t(rod)]);
-}
+double Engine::mass(int rod) const { return impl_->mass[size_t(rod)]; }
+double Engine::inertia(int rod) const { return impl_->inertia[size_t(rod)]; }
 
-void Engine::step(Rods& rods) {
+void Engine::begin_step() {
   Impl& e = *impl_;
   if (def_.periodic && !e.periodic) {
     // The margin within which a rod may touch across a seam: its reach, Box2D's
-    // speculative distance and AABB margin, and two steps' motion.
+    // speculative distance and AABB margin, the wrap slack and two steps' motion.
     double reach = 0.0;
     for (const RodShape* s : e.shape) reach = std::max(reach, s->radius);
     const double skin = (4.0 * 0.005 + 0.05) * def_.length_units;
-    e.periodic = std::make_unique<PeriodicImages>(e, reach + skin + 0.5 + 2.0 * def_.max_speed * def_.dt);
+    e.periodic = std::make_unique<PeriodicImages>(
+        e, reach + skin + PeriodicImages::kSlack + 2.0 * def_.max_speed * def_.dt);
     e.periodic->resize(e.body.size());
     b2World_SetCustomFilterCallback(e.world, PeriodicImages::should_collide, nullptr);
   }
   if (e.periodic) e.periodic->before_step();
+}
+
+void Engine::step(Rods& rods) {
+  Impl& e = *impl_;
   b2SetLengthUnitsPerMeter(float(def_.length_units));
   b2World_Step(e.world, float(def_.dt), def_.substeps);
-  // Keep the continuous angles before images are merged (merge adds to them).
   for (size_t i = 0; i < e.body.size(); ++i)
     e.angle[i] = e.continuous_angle(int(i), b2Body_GetRotation(e.body[i]));
   if (e.periodic) e.periodic->after_step();

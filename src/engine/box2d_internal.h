@@ -49,6 +49,8 @@ struct Engine::Impl {
                        bool damped) const;
   b2Transform pose(int rod) const { return b2Body_GetTransform(body[size_t(rod)]); }
   double continuous_angle(int rod, b2Rot q) const;
+  template <class F>
+  void each_copy(int rod, F f) const;
   // A rod's pieces as Box2D polygons, made once per shape.
   const std::vector<b2Polygon>& polygons(int rod) const { return polygons_of(shape[size_t(rod)]); }
   const std::vector<b2Polygon>& polygons_of(const RodShape* s) const;
@@ -60,6 +62,7 @@ struct Engine::Impl {
   std::vector<const RodShape*> shape;    // per rod id; owned by the caller, outlives the engine
   std::vector<double> angle;             // continuous angle per rod
   std::vector<std::array<int, 2>> image;  // periodic images crossed per rod
+  std::vector<double> mass, inertia;     // of the whole rod (its copies share them)
   std::vector<b2BodyId> statics;
   std::unique_ptr<PeriodicImages> periodic;
   mutable std::map<const RodShape*, std::vector<b2Polygon>> polygon_cache;

@@ -61,14 +61,16 @@ class Engine {
   // Reads the state of every rod into `rods` (also sizes it).
   void read(Rods& rods) const;
 
-  // What the integrator sets before a step.
+  // Before the integrator, each step: periodic images made and synchronised.
+  void begin_step();
+  // What the integrator sets before a step (for a rod and all its images).
   void set_velocity(int rod, Vec2d v, double omega);
   void apply_impulse(int rod, Vec2d impulse, double angular_impulse);
   void set_angle(int rod, double angle);  // a turn applied directly, not through the solver
   double mass(int rod) const;
   double inertia(int rod) const;
 
-  // One step of dt: periodic images, Box2D's soft step, state into `rods`.
+  // One step of dt: Box2D's soft step, periodic wraps, state into `rods`.
   void step(Rods& rods);
 
   // Every touching contact point at the exact current poses.

@@ -5,12 +5,7 @@
 namespace abrods {
 
 PeriodicImages::PeriodicImages(Engine::Impl& e, double margin)
-    : e_(e),
-      lx_(e.def.lx),
-      ly_(e.def.ly),
-      margin_on_(margin),
-      margin_off_(margin + 1.0),
-      h_(float(e.def.dt)) {}
+    : e_(e), lx_(e.def.lx), ly_(e.def.ly), margin_on_(margin), margin_off_(margin + 1.0) {}
 
 bool PeriodicImages::should_collide(b2ShapeId sa, b2ShapeId sb, void*) {
   const ShapeTag a = ShapeTag::of(sa), b = ShapeTag::of(sb);
@@ -28,7 +23,7 @@ bool PeriodicImages::near_edge(b2Vec2 c, double m) const {
 
 void PeriodicImages::clear() {
   for (auto& gs : ghosts_) {
-    for (auto& g : gs) b2DestroyBody(g.body);
+    for (auto& g : gs) b2DestroyBody(g.body);  // destroys the joint too
     gs.clear();
   }
 }
@@ -39,68 +34,34 @@ void PeriodicImages::before_step() {
     const b2Transform xf = b2Body_GetTransform(b);
     auto& gs = ghosts_[i];
     if (gs.empty() && !near_edge(xf.p, margin_on_)) continue;
-    update_ghost_set(int(i), xf.p);
+    if (update_ghost_set(int(i), xf.p)) tie(int(i));
     const b2Vec2 v = b2Body_GetLinearVelocity(b);
     const float w = b2Body_GetAngularVelocity(b);
     for (auto& g : gs) {
-      const b2Vec2 p{float(xf.p.x + g.sx * lx_), float(xf.p.y + g.sy * ly_)};
-      b2Body_SetTransform(g.body, p, xf.q);
+      b2Body_SetTransform(g.body, {float(xf.p.x + g.sx * lx_), float(xf.p.y + g.sy * ly_)}, xf.q);
       b2Body_SetLinearVelocity(g.body, v);
       b2Body_SetAngularVelocity(g.body, w);
-      g.c0 = p;
-      g.q0 = xf.q;
-      g.v_pre = v;
-      g.w_pre = w;
     }
   }
 }
 
 void PeriodicImages::after_step() {
   for (size_t i = 0; i < ghosts_.size(); ++i) {
-    if (!ghosts_[i].empty()) merge(int(i));
     const b2Vec2 c = b2Body_GetPosition(e_.body[i]);
-    const int wx = c.x < 0.0f ? 1 : (c.x >= float(lx_) ? -1 : 0);
-    const int wy = c.y < 0.0f ? 1 : (c.y >= float(ly_) ? -1 : 0);
+    // A body wraps only once its centre is kSlack beyond an edge, so that a
+    // rod pressed against others across a seam does not swap roles (and lose
+    // its warm-started contacts) at every jitter; Engine::read reports the
+    // wrapped position all the same.
+    const float s = float(kSlack);
+    const int wx = c.x < -s ? 1 : (c.x >= float(lx_) + s ? -1 : 0);
+    const int wy = c.y < -s ? 1 : (c.y >= float(ly_) + s ? -1 : 0);
     if (wx != 0 || wy != 0) wrap(int(i), wx, wy);
   }
 }
 
-// Adds the contact response of every ghost of rod i to the rod itself.
-void PeriodicImages::merge(int i) {
-  b2Vec2 dv{0.0f, 0.0f}, dc{0.0f, 0.0f};
-  float dw = 0.0f, da = 0.0f;
-  bool any = false;
-  for (const auto& g : ghosts_[size_t(i)]) {
-    // A ghost feels no force and no damping: without contacts Box2D moves it
-    // to exactly c0 + h v_pre, turned by h w_pre.
-    const b2Transform xf = b2Body_GetTransform(g.body);
-    const b2Vec2 vg = b2Body_GetLinearVelocity(g.body);
-    const float wg = b2Body_GetAngularVelocity(g.body);
-    const b2Vec2 ddc = b2Sub(xf.p, b2MulAdd(g.c0, h_, g.v_pre));
-    const float dda = float(turn_between(g.q0, xf.q)) - h_ * g.w_pre;
-    const b2Vec2 ddv = b2Sub(vg, g.v_pre);
-    const float ddw = wg - g.w_pre;
-    if (ddc.x != 0.0f || ddc.y != 0.0f || dda != 0.0f || ddv.x != 0.0f || ddv.y != 0.0f ||
-        ddw != 0.0f) {
-      any = true;
-      dv = b2Add(dv, ddv);
-      dc = b2Add(dc, ddc);
-      dw += ddw;
-      da += dda;
-    }
-  }
-  if (!any) return;
-  const b2BodyId b = e_.body[size_t(i)];
-  const b2Transform xf = b2Body_GetTransform(b);
-  const double a = e_.continuous_angle(i, xf.q) + double(da);
-  b2Body_SetTransform(b, b2Add(xf.p, dc), rot_of(a));
-  e_.angle[size_t(i)] = a;
-  b2Body_SetLinearVelocity(b, b2Add(b2Body_GetLinearVelocity(b), dv));
-  b2Body_SetAngularVelocity(b, b2Body_GetAngularVelocity(b) + dw);
-}
-
-void PeriodicImages::update_ghost_set(int i, b2Vec2 c) {
+bool PeriodicImages::update_ghost_set(int i, b2Vec2 c) {
   auto& gs = ghosts_[size_t(i)];
+  bool changed = false;
   auto want = [&](double m, int sx, int sy) {
     const bool x_ok = sx == 0 || (sx > 0 ? c.x < m : c.x > lx_ - m);
     const bool y_ok = sy == 0 || (sy > 0 ? c.y < m : c.y > ly_ - m);
@@ -112,6 +73,7 @@ void PeriodicImages::update_ghost_set(int i, b2Vec2 c) {
       b2DestroyBody(gs[k].body);
       gs[k] = gs.back();
       gs.pop_back();
+      changed = true;
     } else {
       ++k;
     }
@@ -127,9 +89,36 @@ void PeriodicImages::update_ghost_set(int i, b2Vec2 c) {
       g.sy = sy;
       const Vec2d p{c.x + sx * lx_, c.y + sy * ly_};
       g.body = e_.create_body(*e_.shape[size_t(i)], p, e_.angle[size_t(i)],
-                              ShapeTag{Material::Rod, true, i}, false);
+                              ShapeTag{Material::Rod, true, i}, true);
       gs.push_back(g);
+      changed = true;
     }
+  return changed;
+}
+
+void PeriodicImages::tie(int i) {
+  auto& gs = ghosts_[size_t(i)];
+  const b2BodyId real = e_.body[size_t(i)];
+  const float share = 1.0f / float(1 + gs.size());
+  b2MassData md{};
+  md.mass = float(e_.mass[size_t(i)]) * share;
+  md.center = {0.0f, 0.0f};
+  md.rotationalInertia = float(e_.inertia[size_t(i)]) * share;
+  b2Body_SetMassData(real, md);
+  for (auto& g : gs) {
+    b2Body_SetMassData(g.body, md);
+    if (B2_IS_NON_NULL(g.joint) && b2Joint_IsValid(g.joint)) b2DestroyJoint(g.joint);
+    b2MotorJointDef jd = b2DefaultMotorJointDef();
+    jd.bodyIdA = real;
+    jd.bodyIdB = g.body;
+    jd.linearOffset = {float(g.sx * lx_), float(g.sy * ly_)};
+    jd.angularOffset = 0.0f;
+    jd.maxForce = 1e30f;
+    jd.maxTorque = 1e30f;
+    jd.correctionFactor = 0.3f;
+    jd.collideConnected = false;
+    g.joint = b2CreateMotorJoint(e_.world, &jd);
+  }
 }
 
 // The rod's centre left the box: it moves by (wx, wy) box lengths. The ghost
@@ -139,31 +128,27 @@ void PeriodicImages::wrap(int i, int wx, int wy) {
   e_.image[size_t(i)][0] -= wx;
   e_.image[size_t(i)][1] -= wy;
   const b2BodyId old = e_.body[size_t(i)];
-  const b2Transform xf = b2Body_GetTransform(old);
-  const b2Vec2 p{float(xf.p.x + wx * lx_), float(xf.p.y + wy * ly_)};
   size_t k = 0;
   while (k < gs.size() && !(gs[k].sx == wx && gs[k].sy == wy)) ++k;
   if (k == gs.size()) {  // no image there (a rod faster than the margin allows)
-    b2Body_SetTransform(old, p, xf.q);
+    const b2Transform xf = b2Body_GetTransform(old);
+    b2Body_SetTransform(old, {float(xf.p.x + wx * lx_), float(xf.p.y + wy * ly_)}, xf.q);
     retag(old, false);
+    for (auto& g : gs) b2DestroyBody(g.body);
+    gs.clear();
+    b2MassData md{float(e_.mass[size_t(i)]), {0.0f, 0.0f}, float(e_.inertia[size_t(i)])};
+    b2Body_SetMassData(old, md);
     return;
   }
-  const b2BodyId nb = gs[k].body;
-  b2Body_SetTransform(nb, p, xf.q);
-  b2Body_SetLinearVelocity(nb, b2Body_GetLinearVelocity(old));
-  b2Body_SetAngularVelocity(nb, b2Body_GetAngularVelocity(old));
-  b2Body_SetLinearDamping(nb, b2Body_GetLinearDamping(old));
-  b2Body_SetAngularDamping(nb, b2Body_GetAngularDamping(old));
-  b2Body_SetLinearDamping(old, 0.0f);
-  b2Body_SetAngularDamping(old, 0.0f);
-  retag(nb, false);
-  retag(old, true);
-  e_.body[size_t(i)] = nb;
+  e_.body[size_t(i)] = gs[k].body;
   gs[k].body = old;
+  retag(e_.body[size_t(i)], false);
+  retag(old, true);
   for (auto& g : gs) {
     g.sx -= wx;
     g.sy -= wy;
   }
+  tie(i);
 }
 
 void PeriodicImages::retag(b2BodyId b, bool ghost) {
