@@ -7,9 +7,6 @@ target_link_libraries(bench-step PRIVATE abrods_core)
 add_executable(bench-free-rod free_rod.cpp)
 target_link_libraries(bench-free-rod PRIVATE abrods_core)
 
-add_executable(bench-proxy-moves proxy_moves.cpp)
-target_link_libraries(bench-proxy-moves PRIVATE abrods_core)
-
 add_executable(bench-kernels kernels.cpp)
 target_link_libraries(bench-kernels PRIVATE abrods_core benchmark::benchmark)
 target_compile_definitions(bench-kernels

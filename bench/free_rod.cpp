@@ -22,7 +22,7 @@
 namespace {
 
 struct Sample {
-  b2Vec2 r;
+  abrods::Vec2d r;
   double a;
 };
 
@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
     auto state = [&] {
       std::vector<Sample> s(n);
       for (size_t i = 0; i < n; ++i)
-        s[i] = {sim.unwrapped_position(int(i)), double(sim.rods()[i].body->GetAngle())};
+        s[i] = {sim.unwrapped_position(int(i)), sim.rods().angle[i]};
       return s;
     };
     const auto t0 = std::chrono::steady_clock::now();

@@ -39,15 +39,12 @@ void BM_SimStep(benchmark::State& st) {
 void BM_RawBox2D(benchmark::State& st) {
   abrods::Sim sim(bulk(int(st.range(0)), st.range(1) / 100.0, "square", "inf"));
   sim.run_for(0.5);
-  const float v = float(sim.species()[0].v), dt = float(sim.dt());
-  auto& rods = sim.rods();
+  const double v = sim.species()[0].v;
+  abrods::Rods& rods = sim.rods();
+  abrods::Engine& engine = sim.engine_for_setup();
   for (auto _ : st) {
-    for (auto& r : rods) {
-      const b2Rot& q = r.body->GetTransform().q;
-      r.body->SetLinearVelocity(v * b2Vec2(q.c, q.s));
-      r.body->SetAngularVelocity(0.0f);
-    }
-    sim.world().Step(dt, 8, 3);
+    for (size_t i = 0; i < rods.size(); ++i) engine.set_velocity(int(i), v * rods.axis(i), 0.0);
+    engine.step(rods);
   }
   st.counters["rod_steps/s"] = benchmark::Counter(double(st.iterations()) * double(rods.size()),
                                                   benchmark::Counter::kIsRate);

@@ -3,7 +3,8 @@
 // starts to fill), then times --bench.measure seconds of steps. Prints one
 // CSV row (header with --bench.header 1):
 //   rods, steps, wall_s, ns_per_rod_step, mrod_steps_per_s, rss_base_kb,
-//   rss_peak_kb, bytes_per_rod, max_overlap_mm, cpu_s, ns_cpu_per_rod_step
+//   rss_peak_kb, bytes_per_rod, max_overlap_mm, cpu_s, ns_cpu_per_rod_step,
+//   p90_overlap_mm, rod_s_per_cpu_s (simulated rod-seconds per CPU-second)
 // cpu_s is this process's user + system time over the timed steps: on a
 // shared machine it leaves out the time other jobs held the core.
 // rss_base is the resident memory before the Sim exists, so bytes_per_rod is
@@ -33,7 +34,7 @@ int main(int argc, char** argv) {
     if (args.num("header", 0) != 0)
       std::puts(
           "rods,steps,wall_s,ns_per_rod_step,mrod_steps_per_s,rss_base_kb,rss_peak_kb,"
-          "bytes_per_rod,max_overlap_mm,cpu_s,ns_cpu_per_rod_step");
+          "bytes_per_rod,max_overlap_mm,cpu_s,ns_cpu_per_rod_step,p90_overlap_mm,rod_s_per_cpu_s");
     const long base = abrods::bench::proc_status_kb("VmRSS");
     abrods::Sim sim(args.scene);
     sim.run_for(args.num("warmup", 1.0));
@@ -47,9 +48,12 @@ int main(int argc, char** argv) {
     const long peak = abrods::bench::proc_status_kb("VmHWM");
     const double n = double(sim.rods().size());
     const double rod_steps = n * double(steps);
-    std::printf("%zu,%ld,%.6f,%.2f,%.4f,%ld,%ld,%.0f,%.5f,%.4f,%.2f\n", sim.rods().size(), steps,
-                wall, 1e9 * wall / rod_steps, rod_steps / wall / 1e6, base, peak,
-                1024.0 * double(peak - base) / n, sim.max_overlap(), cpu, 1e9 * cpu / rod_steps);
+    const auto depth = sim.overlap_depths();
+    const double p90 = depth.empty() ? 0.0 : depth[size_t(0.9 * double(depth.size() - 1))];
+    std::printf("%zu,%ld,%.6f,%.2f,%.4f,%ld,%ld,%.0f,%.5f,%.4f,%.2f,%.5f,%.1f\n", sim.rods().size(),
+                steps, wall, 1e9 * wall / rod_steps, rod_steps / wall / 1e6, base, peak,
+                1024.0 * double(peak - base) / n, depth.empty() ? 0.0 : depth.back(), cpu,
+                1e9 * cpu / rod_steps, p90, rod_steps * sim.dt() / cpu);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "bench-step: " << e.what() << "\n";

@@ -1,10 +1,5 @@
-"""Where the time goes: perf profiles of three scenes, and the broad phase's
-work per rod-step (bench-proxy-moves).
-
-Box2D's own functions are attributed by symbol; Debian's libbox2d hides its
-internal ones (the tree query inlined into b2ContactManager::FindNewContacts,
-the contact solver), so unresolved addresses are summed under the nearest
-exported symbol before them, which is named with a '~'."""
+"""Where the time goes: perf profiles of three scenes (Box2D v3.1 is linked
+statically, so its functions resolve by symbol)."""
 import bisect
 import re
 import shutil
@@ -55,9 +50,9 @@ def measure(ctx):
         if ctx.quick:
             flags = [f if f != "10000" else "300" for f in flags] + (
                 ["--trap.arm", "2", "--box.side", "4"] if "--trap.theta" in flags else [])
-        row = csv_rows(run([ctx.bin("bench-proxy-moves"), *flags, "--bench.warmup", warm,
-                            "--bench.measure", meas], ctx.log))[0]
-        entry = {"scene": label, **row, "profile": ""}
+        row = csv_rows(run([ctx.bin("bench-step"), *flags, "--bench.warmup", warm,
+                            "--bench.measure", meas, "--bench.header", "1"], ctx.log))[0]
+        entry = {"scene": label, "ns_cpu_per_rod_step": row["ns_cpu_per_rod_step"], "profile": ""}
         if shutil.which("perf") and not ctx.quick:
             data = ctx.tmp("perf.data")
             rec = ["perf", "record", "-o", data, "-F", "999", ctx.bin("bench-step"), *flags,
@@ -65,10 +60,7 @@ def measure(ctx):
             run(rec, ctx.log)
             text = subprocess.run(["perf", "report", "-i", data, "--no-children", "--sort", "sym",
                                    "--stdio"], capture_output=True, text=True).stdout
-            lib = next((l.split()[2] for l in subprocess.run(
-                ["ldd", ctx.bin("bench-step")], capture_output=True, text=True).stdout.splitlines()
-                if "box2d" in l), None)
-            entry["profile"] = "; ".join(f"{n} {p:.1f}%" for n, p in top(text, symbols(lib) if lib else []))
-        say(f"profile {label}: {entry['proxy_moves_per_rod_step']} proxy moves per rod-step")
+            entry["profile"] = "; ".join(f"{n} {p:.1f}%" for n, p in top(text, []))
+        say(f"profile {label}: {entry['profile'][:80]}")
         out.append(entry)
     return out

@@ -175,7 +175,8 @@ std::vector<ContactPoint> Engine::contacts() const {
             if (m.points[k].separation < touch) depths.push_back(std::max(0.0f, -m.points[k].separation));
         }
     }
-    for (float d : depths) out.push_back({double(d), p.b >= 0, p.a, p.b});
+    const bool image = p.sx != 0 || p.sy != 0 || p.sxa != 0 || p.sya != 0;
+    for (float d : depths) out.push_back({double(d), p.b >= 0, p.a, p.b, image});
   }
   return out;
 }

@@ -5,7 +5,7 @@
 namespace abrods {
 
 PeriodicImages::PeriodicImages(Engine::Impl& e, double margin)
-    : e_(e), lx_(e.def.lx), ly_(e.def.ly), margin_on_(margin), margin_off_(margin + 1.0) {}
+    : e_(e), lx_(e.def.lx), ly_(e.def.ly), margin_on_(margin), margin_off_(margin + 0.5) {}
 
 bool PeriodicImages::should_collide(b2ShapeId sa, b2ShapeId sb, void*) {
   const ShapeTag a = ShapeTag::of(sa), b = ShapeTag::of(sb);

@@ -3,10 +3,13 @@
 // starts one task per worker that wait for each other: so every task handed
 // out here must be able to run at once. The pool has workers - 1 threads of
 // its own; the thread that calls finish() runs queued ranges too, as worker
-// 0, so `workers` ranges always run concurrently. Results do not depend on
+// 0, so `workers` ranges always run concurrently. Idle threads spin a little
+// before they sleep: Box2D hands out many short tasks per step, and waking a
+// sleeping thread costs more than most of them. Results do not depend on
 // which thread ran a range: Box2D's step is deterministic for any count.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -52,6 +55,7 @@ class TaskPool {
   std::deque<Task> tasks_;  // stable addresses; cleared once every handle is finished
   int unfinished_ = 0;      // handles given out and not yet finished
   bool stop_ = false;
+  std::atomic<int> queued_ranges_{0};  // read without the lock while spinning
 };
 
 }  // namespace abrods

@@ -5,7 +5,6 @@ add_executable(sim_tests
   test_kick_noise.cpp
   test_observables.cpp
   test_periodic.cpp
-  test_contact_projection.cpp
   test_run_and_tumble.cpp
   test_shuffling.cpp
   test_trap_order.cpp

@@ -33,16 +33,15 @@ inline Scene free_rods(int count, double dt, std::vector<std::string> extra) {
 
 // Each rod's displacement along its own axis over one step, over dt (cm/s).
 inline std::vector<double> step_axial_speeds(Sim& sim) {
-  std::vector<b2Vec2> p0, e0;
+  std::vector<Vec2d> p0, e0;
   for (size_t i = 0; i < sim.rods().size(); ++i) {
     p0.push_back(sim.unwrapped_position(int(i)));
-    const b2Rot& q = sim.rods()[i].body->GetTransform().q;
-    e0.push_back({q.c, q.s});
+    e0.push_back(sim.rods().axis(i));
   }
   sim.step();
   std::vector<double> v;
   for (size_t i = 0; i < p0.size(); ++i) {
-    const b2Vec2 d = sim.unwrapped_position(int(i)) - p0[i];
+    const Vec2d d = sim.unwrapped_position(int(i)) - p0[i];
     v.push_back(0.1 * double(d.x * e0[i].x + d.y * e0[i].y) / sim.dt());  // mm -> cm
   }
   return v;

@@ -44,11 +44,11 @@ void check_free_rods(double tau, double diffusion_cm2) {
                   std::to_string(diffusion_cm2), "--contact.rods-collide", "false", "--placement",
                   "overlapping", "--seed", "7"});
   Sim sim(sc);
-  std::vector<b2Vec2> r0;
+  std::vector<abrods::Vec2d> r0;
   std::vector<double> a0;
   for (int i = 0; i < rods; ++i) {
     r0.push_back(sim.unwrapped_position(i));
-    a0.push_back(sim.rods()[size_t(i)].body->GetAngle());
+    a0.push_back(sim.rods().angle[size_t(i)]);
   }
   const double v = 0.34;
   const std::vector<int> lags = {2, 5, steps / 20, steps / 10, steps / 4, steps / 2, steps};
@@ -58,11 +58,11 @@ void check_free_rods(double tau, double diffusion_cm2) {
     done = lag;
     std::vector<double> sq, co;
     for (int i = 0; i < rods; ++i) {
-      const b2Vec2 p = sim.unwrapped_position(i);
+      const abrods::Vec2d p = sim.unwrapped_position(i);
       const double dx = abrods::units::to_cm(p.x - r0[size_t(i)].x);
       const double dy = abrods::units::to_cm(p.y - r0[size_t(i)].y);
       sq.push_back(dx * dx + dy * dy);
-      co.push_back(std::cos(sim.rods()[size_t(i)].body->GetAngle() - a0[size_t(i)]));
+      co.push_back(std::cos(sim.rods().angle[size_t(i)] - a0[size_t(i)]));
     }
     const double t = lag * dt;
     const Moments m = moments(sq), c = moments(co);
@@ -111,16 +111,16 @@ TEST(Inertial, FreeRodRelaxesToItsSpeedAndDiffusesInAngle) {
   Sim sim(sc);
   sim.run_for(0.5);  // 10 tau_m: speed relaxed, angular velocity stationary
   std::vector<double> a0, speed;
-  for (const auto& r : sim.rods()) {
-    a0.push_back(r.body->GetAngle());
-    speed.push_back(abrods::units::to_cm(r.body->GetLinearVelocity().Length()));
+  for (size_t i = 0; i < sim.rods().size(); ++i) {
+    a0.push_back(sim.rods().angle[i]);
+    speed.push_back(abrods::units::to_cm(abrods::length(sim.rods().velocity[i])));
   }
   const Moments v = moments(speed);
   EXPECT_NEAR(v.mean, 0.34, 0.01);
   sim.run_for(1.0);
   std::vector<double> co;
   for (size_t i = 0; i < a0.size(); ++i)
-    co.push_back(std::cos(sim.rods()[i].body->GetAngle() - a0[i]));
+    co.push_back(std::cos(sim.rods().angle[i] - a0[i]));
   const Moments c = moments(co);
   const double t = 1.0;
   const double exact = std::exp(-(t - tau_m * (1.0 - std::exp(-t / tau_m))) / tau);

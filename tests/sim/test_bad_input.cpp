@@ -52,9 +52,12 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"--length 0.001", "--A.length", "0.01 to 10"},
         Case{"--contact.rod-rod-restitution 2", "--contact.rod-rod-restitution", "0 to 1"},
         Case{"--output.average-last 0", "--output.average-last", "0 < share"},
-        Case{"--contact.projection-tolerance 0", "--contact.projection-tolerance",
-             "1e-5 to 0.01 cm"},
-        Case{"--contact.projection-sweeps 0", "--contact.projection-sweeps", "1 to 100000"},
+        Case{"--substeps 0", "--substeps", "1 to 256"},
+        Case{"--threads -1", "--threads", "0 (the machine's cores) to 256"},
+        Case{"--contact.hertz 500", "--contact.hertz", "Box2D's cap"},
+        Case{"--contact.hertz soft", "--contact.hertz", "not a number"},
+        Case{"--contact.push-speed 0", "--contact.push-speed", "0.01 to 100 cm/s"},
+        Case{"--engine.length-units 100", "--engine.length-units", "0.1 to 10"},
         Case{"--placement file", "--placement-file", "PATH"}));
 
 TEST(BadInput, UnknownKeyInSceneFileNamesTheFile) {

@@ -25,7 +25,7 @@ class ArmWatch {
     const auto& t = *sim.trap();
     for (int s : {-1, 1}) {
       const double a = s * t.half_angle;
-      arms_.push_back({t.apex, b2Vec2(float(std::cos(a)), float(std::sin(a))), t.arm, double(s)});
+      arms_.push_back({t.apex, {std::cos(a), std::sin(a)}, t.arm, double(s)});
     }
     side_.assign(sim.rods().size() * 2, 0);
     thickness_ = abrods::units::to_internal(sim.scene().trap.thickness);
@@ -33,7 +33,7 @@ class ArmWatch {
   int crossings(const Sim& sim) {
     for (size_t i = 0; i < sim.rods().size(); ++i)
       for (size_t k = 0; k < arms_.size(); ++k) {
-        const b2Vec2 d = sim.rods()[i].body->GetWorldCenter() - arms_[k].apex;
+        const abrods::Vec2d d = sim.rods().position[i] - arms_[k].apex;
         const double along = d.x * arms_[k].dir.x + d.y * arms_[k].dir.y;
         // Distance from the arm's inner face, positive outward (into the arm).
         const double across = arms_[k].out * (d.x * -arms_[k].dir.y + d.y * arms_[k].dir.x);
@@ -56,7 +56,7 @@ class ArmWatch {
 
  private:
   struct Arm {
-    b2Vec2 apex, dir;
+    abrods::Vec2d apex, dir;
     double length;
     double out;  // +1 if the arm lies to the left of dir, -1 to the right
   };
@@ -80,21 +80,21 @@ void run_stable(abrods::Scene sc, double seconds, double max_overlap_mm = 1.65) 
     ASSERT_EQ(watch.crossings(sim), 0) << "a rod went through a trap arm by step " << k;
   }
   ASSERT_EQ(sim.rods().size(), n);
-  for (const auto& r : sim.rods()) {
-    const b2Vec2 c = r.body->GetWorldCenter();
-    ASSERT_TRUE(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(r.body->GetAngle()));
-    const b2Vec2 v = r.body->GetLinearVelocity();
+  const abrods::Rods& rods = sim.rods();
+  for (size_t i = 0; i < rods.size(); ++i) {
+    const abrods::Vec2d c = rods.position[i], v = rods.velocity[i];
+    ASSERT_TRUE(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(rods.angle[i]));
     ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y));
     if (sim.box().periodic()) {
-      ASSERT_GE(c.x, 0.0f);
-      ASSERT_LT(c.x, float(sim.box().lx));
+      ASSERT_GE(c.x, 0.0);
+      ASSERT_LT(c.x, sim.box().lx);
     } else if (sim.box().type == "square") {
-      ASSERT_GT(c.x, 0.0f);
-      ASSERT_LT(c.x, float(sim.box().lx));
-      ASSERT_GT(c.y, 0.0f);
-      ASSERT_LT(c.y, float(sim.box().ly));
+      ASSERT_GT(c.x, 0.0);
+      ASSERT_LT(c.x, sim.box().lx);
+      ASSERT_GT(c.y, 0.0);
+      ASSERT_LT(c.y, sim.box().ly);
     } else {
-      ASSERT_LT(c.Length(), float(sim.box().radius)) << "a rod left the circular cell";
+      ASSERT_LT(abrods::length(c), sim.box().radius) << "a rod left the circular cell";
     }
   }
   for (const auto& row : sim.recorder().rows())
@@ -111,13 +111,6 @@ TEST(HardCases, NarrowTrapJamsAtTheApex) {
   run_stable(scene_from({"--trap.theta", "20", "--tau", "20"}), 40.0);
 }
 
-TEST(HardCases, NarrowTrapWithProjectionKeepsRodsOutOfTheArms) {
-  // The jam at the apex pressed against two static arms: the projection must
-  // leave no rod-rod or rod-arm overlap beyond Box2D's slop (0.005 mm).
-  run_stable(scene_from({"--trap.theta", "20", "--tau", "20", "--contact.projection", "true"}),
-             40.0, 0.005);
-}
-
 TEST(HardCases, NearlyFlatTrap) {
   run_stable(scene_from({"--trap.theta", "170", "--box.side", "17.55", "--tau", "20"}), 20.0);
 }
@@ -128,15 +121,6 @@ TEST(HardCases, DenseOverlappingStart) {
   run_stable(scene_from({"--trap.enabled", "false", "--box.side", "4", "--area-fraction", "0.6",
                          "--placement", "overlapping", "--tau", "1"}),
              10.0, 4.5);
-}
-
-TEST(HardCases, DenseOverlappingStartWithProjection) {
-  // The same pile with the contact projection: it must untangle it within
-  // the run and end with no overlap deeper than Box2D's slop (0.005 mm).
-  run_stable(
-      scene_from({"--trap.enabled", "false", "--box.side", "4", "--area-fraction", "0.6",
-                  "--placement", "overlapping", "--tau", "1", "--contact.projection", "true"}),
-      10.0, 0.005);
 }
 
 TEST(HardCases, HundredTimesTheSpeedAtTheLargestAllowedStep) {

@@ -29,14 +29,14 @@ void check_kicks(double epsilon, double f, double dt, const std::string& law) {
   const double d_r = abrods::kick_rot_diffusion(sim.species()[0].def);
   const double period = 1.0 / f;
   std::vector<double> a0;
-  for (const auto& r : sim.rods()) a0.push_back(r.body->GetAngle());
+  for (double a : sim.rods().angle) a0.push_back(a);
   double done = 0.0;
   for (double t : {0.25, 0.5, 1.0, 2.0}) {
     sim.run_for(t - done);
     done = t;
     std::vector<double> sq;
     for (size_t i = 0; i < a0.size(); ++i) {
-      const double da = sim.rods()[i].body->GetAngle() - a0[i];  // Box2D's angle is not wrapped
+      const double da = sim.rods().angle[i] - a0[i];  // the rods' angle is continuous
       sq.push_back(da * da);
     }
     const Moments m = moments(sq);

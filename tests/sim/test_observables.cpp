@@ -59,15 +59,33 @@ TEST(Reproducibility, SameSeedSameRunOtherSeedOtherRun) {
     Sim sim(scene_from({"--seed", seed, "--tau", "2", "--duration", "10"}));
     sim.run_for(10.0);
     std::vector<double> state;
-    for (const auto& r : sim.rods()) {
-      state.push_back(r.body->GetWorldCenter().x);
-      state.push_back(r.body->GetAngle());
+    for (size_t i = 0; i < sim.rods().size(); ++i) {
+      state.push_back(sim.rods().position[i].x);
+      state.push_back(sim.rods().angle[i]);
     }
     return state;
   };
   const auto a = run("5"), b = run("5"), c = run("6");
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
+}
+
+// Box2D v3's step is deterministic for any worker count, and the rods'
+// noise is keyed by rod and step: one thread and two give the same run, bit
+// for bit, including across periodic seams and in the jammed trap.
+TEST(Reproducibility, OneThreadAndTwoGiveTheSameRun) {
+  auto run = [](const char* threads) {
+    Sim sim(scene_from({"--seed", "3", "--tau", "20", "--threads", threads}));
+    sim.run_for(20.0);
+    std::vector<double> state;
+    for (size_t i = 0; i < sim.rods().size(); ++i) {
+      state.push_back(sim.rods().position[i].x);
+      state.push_back(sim.rods().position[i].y);
+      state.push_back(sim.rods().angle[i]);
+    }
+    return state;
+  };
+  EXPECT_EQ(run("1"), run("2"));
 }
 
 TEST(Effects, OnlyWhatTheSceneNames) {

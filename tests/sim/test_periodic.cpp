@@ -2,10 +2,10 @@
 // the interior; rods are never lost; unwrapped positions are continuous.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
-#include "contact_geometry.h"
 #include "scene_args.h"
 #include "sim.h"
 #include "units.h"
@@ -39,8 +39,8 @@ std::vector<std::vector<Pose>> trajectory(Scene sc, int steps) {
     sim.step();
     std::vector<Pose> frame;
     for (int i = 0; i < 2; ++i) {
-      const b2Vec2 p = sim.unwrapped_position(i);
-      frame.push_back({p.x, p.y, sim.rods()[size_t(i)].body->GetAngle()});
+      const abrods::Vec2d p = sim.unwrapped_position(i);
+      frame.push_back({p.x, p.y, sim.rods().angle[size_t(i)]});
     }
     out.push_back(frame);
   }
@@ -85,85 +85,68 @@ TEST(Periodic, UnwrappedPositionOfAFreeRodIsContinuous) {
                          "1", "--dt", "0.01"});
   sc.initial_rods = {InitialRod{0, 1.0, 1.0, 0.3}};
   Sim sim(sc);
-  const b2Vec2 p0 = sim.unwrapped_position(0);
+  const abrods::Vec2d p0 = sim.unwrapped_position(0);
   sim.run_for(30.0);  // 10.2 cm: five passes through the box in x
-  const b2Vec2 p = sim.unwrapped_position(0);
+  const abrods::Vec2d p = sim.unwrapped_position(0);
   const double travelled = abrods::units::to_internal(0.34 * 30.0);
   EXPECT_NEAR(p.x - p0.x, travelled * std::cos(0.3), 1e-2);
   EXPECT_NEAR(p.y - p0.y, travelled * std::sin(0.3), 1e-2);
-  const b2Vec2 c = sim.rods()[0].body->GetWorldCenter();
-  EXPECT_GE(c.x, 0.0f);
-  EXPECT_LT(c.x, 20.0f);
-  EXPECT_LE(std::abs(sim.rods()[0].image[0]), 6);
-  EXPECT_NE(sim.rods()[0].image[0], 0);
+  const abrods::Vec2d c = sim.rods().position[0];
+  EXPECT_GE(c.x, 0.0);
+  EXPECT_LT(c.x, 20.0);
+  EXPECT_LE(std::abs(sim.rods().image[0][0]), 6);
+  EXPECT_NE(sim.rods().image[0][0], 0);
 }
 
 namespace {
 
 // Area fraction 0.5 in a 5 cm box, 20 s of noisy motion across the seams;
 // checks that every rod is kept, inside the box, and that the seams were used.
-std::unique_ptr<Sim> dense_run(bool projection) {
+std::unique_ptr<Sim> dense_run(const char* box) {
   Scene sc = scene_from({"--trap.enabled", "false", "--box.side", "5", "--area-fraction", "0.5",
                          "--tau", "1", "--placement", "lattice", "--duration", "20",
-                         "--contact.projection", projection ? "true" : "false"});
+                         "--box.type", box});
   auto sim = std::make_unique<Sim>(sc);
   const size_t n = sim->rods().size();
   EXPECT_GT(n, 350u);
-  int crossed = 0;
   sim->run_for(20.0);
   EXPECT_EQ(sim->rods().size(), n);
-  for (const auto& r : sim->rods()) {
-    const b2Vec2 c = r.body->GetWorldCenter();
+  int crossed = 0;
+  const abrods::Rods& rods = sim->rods();
+  for (size_t i = 0; i < rods.size(); ++i) {
+    const abrods::Vec2d c = rods.position[i];
     EXPECT_TRUE(std::isfinite(c.x) && std::isfinite(c.y));
-    EXPECT_GE(c.x, 0.0f);
-    EXPECT_LT(c.x, 50.0f);
-    EXPECT_GE(c.y, 0.0f);
-    EXPECT_LT(c.y, 50.0f);
-    crossed += r.image[0] != 0 || r.image[1] != 0;
+    EXPECT_GE(c.x, 0.0);
+    EXPECT_LT(c.x, 50.0);
+    EXPECT_GE(c.y, 0.0);
+    EXPECT_LT(c.y, 50.0);
+    crossed += rods.image[i][0] != 0 || rods.image[i][1] != 0;
   }
-  EXPECT_GT(crossed, 10) << "the run must exercise the seams";
+  if (sim->box().periodic()) {
+    EXPECT_GT(crossed, 10) << "the run must exercise the seams";
+  }
   return sim;
 }
 
-// Overlap depths (mm) of the touching points through a periodic image, and inside.
-void seam_and_inside(const Sim& sim, std::vector<double>& seam, std::vector<double>& inside) {
-  abrods::for_each_touching(sim, [&](b2Contact&, const abrods::ContactSide& a,
-                                     const abrods::ContactSide& b, const abrods::FreshContact& f) {
-    const bool image = a.shift.LengthSquared() > 0.0f || b.shift.LengthSquared() > 0.0f;
-    for (int k = 0; k < f.manifold.pointCount; ++k)
-      (image ? seam : inside).push_back(std::max(0.0f, -f.world.separations[k]));
-  });
-}
-
-double mean(const std::vector<double>& v) {
-  double m = 0;
-  for (double x : v) m += x;
-  return m / double(v.size());
+double quantile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[size_t(q * double(v.size() - 1))];
 }
 
 }  // namespace
 
 TEST(Periodic, DenseRunKeepsEveryRodAndSeamsOverlapLikeTheInterior) {
-  const auto sim = dense_run(false);
-  // Box2D's soft solver (no projection) leaves jammed, noisy active rods
-  // overlapping; docs/model.md states the measured depths and this bound:
-  // 90 % of the touching points within three quarters of a rod width.
+  const auto sim = dense_run("periodic");
+  // docs/model.md states the measured depths: at area fraction 0.5 the 90th
+  // percentile stays within a tenth of the slimmest part of the rod.
   const auto depth = sim->overlap_depths();
   ASSERT_GT(depth.size(), 100u);
-  EXPECT_LT(depth[depth.size() * 9 / 10], 0.8) << "90th percentile overlap (mm)";
-  // The seam is no worse than the interior.
+  EXPECT_LT(quantile(depth, 0.9), 0.035) << "90th percentile overlap (mm)";
+  EXPECT_LT(depth.back(), 0.35) << "deepest overlap (mm)";
+  // Pairs that meet across a seam overlap no more than pairs inside.
   std::vector<double> seam, inside;
-  seam_and_inside(*sim, seam, inside);
+  for (const auto& c : sim->contacts()) (c.through_image ? seam : inside).push_back(c.depth);
   ASSERT_GT(seam.size(), 20u);
-  EXPECT_LT(mean(seam), 2.0 * mean(inside) + 0.01) << "mean overlap through images vs inside (mm)";
-}
-
-TEST(Periodic, DenseRunWithProjectionOverlapsNoDeeperThanSlop) {
-  const auto sim = dense_run(true);
-  std::vector<double> seam, inside;
-  seam_and_inside(*sim, seam, inside);
-  ASSERT_GT(seam.size(), 10u);
-  const auto depth = sim->overlap_depths();
-  ASSERT_GT(depth.size(), 100u);
-  EXPECT_LE(depth.back(), 0.005) << "deepest overlap (mm) against Box2D's linear slop";
+  EXPECT_LT(quantile(seam, 0.9), 1.5 * quantile(inside, 0.9) + 0.002)
+      << "90th percentile through images vs inside (mm)";
 }

@@ -23,7 +23,7 @@ TEST(RunAndTumble, BimodalAxialSpeedAndTimeFractions) {
                      "--tumble-time", std::to_string(t_tumble)}));
   ASSERT_NEAR(sim.species()[0].shape.length, 3.5, 1e-9) << "the R&T shape: 3.5 mm";
   std::vector<double> a0;
-  for (const auto& r : sim.rods()) a0.push_back(r.body->GetAngle());
+  for (double a : sim.rods().angle) a0.push_back(a);
 
   std::vector<double> run_share(n, 0.0), low(n, 0.0), high(n, 0.0), middle(n, 0.0);
   for (int k = 0; k < samples; ++k) {
@@ -57,7 +57,7 @@ TEST(RunAndTumble, BimodalAxialSpeedAndTimeFractions) {
   // cycles each rod's direction has forgotten its start.
   std::vector<double> c;
   for (int i = 0; i < n; ++i)
-    c.push_back(std::cos(sim.rods()[size_t(i)].body->GetAngle() - a0[size_t(i)]));
+    c.push_back(std::cos(sim.rods().angle[size_t(i)] - a0[size_t(i)]));
   const Moments cm = moments(c);
   EXPECT_NEAR(cm.mean, 0.0, 4.0 * cm.se) << "orientation memory after tumbles";
 }

@@ -32,11 +32,12 @@ int main(int argc, char** argv) {
     std::fprintf(f, "box %s %.17g %.17g time %.17g rods %zu\n", box.type.c_str(),
                  to_cm(circle ? 2 * box.radius : box.lx), to_cm(circle ? 2 * box.radius : box.ly),
                  sim.time(), sim.rods().size());
-    for (const auto& r : sim.rods()) {
-      const b2Vec2 c = r.body->GetWorldCenter(), v = r.body->GetLinearVelocity();
+    const abrods::Rods& rods = sim.rods();
+    for (size_t i = 0; i < rods.size(); ++i) {
+      const abrods::Vec2d c = rods.position[i], v = rods.velocity[i];
       std::fprintf(f, "%s %.17g %.17g %.17g %.17g %.17g %d %d\n",
-                   sim.species()[size_t(r.species)].def.name.c_str(), to_cm(c.x), to_cm(c.y),
-                   double(r.body->GetAngle()), to_cm(v.x), to_cm(v.y), r.image[0], r.image[1]);
+                   sim.species()[size_t(rods.species[i])].def.name.c_str(), to_cm(c.x), to_cm(c.y),
+                   rods.angle[i], to_cm(v.x), to_cm(v.y), rods.image[i][0], rods.image[i][1]);
     }
     std::fclose(f);
   } catch (const std::exception& e) {
