@@ -59,7 +59,7 @@ po::options_description scene_options() {
     ("momentum-time", po::value<double>()->default_value(0.01), "inertial: momentum relaxation time (s)")
     ("substeps", po::value<int>()->default_value(16), "Box2D soft-step substeps per step (1-256)")
     ("threads", po::value<int>()->default_value(0), "worker threads for Box2D's step (0 = the machine's cores; results are the same for any count)")
-    ("engine.length-units", po::value<double>()->default_value(1.0), "Box2D length units per internal unit (1 mm): scales its slop (0.005), speculative distance (0.02) and AABB margin (0.05) (0.1-10)")
+    ("engine.length-units", po::value<double>()->default_value(10.0), "Box2D's b2SetLengthUnitsPerMeter, per internal unit (1 mm): its slop 0.005, speculative distance 0.02 and AABB margin 0.05 scale with it (0.1-10)")
     ("continuous", po::value<bool>()->default_value(false), "Box2D time of impact against trap and walls (true|false); off: dt is bounded instead")
     ("placement", po::value<std::string>()->default_value("random"), "initial rods: random (no overlaps) | lattice | overlapping | file")
     ("placement-file", po::value<std::string>()->default_value(""), "placement = file: CSV with a header and rows species,x,y,angle (species name, cm, cm, rad)")

@@ -94,7 +94,7 @@ struct Scene {
   double momentum_time = 0.01;          // s, inertial only
   int substeps = 16;           // Box2D soft-step substeps per step
   int threads = 0;             // 0 = the machine's cores
-  double length_units = 1.0;   // b2SetLengthUnitsPerMeter per internal unit (1 mm)
+  double length_units = 10.0;  // b2SetLengthUnitsPerMeter per internal unit (1 mm)
   bool continuous = false;               // Box2D time of impact against static bodies
   std::string placement = "random";      // random | lattice | overlapping | file
   std::string placement_file;            // CSV: species,x,y,angle (cm, rad)

@@ -249,6 +249,10 @@ void Engine::set_angle(int rod, double a) {
   e.angle[size_t(rod)] = a;
 }
 
+size_t Engine::image_bodies() const {
+  return impl_->periodic ? impl_->periodic->ghost_count() : 0;
+}
+
 double Engine::mass(int rod) const { return impl_->mass[size_t(rod)]; }
 double Engine::inertia(int rod) const { return impl_->inertia[size_t(rod)]; }
 
@@ -272,6 +276,7 @@ void Engine::begin_step() {
 void Engine::step(Rods& rods) {
   Impl& e = *impl_;
   b2SetLengthUnitsPerMeter(float(def_.length_units));
+  if (e.periodic) e.periodic->snapshot();
   b2World_Step(e.world, float(def_.dt), def_.substeps);
   for (size_t i = 0; i < e.body.size(); ++i)
     e.angle[i] = e.continuous_angle(int(i), b2Body_GetRotation(e.body[i]));

@@ -105,7 +105,9 @@ std::vector<ContactPoint> Engine::contacts() const {
     int sxa, sya;  // shift of rod a's image that met a static shape
   };
   std::vector<Pair> pairs;
-  const float touch = 0.005f * float(def_.length_units);  // Box2D's linear slop
+  // Touching: closer than Box2D's linear slop at one unit per millimetre, a
+  // fixed 0.005 mm, so that the statistics do not move with the length units.
+  const float touch = 0.005f;
   auto query_body = [&](int rod, b2BodyId body, int sxa, int sya) {
     b2ShapeId shapes[8];
     const int n = b2Body_GetShapes(body, shapes, 8);

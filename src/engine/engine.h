@@ -21,7 +21,7 @@ struct EngineDef {
   double contact_hertz = 200.0;  // contact stiffness (Hz); Box2D caps it at 0.125 substeps / dt
   double damping_ratio = 10.0;   // contact damping ratio
   double push_speed = 20.0;      // internal units/s: fastest overlap recovery
-  double length_units = 1.0;     // b2SetLengthUnitsPerMeter: tolerances per internal unit
+  double length_units = 10.0;    // b2SetLengthUnitsPerMeter: tolerances per internal unit
   int threads = 1;
   bool continuous = false;  // time of impact against static bodies
   bool rods_collide = true;
@@ -76,6 +76,8 @@ class Engine {
 
   // Every touching contact point at the exact current poses.
   std::vector<ContactPoint> contacts() const;
+  // Periodic image bodies that exist now (0 in a walled box: none are made).
+  size_t image_bodies() const;
 
   const EngineDef& def() const { return def_; }
   static std::string version();  // "Box2D 3.1.1 (SSE2)"

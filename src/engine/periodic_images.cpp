@@ -28,13 +28,32 @@ void PeriodicImages::clear() {
   }
 }
 
+size_t PeriodicImages::ghost_count() const {
+  size_t n = 0;
+  for (const auto& gs : ghosts_) n += gs.size();
+  return n;
+}
+
+bool PeriodicImages::touches_through_two(int i) const {
+  b2ContactData one[1];
+  if (b2Body_GetContactData(e_.body[size_t(i)], one, 1) == 0) return false;
+  for (const auto& g : ghosts_[size_t(i)])
+    if (b2Body_GetContactData(g.body, one, 1) > 0) return true;
+  return false;
+}
+
 void PeriodicImages::before_step() {
   for (size_t i = 0; i < ghosts_.size(); ++i) {
     const b2BodyId b = e_.body[i];
     const b2Transform xf = b2Body_GetTransform(b);
     auto& gs = ghosts_[i];
     if (gs.empty() && !near_edge(xf.p, margin_on_)) continue;
-    if (update_ghost_set(int(i), xf.p)) tie(int(i));
+    const bool changed = update_ghost_set(int(i), xf.p);
+    const bool want_tied = !gs.empty() && touches_through_two(int(i));
+    if (want_tied && (changed || !tied_[i]))
+      tie(int(i));
+    else if (!want_tied && tied_[i])
+      untie(int(i));
     const b2Vec2 v = b2Body_GetLinearVelocity(b);
     const float w = b2Body_GetAngularVelocity(b);
     for (auto& g : gs) {
@@ -45,8 +64,52 @@ void PeriodicImages::before_step() {
   }
 }
 
+void PeriodicImages::snapshot() {
+  for (auto& gs : ghosts_)
+    for (auto& g : gs) {
+      const b2Transform xf = b2Body_GetTransform(g.body);
+      g.c0 = xf.p;
+      g.q0 = xf.q;
+      g.v0 = b2Body_GetLinearVelocity(g.body);
+      g.w0 = b2Body_GetAngularVelocity(g.body);
+    }
+}
+
+// Adds the contact response of every ghost of an untied rod to the rod.
+void PeriodicImages::merge(int i) {
+  const float h = float(e_.def.dt);
+  b2Vec2 dv{0.0f, 0.0f}, dc{0.0f, 0.0f};
+  float dw = 0.0f, da = 0.0f;
+  bool any = false;
+  for (const auto& g : ghosts_[size_t(i)]) {
+    // An untied ghost feels no force and no damping: without contacts Box2D
+    // moves it to exactly c0 + h v0, turned by h w0.
+    const b2Transform xf = b2Body_GetTransform(g.body);
+    const b2Vec2 ddc = b2Sub(xf.p, b2MulAdd(g.c0, h, g.v0));
+    const float dda = float(turn_between(g.q0, xf.q)) - h * g.w0;
+    const b2Vec2 ddv = b2Sub(b2Body_GetLinearVelocity(g.body), g.v0);
+    const float ddw = b2Body_GetAngularVelocity(g.body) - g.w0;
+    if (ddc.x != 0.0f || ddc.y != 0.0f || dda != 0.0f || ddv.x != 0.0f || ddv.y != 0.0f ||
+        ddw != 0.0f) {
+      any = true;
+      dv = b2Add(dv, ddv);
+      dc = b2Add(dc, ddc);
+      dw += ddw;
+      da += dda;
+    }
+  }
+  if (!any) return;
+  const b2BodyId b = e_.body[size_t(i)];
+  const double a = e_.angle[size_t(i)] + double(da);
+  b2Body_SetTransform(b, b2Add(b2Body_GetPosition(b), dc), rot_of(a));
+  e_.angle[size_t(i)] = a;
+  b2Body_SetLinearVelocity(b, b2Add(b2Body_GetLinearVelocity(b), dv));
+  b2Body_SetAngularVelocity(b, b2Body_GetAngularVelocity(b) + dw);
+}
+
 void PeriodicImages::after_step() {
   for (size_t i = 0; i < ghosts_.size(); ++i) {
+    if (!ghosts_[i].empty() && !tied_[i]) merge(int(i));
     const b2Vec2 c = b2Body_GetPosition(e_.body[i]);
     // A body wraps only once its centre is kSlack beyond an edge, so that a
     // rod pressed against others across a seam does not swap roles (and lose
@@ -89,7 +152,7 @@ bool PeriodicImages::update_ghost_set(int i, b2Vec2 c) {
       g.sy = sy;
       const Vec2d p{c.x + sx * lx_, c.y + sy * ly_};
       g.body = e_.create_body(*e_.shape[size_t(i)], p, e_.angle[size_t(i)],
-                              ShapeTag{Material::Rod, true, i}, true);
+                              ShapeTag{Material::Rod, true, i}, false);
       gs.push_back(g);
       changed = true;
     }
@@ -105,8 +168,11 @@ void PeriodicImages::tie(int i) {
   md.center = {0.0f, 0.0f};
   md.rotationalInertia = float(e_.inertia[size_t(i)]) * share;
   b2Body_SetMassData(real, md);
+  const float damping = b2Body_GetLinearDamping(real);
   for (auto& g : gs) {
     b2Body_SetMassData(g.body, md);
+    b2Body_SetLinearDamping(g.body, damping);  // every copy damped as the rod
+    b2Body_SetAngularDamping(g.body, damping);
     if (B2_IS_NON_NULL(g.joint) && b2Joint_IsValid(g.joint)) b2DestroyJoint(g.joint);
     b2MotorJointDef jd = b2DefaultMotorJointDef();
     jd.bodyIdA = real;
@@ -119,6 +185,20 @@ void PeriodicImages::tie(int i) {
     jd.collideConnected = false;
     g.joint = b2CreateMotorJoint(e_.world, &jd);
   }
+  tied_[size_t(i)] = 1;
+}
+
+void PeriodicImages::untie(int i) {
+  const b2MassData md{float(e_.mass[size_t(i)]), {0.0f, 0.0f}, float(e_.inertia[size_t(i)])};
+  b2Body_SetMassData(e_.body[size_t(i)], md);
+  for (auto& g : ghosts_[size_t(i)]) {
+    if (B2_IS_NON_NULL(g.joint) && b2Joint_IsValid(g.joint)) b2DestroyJoint(g.joint);
+    g.joint = b2_nullJointId;
+    b2Body_SetMassData(g.body, md);
+    b2Body_SetLinearDamping(g.body, 0.0f);  // free flight is then exactly c0 + h v0
+    b2Body_SetAngularDamping(g.body, 0.0f);
+  }
+  tied_[size_t(i)] = 0;
 }
 
 // The rod's centre left the box: it moves by (wx, wy) box lengths. The ghost
@@ -136,19 +216,27 @@ void PeriodicImages::wrap(int i, int wx, int wy) {
     retag(old, false);
     for (auto& g : gs) b2DestroyBody(g.body);
     gs.clear();
-    b2MassData md{float(e_.mass[size_t(i)]), {0.0f, 0.0f}, float(e_.inertia[size_t(i)])};
-    b2Body_SetMassData(old, md);
+    untie(i);
     return;
   }
-  e_.body[size_t(i)] = gs[k].body;
+  const b2BodyId nb = gs[k].body;
+  b2Body_SetLinearDamping(nb, b2Body_GetLinearDamping(old));
+  b2Body_SetAngularDamping(nb, b2Body_GetAngularDamping(old));
+  e_.body[size_t(i)] = nb;
   gs[k].body = old;
-  retag(e_.body[size_t(i)], false);
+  retag(nb, false);
   retag(old, true);
   for (auto& g : gs) {
     g.sx -= wx;
     g.sy -= wy;
   }
-  tie(i);
+  // The new real body keeps the rod's damping; the roles (and joints) are
+  // set again from scratch.
+  if (tied_[size_t(i)]) {
+    tie(i);
+  } else {
+    untie(i);
+  }
 }
 
 void PeriodicImages::retag(b2BodyId b, bool ghost) {

@@ -96,7 +96,8 @@ TEST(Effects, OnlyWhatTheSceneNames) {
     return std::find(v.begin(), v.end(), n) != v.end();
   };
   EXPECT_TRUE(has(names, "trap"));
-  EXPECT_TRUE(has(names, "periodic-box"));
+  plain.run_for(1.0);
+  EXPECT_GT(plain.engine().image_bodies(), 0u) << "periodic images near the seams";
   EXPECT_TRUE(has(names, "propulsion"));
   EXPECT_TRUE(has(names, "rotational-diffusion"));
   EXPECT_FALSE(has(names, "translational-diffusion"));
@@ -106,8 +107,9 @@ TEST(Effects, OnlyWhatTheSceneNames) {
   const auto w = walled.effect_names();
   EXPECT_TRUE(has(w, "square-wall"));
   EXPECT_TRUE(has(w, "translational-diffusion"));
-  EXPECT_FALSE(has(w, "periodic-box"));
   EXPECT_FALSE(has(w, "rotational-diffusion"));
+  walled.run_for(1.0);
+  EXPECT_EQ(walled.engine().image_bodies(), 0u) << "a walled box makes no periodic images";
 }
 
 TEST(RodShapes, AreasOfTheOutlines) {
