@@ -54,7 +54,3 @@ set_source_files_properties(engine/box2d_engine.cpp PROPERTIES
 
 add_executable(abrods main.cpp)
 target_link_libraries(abrods PRIVATE abrods_core)
-if(EXISTS /tmp/dbg/deep.cpp)
-  add_executable(dbg-deep /tmp/dbg/deep.cpp)
-  target_link_libraries(dbg-deep PRIVATE abrods_core)
-endif()
