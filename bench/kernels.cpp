@@ -24,7 +24,8 @@ abrods::Scene bulk(int n, double phi, const char* box, const char* tau) {
   // The built-in default scene has a trap and a fill; bench/scenes/bulk.ini neither.
   const char* argv[] = {"bench",      "--config",    ABRODS_BULK_INI, "--count", ns.c_str(),
                         "--box.side", ss.c_str(),    "--box.type",    box,       "--tau",
-                        tau,          "--placement", "lattice",       "-q"};
+                        tau,          "--placement", "lattice",       "--threads",
+                        "1",          "-q"};
   return *abrods::parse_scene(int(sizeof(argv) / sizeof(*argv)), argv);
 }
 

@@ -3,14 +3,15 @@
 free_rod: dilute rods (400 in a 200 cm square, ~0.07 encounters per rod per
 run) at tau = 0.16 s, the paper's capture time, where the noise per step is
 largest; MSD and orientation correlation against the exact active-Brownian
-results, as a function of dt (no contacts: iterations play no part).
+results, as a function of dt (no contacts: substeps play no part).
 
 trap: eta(t) of a smaller copy of the default scene (90-degree trap with
 3 cm arms in a 6 cm periodic box, ~165 rods at fill 1.2, 100 s: the full
 scene's dt/8 reference alone would take ~15 minutes on this shared machine)
-against a reference run at dt/8 = 0.00125 s with 8/3 iterations, as a
-function of dt and of the velocity/position iterations, six seeds per
-setting (the same six everywhere). Trajectories are chaotic, so settings are
+against a reference run at dt/8 = 0.00125 s with 16 substeps, as a
+function of dt, of Box2D's substeps, of the contact stiffness (--contact.hertz)
+and of the length units (--engine.length-units), six seeds per setting (the
+same six everywhere). Trajectories are chaotic, so settings are
 compared through their seed means: of the eta(t) curve (with the noise floor
 that the seed-to-seed spread alone would give) and of eta over the last half."""
 import math
@@ -66,16 +67,18 @@ def trap(ctx):
     base = ["--duration", dur, "--output.sample-every", "1", "--momentum-time", "1"]
     base += ["--trap.arm", "2", "--box.side", "4"] if ctx.quick else ["--trap.arm", "3", "--box.side", "6"]
     ref_dt = 0.01 / 8
-    settings = [(ref_dt, 8, 3)] + ([(0.01, 8, 3), (0.02, 8, 3)] if ctx.quick else (
-        [(dt, 8, 3) for dt in (0.02, 0.01, 0.005)] +
-        [(dt, vi, pi) for dt in (0.02, 0.01) for vi, pi in ((2, 1), (16, 6))]))
+    # (dt, substeps, contact hertz, length units); the defaults are 16, auto, 10.
+    settings = [(ref_dt, 16, "auto", 10)] + ([(0.01, 16, "auto", 10), (0.02, 4, "auto", 10)] if ctx.quick else (
+        [(dt, 16, "auto", 10) for dt in (0.02, 0.01, 0.005)] +
+        [(dt, ss, "auto", 10) for dt in (0.02, 0.01) for ss in (4, 32)] +
+        [(0.01, 16, "30", 10), (0.01, 16, "auto", 1)]))
     jobs = [(st, seed) for st in settings for seed in range(1, seeds + 1)]
 
     def one(job):
-        (dt, vi, pi), seed = job
-        return job, eta_run(ctx, f"{dt}-{vi}-{pi}-{seed}", base + [
-            "--dt", str(dt), "--velocity-iterations", str(vi), "--position-iterations", str(pi),
-            "--seed", str(seed)])
+        (dt, ss, hz, lu), seed = job
+        return job, eta_run(ctx, f"{dt}-{ss}-{hz}-{lu}-{seed}", base + [
+            "--dt", str(dt), "--substeps", str(ss), "--contact.hertz", str(hz),
+            "--engine.length-units", str(lu), "--threads", "1", "--seed", str(seed)])
 
     # Two at a time on the two cores; each run's cost is its own wall clock.
     with ThreadPoolExecutor(max_workers=2) as pool:
@@ -102,10 +105,10 @@ def trap(ctx):
         err = sum(abs(s["mean"][t] - ref["mean"][t]) for t in range(n)) / n
         # E|x| of a zero-mean Gaussian difference of two seed means, averaged over t.
         floor = sum(math.sqrt(2 / math.pi * (s["var"][t] + ref["var"][t]) / seeds) for t in range(n)) / n
-        dt, vi, pi = st
-        say(f"trap dt={dt} it={vi}/{pi}: mean |d eta(t)| {err:.4f} (floor {floor:.4f}), late eta "
+        dt, ss, hz, lu = st
+        say(f"trap dt={dt} substeps={ss} hertz={hz} length-units={lu}: mean |d eta(t)| {err:.4f} (floor {floor:.4f}), late eta "
             f"{s['late']:.3f} +- {s['late_se']:.3f}, {s['wall']:.1f} s")
-        out.append({"dt": dt, "vel_it": vi, "pos_it": pi, "seeds": seeds,
+        out.append({"dt": dt, "substeps": ss, "hertz": hz, "length_units": lu, "seeds": seeds,
                     "role": "reference" if st == settings[0] else "setting",
                     "eta_curve_err": f"{err:.4f}", "eta_curve_floor": f"{floor:.4f}",
                     "eta_late": f"{s['late']:.4f}", "eta_late_se": f"{s['late_se']:.4f}",

@@ -21,8 +21,6 @@ VARIANTS = [
                                                             "--output.snapshot-every", "1"]),
     ("+ snapshots every step", "--output.snapshot-every 0.01",
      ["--output.snapshot", "@xyz", "--output.snapshot-every", "0.01"]),
-    ("+ contact projection", "--contact.projection true: overlaps pushed below the slop",
-     ["--contact.projection", "true"]),
     ("inertial, v = 0.34", "--dynamics inertial (propulsion as a force)", ["--dynamics", "inertial"]),
     ("inertial, v = 0", "--dynamics inertial --v 0: propulsion not created",
      ["--dynamics", "inertial", "--v", "0"]),
@@ -42,7 +40,7 @@ def measure(ctx):
             flags = [ctx.scene("paper-notrap.ini") if f == "@notrap" else
                      str(count or 372) if f == "@count" else
                      ctx.tmp("snap.xyz") if f == "@xyz" else f for f in flags]
-            cmd = [ctx.bin("bench-step"), *flags, "--bench.header", "1",
+            cmd = [ctx.bin("bench-step"), *flags, "--threads", "1", "--bench.header", "1",
                    "--bench.warmup", warm, "--bench.measure", meas]
             if ctx.quick:  # a small trap and box: ~74 rods
                 cmd += ["--trap.arm", "2", "--box.side", "4"]

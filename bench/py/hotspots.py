@@ -46,7 +46,7 @@ def measure(ctx):
         trap = "--trap.theta" in flags
         # The trap needs a minute to fill; bulk scenes are steady after a second.
         warm, meas = ("0.1", "0.1") if ctx.quick else ("60", "5") if trap else ("1", "1")
-        flags = [ctx.scene("bulk.ini") if f == "@bulk" else f for f in flags]
+        flags = [ctx.scene("bulk.ini") if f == "@bulk" else f for f in flags] + ["--threads", "1"]
         if ctx.quick:
             flags = [f if f != "10000" else "300" for f in flags] + (
                 ["--trap.arm", "2", "--box.side", "4"] if "--trap.theta" in flags else [])

@@ -91,7 +91,7 @@ def lammps(n, phi, steps, tmp, seed=1):
 
 def abrods(build, n, phi, steps):
     cmd = [os.path.join(build, "bench", "bench-step"), "-c", os.path.join(ROOT, "bench", "scenes", "bulk.ini"),
-           "--count", str(n), "--box.side", f"{side_for(n, phi):.4f}", "--bench.header", "1",
+           "--threads", "1", "--count", str(n), "--box.side", f"{side_for(n, phi):.4f}", "--bench.header", "1",
            "--bench.warmup", "1", "--bench.measure", f"{steps * 0.01:g}"]
     row = csv_rows(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)[0]
     return float(row["ns_cpu_per_rod_step"]), " ".join(cmd).replace(ROOT + "/", "")

@@ -43,11 +43,13 @@ def work_precision(free, trap, path):
     ax[0].set_ylabel("error")
     ax[0].set_title("free rod, tau = 0.16 s", fontsize=9)
     settings = [r for r in trap if r["role"] == "setting"]
-    for it, mark in (("2/1", "v"), ("8/3", "o"), ("16/6", "^")):
-        sel = [r for r in settings if f"{r['vel_it']}/{r['pos_it']}" == it]
+    groups = sorted({(r["substeps"], r["hertz"], r["length_units"]) for r in settings})
+    for g, mark in zip(groups, "osv^<>dp"):
+        sel = [r for r in settings if (r["substeps"], r["hertz"], r["length_units"]) == g]
+        it = f"{g[0]} substeps, {g[1]} Hz, LU {g[2]}"
         xs = [float(r["wall_s_per_run"]) for r in sel]
         line, = ax[1].loglog(xs, [max(1e-4, float(r["eta_curve_err"])) for r in sel], mark + "-",
-                             label=f"iterations {it}")
+                             label=it)
         ax[1].loglog(xs, [float(r["eta_curve_floor"]) for r in sel], mark, mfc="none",
                      color=line.get_color(), alpha=0.6)
         for r in sel:

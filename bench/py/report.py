@@ -152,8 +152,8 @@ def write(data, out, quick=False):
         except ImportError:
             pass
         L += ["## Scaling in N", "",
-              "Bulk scene `bench/scenes/bulk.ini` (periodic box, no trap, tau 20 s, dt 0.01 s, 8/3 "
-              "iterations), random placement, box side for the area fraction phi. " + source("scaling"), "",
+              "Bulk scene `bench/scenes/bulk.ini` (periodic box, no trap, tau 20 s, dt 0.01 s, 16 "
+              "substeps, one thread), random placement, box side for the area fraction phi. " + source("scaling"), "",
               table(sc, ["n", "phi", "ns_cpu_per_rod_step", "mrod_steps_per_cpu_s", "ns_per_rod_step",
                          "bytes_per_rod", "max_overlap_mm"],
                     ["N", "phi", "CPU ns / rod-step", "M rod-steps / CPU-s", "wall ns / rod-step",
@@ -161,18 +161,13 @@ def write(data, out, quick=False):
               "![scaling](figures/bench-scaling.png)", ""]
     if hs:
         L += ["## Where the time goes", "",
-              "perf profiles (self time; `~name` = addresses in Debian's libbox2d with hidden symbols, "
-              "summed under the exported function before them, e.g. `~b2ContactManager::FindNewContacts` "
-              "is the broad-phase tree query inlined into it) and the broad phase's work counted by "
-              "`bench-proxy-moves`. " + source("hotspots"), "",
-              table(hs, ["scene", "proxy_moves_per_rod_step", "contacts_per_rod", "touching_per_rod"],
-                    ["scene", "proxy moves / rod-step", "pairs (fat AABBs overlap) / rod",
-                     "touching / rod"]), ""]
+              "perf profiles (self time, `perf report --no-children --sort sym`; Box2D v3.1 is linked "
+              "statically, so its functions resolve by name). " + source("hotspots"), "",
+              table(hs, ["scene", "ns_cpu_per_rod_step"], ["scene", "CPU ns / rod-step"]), ""]
         for r in hs:
             if r["profile"]:
                 L += [f"- **{r['scene']}**: {r['profile']}"]
         L += [""]
-    L += [open(os.path.join(os.path.dirname(__file__), "notes_where.md")).read(), ""]
     if ke:
         L += ["## Cost of the abrods layer: Sim::step against a bare Box2D loop", "",
               "`bench-kernels` (Google Benchmark): the same world, stepped by `Sim::step` or by a bare "
@@ -225,17 +220,17 @@ def write(data, out, quick=False):
               "A smaller copy of the default scene (90-degree trap with 3 cm arms in a 6 cm periodic box, "
               "~165 rods at fill 1.2) for 100 s, eta sampled every 1 s, "
               f"{tr[0].get('seeds', '?')} seeds per setting (the same seeds everywhere), against the "
-              "reference dt = 0.00125 s with 8/3 iterations. Trajectories are chaotic, so a setting is "
+              "reference dt = 0.00125 s with 16 substeps. Trajectories are chaotic, so a setting is "
               "judged by its seed means: the mean over t of |<eta(t)> - <eta_ref(t)>| next to the noise "
               "floor that the seed-to-seed spread alone gives it (E|x| of the difference of two seed "
               "means), and the mean eta over the last 50 s against the reference's, with its standard "
               "error. Overlap: the 90th percentile over touching points at the end (exact poses). "
               "Time: wall time of a run's steps, two runs at a time on the two cores. "
               + source("trap_accuracy"), "",
-              table(tr, ["role", "dt", "vel_it", "pos_it", "eta_curve_err", "eta_curve_floor",
+              table(tr, ["role", "dt", "substeps", "hertz", "length_units", "eta_curve_err", "eta_curve_floor",
                          lambda r: f"{r['eta_late']} ({r['eta_late_diff']} +- {r['eta_late_diff_se']})",
                          "overlap_p90_mm", "wall_s_per_run"],
-                    ["run", "dt (s)", "vel. it.", "pos. it.", "mean abs(<eta> - <eta_ref>)",
+                    ["run", "dt (s)", "substeps", "contact Hz", "length units", "mean abs(<eta> - <eta_ref>)",
                      "noise floor", "late eta (minus ref +- s.e.)", "overlap p90 (mm)", "wall (s)"]), ""]
     if fr or tr:
         L += ["![work-precision](figures/bench-work-precision.png)", "",

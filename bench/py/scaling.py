@@ -19,7 +19,7 @@ def measure(ctx):
                 continue  # one round: placing 1e5 rods at phi = 0.4 alone takes minutes
             # About 2e6 rod-steps per point (0.2e6 quick), at least 20 steps.
             measure_s = max(0.2, min(4.0, (2e5 if ctx.quick else 2e6) / n * 0.01))
-            cmd = [ctx.bin("bench-step"), "-c", ctx.scene("bulk.ini"), "--count", str(n),
+            cmd = [ctx.bin("bench-step"), "-c", ctx.scene("bulk.ini"), "--threads", "1", "--count", str(n),
                    "--box.side", f"{side_for(n, phi):.4f}", "--bench.header", "1",
                    "--bench.warmup", "0.2" if ctx.quick else "1", "--bench.measure", f"{measure_s:g}"]
             row = csv_rows(run(cmd, ctx.log if r == 0 else None))[0]
