@@ -61,3 +61,32 @@ def work_precision(free, trap, path):
     seeds = trap[0].get("seeds", "?")
     ax[1].set_title(f"small trap scene vs dt/8 ({seeds} seeds each)", fontsize=9)
     save(fig, ax, path, legend_size=7)
+
+
+def port_work_precision(rows, path):
+    """Overlap (p90 and max, mm) against speed (rod-seconds per CPU-second) on
+    the filled default trap: v3 settings by dt and substeps, 2.4.1 in black."""
+    fig, ax = plt.subplots(1, 2, figsize=(10, 4))
+    v3 = [r for r in rows if r["engine"] == "v3"]
+    groups = sorted({(r["dt"], r["hertz"], r["length_units"]) for r in v3})
+    for g, mark in zip(groups, "osv^<>dph"):
+        sel = sorted([r for r in v3 if (r["dt"], r["hertz"], r["length_units"]) == g],
+                     key=lambda r: int(r["substeps"]))
+        lab = f"v3 dt {g[0]}, hertz {g[1]}, length units {g[2]}"
+        for a, col in zip(ax, ("p90_overlap_mm", "max_overlap_mm")):
+            xs = [float(r["rod_s_per_cpu_s"]) for r in sel]
+            ys = [float(r[col]) for r in sel]
+            a.loglog(xs, ys, mark + "-", label=lab)
+            for r, x, y in zip(sel, xs, ys):
+                a.annotate(f"{r['substeps']}", (x, y), fontsize=6, xytext=(2, 2), textcoords="offset points")
+    for r in [r for r in rows if r["engine"] == "2.4.1"]:
+        for a, col in zip(ax, ("p90_overlap_mm", "max_overlap_mm")):
+            a.loglog([float(r["rod_s_per_cpu_s"])], [float(r[col])], "k*", ms=10,
+                     label=f"2.4.1 (06ec24f) dt {r['dt']}, 8/3 iterations")
+    ax[0].set_ylabel("overlap, 90th percentile (mm)")
+    ax[1].set_ylabel("overlap, deepest (mm)")
+    for a in ax:
+        a.set_xlabel("simulated rod-seconds per CPU-second")
+    ax[0].set_title("filled 90-degree trap, 372 rods (labels: substeps)", fontsize=9)
+    ax[1].set_title("same runs", fontsize=9)
+    save(fig, ax, path, legend_size=6)

@@ -7,6 +7,8 @@ import platform
 import subprocess
 
 from common import read_csv
+import report_baseline
+import report_port
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 
@@ -43,7 +45,8 @@ def machine(data):
               "memory-bandwidth contention (and, above 2, a share of a core). " if busy else
               "No part ran with other jobs on the cores beyond the benchmark's own. ")
     return (f"- Machine: {cpu}, {os.cpu_count()} cores (a VM), {platform.system()} {platform.release()}; "
-            f"g++ {gxx} -O3 (CMake Release), Debian Box2D {box2d}.\n"
+            f"g++ {gxx} -O3 (CMake Release); Box2D v3.1.1 built from source for v3, Debian Box2D {box2d} for "
+            "the 2.4.1 baseline.\n"
             f"- **Load.** 1-minute load average at the start and end of each part: {loads}. " + shared +
             "Costs are CPU time of the process (getrusage; LAMMPS: loop time x its CPU share) unless a "
             "table says wall, and comparisons are ratios of runs alternated in one session.")
@@ -79,88 +82,49 @@ def write(data, out, quick=False):
     L = ["# Performance", ""]
     if quick:
         L += ["(bench/run --quick: tiny sizes, numbers meaningless; this file only checks the report.)", ""]
-    L += ["How fast abrods is, where the time goes, what each effect and each bit of accuracy costs.",
+    L += ["How fast abrods is on Box2D v3.1.1 (built from source, `cmake/box2d.cmake`), against the "
+          "Box2D 2.4.1 build it was ported from (commit 06ec24f), and the port's targets. "
           "Written by `bench/run` from the CSVs in `docs/data/bench/` (re-run a part with "
-          "`bench/run --force PART`; `bench/run --quick` is the ctest `bench.run_quick`).", "",
+          "`bench/run --force PART`; `bench/run --quick` is the ctest `bench.run_quick`). Every number "
+          "below is read from a committed CSV, and the commands that made it are shown beside it.", "",
           "## Machine and method", "", machine(data),
-          "- A *rod-step* is one rod advanced by one step; cost per rod-step = CPU time of the steps "
-          "/ (rods x steps), after a warm-up, setup (placement) excluded.", ""]
+          "- Builds: v3 = a git worktree of the commit named in each part's commands (`/tmp/v3`, "
+          "`cmake -DCMAKE_BUILD_TYPE=Release -DABRODS_BUILD_TESTS=OFF`), 2.4.1 = a worktree of 06ec24f "
+          "(`/tmp/baseline`, same flags, Debian's libbox2d-dev 2.4.1); see bench/README.md.",
+          "- A *rod-step* is one rod advanced by one step of dt; cost per rod-step = CPU time of the "
+          "measured steps / (rods x steps), after a warm-up, placement excluded. Speed = simulated "
+          "rod-seconds per CPU-second = rods x steps x dt / CPU time, always given with the overlap "
+          "it was reached at.", ""]
     sc, ef, fr, tr = (load(data, n) for n in ("scaling", "effects", "free_rod", "trap_accuracy"))
     lr, sw, pe, ke, hs = (load(data, n) for n in ("long_run", "sweep", "peer", "kernels", "hotspots"))
     sf = load(data, "sweep_full")
-
-    L += ["## Targets (issue 5)", ""]
-    t = []
-    if sc:
-        a, b = pick(sc, n=1000, phi=0.1), pick(sc, n=1000, phi=0.4)
-        if a and b:
-            ok = float(a["mrod_steps_per_cpu_s"]) >= 3 and float(b["mrod_steps_per_cpu_s"]) >= 1.5
-            t.append(("1. >= 3 M rod-steps/s at phi 0.1, >= 1.5 M at 0.4, N = 10^3, one core",
-                      f"{a['mrod_steps_per_cpu_s']} M and {b['mrod_steps_per_cpu_s']} M per CPU-second",
-                      "yes" if ok else "no"))
-        for phi in ("0.1", "0.4"):
-            lo, hi = pick(sc, n=1000, phi=phi), pick(sc, n=100000, phi=phi)
-            if lo and hi:
-                ratio = float(hi["ns_cpu_per_rod_step"]) / float(lo["ns_cpu_per_rod_step"])
-                t.append((f"2. cost at N = 10^5 within 1.5x of N = 10^3 (phi {phi})", f"{ratio:.2f}x",
-                          "yes" if ratio <= 1.5 else "no"))
-        big = [r for r in sc if r["n"] == "100000"]
-        if big:
-            worst = max(float(r["bytes_per_rod"]) for r in big)
-            t.append(("3. peak RSS <= 2 KB per rod at 10^5", f"{worst:.0f} bytes per rod (worst density)",
-                      "yes" if worst <= 2048 else "no"))
-    if lr:
-        r = lr[0]
-        t.append(("4a. paper's long run (2700 s, 115 deg) < 30 s wall, one core",
-                  f"~{r['cpu_2700_s_extrapolated']} s CPU (3x a {r['duration_s']} s run)",
-                  "yes" if float(r["cpu_2700_s_extrapolated"]) < 30 else "no"))
-    if sw:
-        r = sw[0]
-        w, sp = float(r["sweep_wall_s_two_cores_estimated"]), float(r["speedup_P2"])
-        t.append(("4b. 15 angles x 4 seeds < 10 min on two cores, >= 1.8x one core",
-                  f"~{w:.0f} s (x{60 / int(r['subset_runs']) * 300 / float(r['subset_duration_s']):g} the wall "
-                  f"time of {r['subset_runs']} runs of {r['subset_duration_s']} s; low, since a run's first "
-                  f"minute, before the trap fills, is its cheapest); two cores {sp:.2f}x one",
-                  ("yes" if w < 600 else "no") + " (time, estimate); " + ("yes" if sp >= 1.8 else "no")
-                  + " (speed-up)"))
-    if sf:
-        r = sf[0]
-        w = float(r["wall_s"])
-        t.append(("4b. the same sweep, measured whole at dt 0.02 (the science sweeps' setting)",
-                  f"{r['runs']} runs in {w:.0f} s wall on two cores (the runs' own wall times sum to "
-                  f"{r['busy_cores']}x that: both cores busy)", "yes" if w < 600 else "no"))
-    if pe:
-        for r in pe:
-            t.append((f"5. >= 1.2x faster than LAMMPS per rod-step, N = {r['n']}", f"{r['abrods_speedup']}x",
-                      "yes" if float(r["abrods_speedup"]) >= 1.2 else "no"))
-    if ef:
-        k = {r["name"]: float(r["cpu_time_us"]) for r in (ke or [])}
-        diffs = [k[n] / k[n.replace("SimStep", "RawBox2D")] - 1 for n in k
-                 if "SimStep" in n and n.replace("SimStep", "RawBox2D") in k]
-        shown = ", ".join(f"{100 * d:+.1f} %" for d in diffs)
-        t.append(("6. an effect left out costs <= 1 %", "never constructed, so no code of it runs; "
-                  f"Sim::step vs a bare Box2D loop: {shown}, and an absent effect in the effect table: "
-                  f"{absent_note(ef)} - all within the run-to-run spread (each loop's world evolves "
-                  "its own way as it runs)", "yes, by construction"))
-    L += [table(t, [0, 1, 2], ["target", "measured", "met"]), ""]
+    T, P = report_port.sections(data, figdir, quick)
+    if T:
+        L += ["## Targets of the port", "", table(T, [0, 1, 2], ["target", "measured", "verdict"]), ""]
+        notes = os.path.join(os.path.dirname(__file__), "notes_port.md")
+        if os.path.exists(notes) and not quick:
+            L += [open(notes).read(), ""]
+    L += P
+    if any((sc, ef, fr, tr, lr, sw, pe, ke, hs, sf)):
+        L += ["## Further benchmarks on v3 (bench/run parts)", ""]
 
     if sc:
-        scaling_fig = os.path.join(figdir, "bench-scaling.png")
+        scaling_fig = os.path.join(figdir, "perf_scaling.png")
         try:
             import plots
             plots.scaling(sc, scaling_fig)
         except ImportError:
             pass
-        L += ["## Scaling in N", "",
+        L += ["### Scaling in N", "",
               "Bulk scene `bench/scenes/bulk.ini` (periodic box, no trap, tau 20 s, dt 0.01 s, 16 "
               "substeps, one thread), random placement, box side for the area fraction phi. " + source("scaling"), "",
               table(sc, ["n", "phi", "ns_cpu_per_rod_step", "mrod_steps_per_cpu_s", "ns_per_rod_step",
                          "bytes_per_rod", "max_overlap_mm"],
                     ["N", "phi", "CPU ns / rod-step", "M rod-steps / CPU-s", "wall ns / rod-step",
                      "peak RSS / rod (B)", "deepest overlap (mm)"]), "",
-              "![scaling](figures/bench-scaling.png)", ""]
+              "![scaling](figures/perf_scaling.png)", ""]
     if hs:
-        L += ["## Where the time goes", "",
+        L += ["### Where the time goes", "",
               "perf profiles (self time, `perf report --no-children --sort sym`; Box2D v3.1 is linked "
               "statically, so its functions resolve by name). " + source("hotspots"), "",
               table(hs, ["scene", "ns_cpu_per_rod_step"], ["scene", "CPU ns / rod-step"]), ""]
@@ -169,7 +133,7 @@ def write(data, out, quick=False):
                 L += [f"- **{r['scene']}**: {r['profile']}"]
         L += [""]
     if ke:
-        L += ["## Cost of the abrods layer: Sim::step against a bare Box2D loop", "",
+        L += ["### Cost of the abrods layer: Sim::step against a bare Box2D loop", "",
               "`bench-kernels` (Google Benchmark): the same world, stepped by `Sim::step` or by a bare "
               "loop that only resets each rod's velocity along its axis and calls `b2World::Step`. "
               "Walled box, `--tau inf`: propulsion is the only effect, so the difference is all that "
@@ -177,7 +141,7 @@ def write(data, out, quick=False):
               table(ke, ["name", "cpu_time_us", "rod_steps_per_s"], ["benchmark", "CPU us per step",
                                                                       "rod-steps/s"]), ""]
     if ef:
-        L += ["## What each effect costs", "",
+        L += ["### What each effect costs", "",
               "The default scene (periodic box, 90-degree trap, tau 20 s, time series every 1 s), with "
               "one thing changed at a time; CPU time per rod-step relative to the base, median over "
               "rounds run in alternating order. A change of the dynamics (no rotational noise, walls) also "
@@ -192,16 +156,16 @@ def write(data, out, quick=False):
               "noise of this shared machine.", "",
               spread_note(ef), ""]
     if fr or tr:
-        wp_fig = os.path.join(figdir, "bench-work-precision.png")
+        wp_fig = os.path.join(figdir, "perf_accuracy.png")
         try:
             import plots
             if fr and tr:
                 plots.work_precision(fr, tr, wp_fig)
         except ImportError:
             pass
-        L += ["## What accuracy costs in time", ""]
+        L += ["### What accuracy costs in time", ""]
     if fr:
-        L += ["### Free rod against the exact active-Brownian results",
+        L += ["#### Free rod against the exact active-Brownian results",
               "", "400 rods in a 200 cm walled square (they almost never meet), tau = 0.16 s (the "
               "paper's capture time: the largest angular kick per step), lags 0.04-0.64 s, time origins "
               "every 0.25 s over 40 s. MSD(t) = 2 v^2 tau^2 (t/tau - 1 + e^(-t/tau)), "
@@ -216,7 +180,7 @@ def write(data, out, quick=False):
               "long lags. Without contacts a step costs a little more the larger dt (broad-phase boxes "
               "are left more often), so the time per simulated second falls a little slower than 1/dt.", ""]
     if tr:
-        L += ["### eta(t) in the reference trap run against dt/8", "",
+        L += ["#### eta(t) in the reference trap run against dt/8", "",
               "A smaller copy of the default scene (90-degree trap with 3 cm arms in a 6 cm periodic box, "
               "~165 rods at fill 1.2) for 100 s, eta sampled every 1 s, "
               f"{tr[0].get('seeds', '?')} seeds per setting (the same seeds everywhere), against the "
@@ -233,15 +197,14 @@ def write(data, out, quick=False):
                     ["run", "dt (s)", "substeps", "contact Hz", "length units", "mean abs(<eta> - <eta_ref>)",
                      "noise floor", "late eta (minus ref +- s.e.)", "overlap p90 (mm)", "wall (s)"]), ""]
     if fr or tr:
-        L += ["![work-precision](figures/bench-work-precision.png)", "",
-              open(os.path.join(os.path.dirname(__file__), "notes_defaults.md")).read(), "",
+        L += ["![accuracy](figures/perf_accuracy.png)", "",
               "Substeps: an effect acts once per step, and a step is cheaper than any part of it that "
               "could be split off, so k substeps of dt/k cost what dt/k costs; there is no separate "
               "substep setting and the dt rows are the substep rows.", "",
               "The ODE's work-precision (GSL steppers for the aggregate-size equation): "
               "[docs/theory.md](theory.md), benchmark `bench/theory/`.", ""]
     if lr or sw:
-        L += ["## The paper's long run and a sweep", ""]
+        L += ["### The paper's long run and a sweep", ""]
     if lr:
         r = lr[0]
         L += [f"`abrods --trap.theta 115 --duration {r['duration_s']}`: {r['rods']} rods, wall "
@@ -260,7 +223,7 @@ def write(data, out, quick=False):
               f"(scaled to 60 runs of 300 s): the sweep's wall time on two cores ~{r['sweep_wall_s_two_cores_estimated']} s, "
               f"its CPU time ~{r['sweep_cpu_s_estimated']} s. " + source("sweep"), ""]
     if pe:
-        L += ["## Against a peer: LAMMPS", "",
+        L += ["### Against a peer: LAMMPS", "",
               "`bench/peer`: Debian's LAMMPS, each rod a rigid body of 4 WCA beads (diameter 1.1 mm, "
               "4.5 mm long) with `fix rigid/small ... langevin`, propulsion by `fix addforce` along the "
               "dipole, `fix enforce2d`, dt 0.005, in the same periodic box at phi = 0.1 with abrods' rod "
@@ -270,6 +233,14 @@ def write(data, out, quick=False):
                          "abrods_speedup"],
                     ["N", "phi", "LAMMPS CPU ns / rod-step", "abrods CPU ns / rod-step",
                      "abrods faster by"]), ""]
-    L += [open(os.path.join(os.path.dirname(__file__), "notes_design.md")).read()]
+    base = os.path.join(ROOT, "docs", "data", "bench", "baseline-06ec24f")
+    if os.path.isdir(base):
+        L += ["## Baseline: Box2D 2.4.1, measured at commit 06ec24f", "",
+              "Everything in this section was measured on the Box2D 2.4.1 build before the port (Debian's "
+              "libbox2d 2.4.1, 8 velocity / 3 position iterations, the optional contact projection) and "
+              "is kept as the baseline; it says nothing about the v3 build. Its CSVs and commands are "
+              "under `docs/data/bench/baseline-06ec24f/`, its figures are `docs/figures/bench-*.png`. "
+              "The LAMMPS peer comparison (target 5) was not re-measured on v3: its numbers below are "
+              "2.4.1's.", "", report_baseline.sections(base)]
     with open(out, "w") as f:
         f.write("\n".join(L).rstrip() + "\n")

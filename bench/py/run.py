@@ -16,6 +16,7 @@ import accuracy  # noqa: E402
 import effects  # noqa: E402
 import kernels  # noqa: E402
 import longrun  # noqa: E402
+import port  # noqa: E402
 import hotspots  # noqa: E402
 import report  # noqa: E402
 import scaling  # noqa: E402
@@ -32,6 +33,7 @@ PARTS = {
     "long_run": longrun.long_run,
     "sweep": longrun.sweep,
     "sweep_full": longrun.sweep_full,
+    **port.PARTS,
 }
 
 
@@ -47,8 +49,8 @@ def note_machine(data, part, started, load0):
 
 
 class Context:
-    def __init__(self, build, quick, tmp):
-        self.build, self.quick, self._tmp = build, quick, tmp
+    def __init__(self, build, quick, tmp, baseline):
+        self.build, self.quick, self._tmp, self.baseline = build, quick, tmp, baseline
         self.log = []
 
     def bin(self, name):
@@ -70,6 +72,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--quick", action="store_true", help="tiny sizes into a temporary dir")
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
+    ap.add_argument("--baseline", default="/tmp/baseline/build",
+                    help="build dir of the 2.4.1 baseline, commit 06ec24f (bench/README.md)")
     ap.add_argument("--data", help="result directory [docs/data/bench]")
     ap.add_argument("--only", default="", help="comma-separated parts to run")
     ap.add_argument("--force", default="", help="comma-separated parts to run again")
@@ -87,7 +91,7 @@ def main():
             if os.path.exists(path) and name not in force and not a.quick:
                 say(f"{name}: {path} exists, skipped (--force {name} to redo)")
                 continue
-            ctx = Context(a.build, a.quick, tmp)
+            ctx = Context(a.build, a.quick, tmp, a.baseline)
             load0 = os.getloadavg()[0]
             t0 = time.strftime("%Y-%m-%d %H:%M:%S")
             rows = fn(ctx)
