@@ -28,7 +28,9 @@ void Integrator::apply(const Sim& sim, const Rods& rods, Engine& engine) const {
     }
     engine.set_velocity(rod, v, 0.0);
     const double a = rods.angle[i] + p.turn;
-    if (!engine.overlaps(sim.shape_of(rod), rods.position[i], a, false)) engine.set_angle(rod, a);
+    const bool rods_block = sim.scene().contact.rods_collide;
+    if (!engine.overlaps(sim.shape_of(rod), rods.position[i], a, rods_block, rod))
+      engine.set_angle(rod, a);
   }
 }
 

@@ -8,8 +8,8 @@
 // so contact forces act within the step and leave no momentum behind (the
 // overdamped limit of hard, frictional rods). A turn larger than pi/4 in one
 // step (a tumble, a kick) is applied to the orientation directly, unless the
-// turned rod would overlap the trap or a wall: a wall blocks such a turn as
-// the solver blocks a small one.
+// turned rod would overlap the trap, a wall or another rod: they block such a
+// turn as the solver blocks a small one.
 //
 // Inertial (`dynamics = inertial`): rods carry momentum with linear and
 // angular damping gamma = 1 / tau_m; the request becomes the impulse

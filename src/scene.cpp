@@ -84,7 +84,7 @@ po::options_description scene_options() {
     ("contact.restitution-threshold", po::value<double>()->default_value(0.1), "impacts slower than this are inelastic (cm/s)")
     ("contact.hertz", po::value<std::string>()->default_value("auto"), "contact stiffness (Hz; auto = Box2D's cap, 0.125 substeps / dt)")
     ("contact.damping-ratio", po::value<double>()->default_value(10.0), "contact damping ratio (0.1-100)")
-    ("contact.push-speed", po::value<double>()->default_value(2.0), "fastest overlap recovery (cm/s; 0.01-100)")
+    ("contact.push-speed", po::value<std::string>()->default_value("auto"), "fastest overlap recovery (cm/s, 0.01-1000; auto = the larger of 2 cm/s and 3 x the fastest rod's drive)")
     ("output.timeseries", po::value<std::string>()->default_value(""), "time-series CSV path (empty = none)")
     ("output.snapshot", po::value<std::string>()->default_value(""), "extended-XYZ trajectory path (empty = none)")
     ("output.sample-every", po::value<double>()->default_value(1.0), "time-series interval (s)")
@@ -397,9 +397,22 @@ Scene read_scene(const po::variables_map& vm, const std::set<std::string>& cli) 
   c.damping_ratio = vm["contact.damping-ratio"].as<double>();
   check(c.damping_ratio >= 0.1 && c.damping_ratio <= 100.0, "contact.damping-ratio",
         c.damping_ratio, "0.1 to 100");
-  c.push_speed = vm["contact.push-speed"].as<double>();
-  check(c.push_speed >= 0.01 && c.push_speed <= 100.0, "contact.push-speed", c.push_speed,
-        "0.01 to 100 cm/s");
+  {
+    const std::string p = vm["contact.push-speed"].as<std::string>();
+    if (p == "auto") {
+      c.push_speed = 0.0;  // Sim::engine_def: from the rods' speeds
+    } else {
+      try {
+        size_t used = 0;
+        c.push_speed = std::stod(p, &used);
+        if (used != p.size()) throw std::invalid_argument(p);
+      } catch (const std::exception&) {
+        fail("--contact.push-speed = '" + p + "' is not a number: give cm/s, or auto");
+      }
+      check(c.push_speed >= 0.01 && c.push_speed <= 1000.0, "contact.push-speed", c.push_speed,
+            "0.01 to 1000 cm/s, or auto");
+    }
+  }
 
   auto& o = sc.output;
   o.timeseries = vm["output.timeseries"].as<std::string>();

@@ -60,7 +60,7 @@ struct ContactDef {
   bool rods_collide = true;              // false: ideal (non-interacting) rods
   double hertz = 200.0;         // Hz, contact stiffness of Box2D's soft step
   double damping_ratio = 10.0;  // of the soft contact
-  double push_speed = 2.0;      // cm/s, fastest overlap recovery
+  double push_speed = 0.0;      // cm/s, fastest overlap recovery; 0 = auto (Sim::engine_def)
 };
 
 struct OutputDef {

@@ -65,7 +65,16 @@ EngineDef Sim::engine_def() const {
   d.substeps = scene_.substeps;
   d.contact_hertz = scene_.contact.hertz;
   d.damping_ratio = scene_.contact.damping_ratio;
-  d.push_speed = units::to_internal(scene_.contact.push_speed);
+  // Box2D's push-out speed caps how fast an overlap is undone; below the
+  // rods' drive a jam ratchets deeper every step (at v = 34 cm/s and 2 cm/s
+  // the deepest overlap is 1.1 mm, at 100 cm/s 0.18 mm): at least 3x the
+  // fastest drive, and never below 2 cm/s.
+  double fastest = 0.0;
+  for (const auto& s : species_)
+    fastest = std::max(fastest, std::max(s.v, s.tumble_speed) + 4.0 * s.shuffle);
+  d.push_speed = scene_.contact.push_speed > 0.0
+                     ? units::to_internal(scene_.contact.push_speed)
+                     : std::max(units::to_internal(2.0), 3.0 * fastest);
   d.length_units = scene_.length_units;
   d.threads = scene_.threads > 0 ? scene_.threads
                                  : std::max(1, int(std::thread::hardware_concurrency()));

@@ -68,7 +68,7 @@ b2AABB aabb_of(const std::vector<b2Polygon>& polys, b2Transform xf) {
 
 }  // namespace
 
-bool Engine::overlaps(const RodShape& shape, Vec2d p, double a, bool rods_too) const {
+bool Engine::overlaps(const RodShape& shape, Vec2d p, double a, bool rods_too, int self) const {
   const Impl& e = *impl_;
   const auto polys = rod_polygons(shape);
   const int images = def_.periodic ? 1 : 0;
@@ -85,6 +85,7 @@ bool Engine::overlaps(const RodShape& shape, Vec2d p, double a, bool rods_too) c
       filter.maskBits = rods_too ? (kStaticBits | kRodBits) : kStaticBits;
       b2World_OverlapAABB(e.world, aabb_of(polys, xf), filter, collect, &query);
       for (b2ShapeId s : query.hits) {
+        if (self >= 0 && ShapeTag::of(s).rod == self) continue;
         const b2Transform xo = b2Body_GetTransform(b2Shape_GetBody(s));
         float deepest = -INFINITY;
         for (const b2Polygon& poly : polys) collide(poly, xf, s, xo, 0.0f, nullptr, &deepest);

@@ -54,8 +54,9 @@ class Engine {
   // Creates rod `id`'s body (ids are 0, 1, 2, ... in order of creation).
   void add_rod(const RodShape& shape, Vec2d position, double angle);
   // Would a rod of this shape at (position, angle) overlap static geometry
-  // (and, with rods_too, another rod)? Periodic images are tested too.
-  bool overlaps(const RodShape& shape, Vec2d position, double angle, bool rods_too) const;
+  // (and, with rods_too, a rod other than `self`)? Periodic images are tested too.
+  bool overlaps(const RodShape& shape, Vec2d position, double angle, bool rods_too,
+                int self = -1) const;
   // Recreates every rod's body in the given order, so that bodies close in
   // space are close in the engine's memory; rod ids stay as they are.
   void recreate_rods(const std::vector<int>& order);

@@ -56,7 +56,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"--threads -1", "--threads", "0 (the machine's cores) to 256"},
         Case{"--contact.hertz 500", "--contact.hertz", "Box2D's cap"},
         Case{"--contact.hertz soft", "--contact.hertz", "not a number"},
-        Case{"--contact.push-speed 0", "--contact.push-speed", "0.01 to 100 cm/s"},
+        Case{"--contact.push-speed 0", "--contact.push-speed", "0.01 to 1000 cm/s"},
         Case{"--engine.length-units 100", "--engine.length-units", "0.1 to 10"},
         Case{"--placement file", "--placement-file", "PATH"}));
 

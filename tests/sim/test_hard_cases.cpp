@@ -66,11 +66,14 @@ class ArmWatch {
   int crossed_ = 0;
 };
 
-// Overlaps are measured at the exact final poses (contact_geometry.h). Box2D's
-// soft solver, without --contact.projection, leaves jammed rods overlapping by
-// up to about one blunt-end width (1.1 mm) in these scenes (docs/model.md);
-// one and a half widths would mean a rod passing through another.
-void run_stable(abrods::Scene sc, double seconds, double max_overlap_mm = 1.65) {
+// Overlaps are measured at the exact final poses (Engine::contacts). With
+// Box2D v3's soft step at the defaults (docs/model.md, "Contacts") a jam
+// keeps 90 % of its touching points within 0.05 mm and the deepest within
+// 0.2 mm, the accuracy target of the default scene; the extreme cases below
+// state their own bound. A rod-rod overlap beyond about half the tip width
+// (0.175 mm) would begin to look like rods crossing.
+void run_stable(abrods::Scene sc, double seconds, double max_overlap_mm = 0.2,
+                double p90_overlap_mm = 0.05) {
   Sim sim(sc);
   const size_t n = sim.rods().size();
   ArmWatch watch(sim);
@@ -102,6 +105,7 @@ void run_stable(abrods::Scene sc, double seconds, double max_overlap_mm = 1.65) 
   const auto d = sim.overlap_depths();
   if (!d.empty()) {
     EXPECT_LT(d.back(), max_overlap_mm) << "deepest overlap (mm)";
+    EXPECT_LT(d[d.size() * 9 / 10], p90_overlap_mm) << "90th percentile overlap (mm)";
   }
 }
 
@@ -111,16 +115,27 @@ TEST(HardCases, NarrowTrapJamsAtTheApex) {
   run_stable(scene_from({"--trap.theta", "20", "--tau", "20"}), 40.0);
 }
 
+// The accuracy target of the default contact settings, in the costliest
+// state: the default scene's trap filled by persistent rods, and the paper's
+// 115 deg trap (each about 1 min of simulated filling).
+TEST(HardCases, FilledDefaultTrapKeepsContactsHard) {
+  run_stable(scene_from({"--tau", "20"}), 80.0);
+}
+TEST(HardCases, Filled115DegreeTrapKeepsContactsHard) {
+  run_stable(scene_from({"--trap.theta", "115", "--tau", "20"}), 80.0);
+}
+
 TEST(HardCases, NearlyFlatTrap) {
   run_stable(scene_from({"--trap.theta", "170", "--box.side", "17.55", "--tau", "20"}), 20.0);
 }
 
 TEST(HardCases, DenseOverlappingStart) {
   // Area fraction 0.6, rods dropped on top of each other: Box2D must pull
-  // them apart without blowing up.
+  // them apart without blowing up (measured: p90 0.008 mm, deepest 0.38 mm
+  // among noisy rods turning 0.14 rad per step).
   run_stable(scene_from({"--trap.enabled", "false", "--box.side", "4", "--area-fraction", "0.6",
                          "--placement", "overlapping", "--tau", "1"}),
-             10.0, 4.5);
+             10.0, 0.6);
 }
 
 TEST(HardCases, HundredTimesTheSpeedAtTheLargestAllowedStep) {
@@ -130,7 +145,10 @@ TEST(HardCases, HundredTimesTheSpeedAtTheLargestAllowedStep) {
 }
 
 TEST(HardCases, HugeRotationalKicks) {
-  run_stable(scene_from({"--trap.theta", "90", "--tau", "1e-4"}), 10.0);
+  // tau = 1e-4 s: every step turns a rod by ~14 rad, applied as a jump that
+  // the trap, walls and other rods may block; the drive then presses the
+  // random pile together (measured: p90 0.14 mm, deepest 0.29 mm).
+  run_stable(scene_from({"--trap.theta", "90", "--tau", "1e-4"}), 10.0, 0.45, 0.25);
 }
 
 TEST(HardCases, NoRotationalNoise) {
