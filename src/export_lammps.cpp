@@ -54,7 +54,7 @@ double width_at(const RodShape& shape, double x) {
     }
     if (hi > lo) w = std::max(w, hi - lo);
   }
-  return w;
+  return w > 0.0 ? w + 2.0 * shape.rounding : w;
 }
 
 // Beads from the blunt end to the tip, each as wide as the rod at its centre,
@@ -63,6 +63,8 @@ std::vector<Bead> bead_chain(const RodShape& shape) {
   double xmin = INFINITY, xmax = -INFINITY;
   for (const auto& p : shape.pieces)
     for (const Vec2d& v : p) xmin = std::min(xmin, v.x), xmax = std::max(xmax, v.x);
+  xmin -= shape.rounding;
+  xmax += shape.rounding;
   std::vector<Bead> out;
   double x = xmin + 0.5 * width_at(shape, xmin + 1e-6);
   while (true) {

@@ -111,8 +111,8 @@ void place_rods(Sim& sim) {
     for (const auto& s : sim.species()) {
       for (const auto& piece : s.shape.pieces)
         for (const auto& v : piece) {
-          l = std::max(l, 2.0 * std::fabs(v.x));
-          w = std::max(w, 2.0 * std::fabs(v.y));
+          l = std::max(l, 2.0 * (std::fabs(v.x) + s.shape.rounding));
+          w = std::max(w, 2.0 * (std::fabs(v.y) + s.shape.rounding));
         }
     }
     const BoxGeometry& box = sim.box();

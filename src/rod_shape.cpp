@@ -23,6 +23,8 @@ RodShapeDef rt_rod_shape() {
 
 namespace {
 
+constexpr double kPiShape = 3.14159265358979323846;
+
 double polygon_area(const std::vector<Vec2d>& p, Vec2d* centroid) {
   double a = 0.0, cx = 0.0, cy = 0.0;
   for (size_t i = 0; i < p.size(); ++i) {
@@ -81,20 +83,69 @@ RodShape make_rod_shape(const RodShapeDef& def, const std::string& prefix) {
                           {xs, 0.5 * w},
                           {x0, 0.5 * w}});
     }
+  } else if (def.kind == "rounded") {
+    // The discs' hull is the Minkowski sum of the tip disc (radius r) and the
+    // hull of discs of radius R - r at the rear centre and 0 at the front
+    // centre: a polygon (the rear arc at five points) rounded by r.
+    const double big = 0.5 * w, r = 0.5 * t;
+    const double xa = x0 + big, xb = x1 - r;
+    std::vector<Vec2d> core;
+    for (int k = 0; k < 5; ++k) {
+      const double phi = 0.5 * kPiShape + kPiShape * k / 4.0;
+      core.push_back({xa + (big - r) * std::cos(phi), (big - r) * std::sin(phi)});
+    }
+    core.push_back({xb, 0.0});
+    s.pieces.push_back(core);
+    s.rounding = r;
   } else {
     throw std::invalid_argument("--" + prefix + "shape = " + def.kind +
-                                " is not a shape: use tapered, bullet, stepped or rt");
+                                " is not a shape: use tapered, bullet, stepped, rounded or rt");
   }
 
   // Recentre on the centroid so that Box2D rotates the rod about its own
   // centre of mass and the body origin is the rod's position.
   double area = 0.0, cx = 0.0, cy = 0.0;
-  for (const auto& p : s.pieces) {
+  if (s.rounding > 0.0) {
+    // The core widened by r (a convex polygon, counter-clockwise): the core,
+    // an r-wide strip outside each edge, and a sector of radius r at each
+    // corner, the sectors' angles adding up to 2 pi. Area and centroid are
+    // sums over these parts.
+    const double r = s.rounding;
+    const auto& core = s.pieces[0];
+    const size_t n = core.size();
     Vec2d c;
-    const double a = polygon_area(p, &c);
-    area += a;
-    cx += a * c.x;
-    cy += a * c.y;
+    const double a_core = polygon_area(core, &c);
+    area = a_core;
+    cx = a_core * c.x;
+    cy = a_core * c.y;
+    auto normal = [&](size_t k) {  // outward unit normal of edge k -> k+1
+      const Vec2d a = core[k], b = core[(k + 1) % n];
+      const double len = std::hypot(b.x - a.x, b.y - a.y);
+      return Vec2d{(b.y - a.y) / len, -(b.x - a.x) / len};
+    };
+    for (size_t k = 0; k < n; ++k) {
+      const Vec2d a = core[k], b = core[(k + 1) % n], nk = normal(k);
+      const double len = std::hypot(b.x - a.x, b.y - a.y);
+      area += len * r;
+      cx += len * r * (0.5 * (a.x + b.x) + 0.5 * r * nk.x);
+      cy += len * r * (0.5 * (a.y + b.y) + 0.5 * r * nk.y);
+      const Vec2d np = normal((k + n - 1) % n);  // the corner at a, between edges k-1 and k
+      const double alpha = std::atan2(np.x * nk.y - np.y * nk.x, np.x * nk.x + np.y * nk.y);
+      const double bis = std::hypot(np.x + nk.x, np.y + nk.y);
+      const double dist = 4.0 * r * std::sin(0.5 * alpha) / (3.0 * alpha);
+      const double sector = 0.5 * alpha * r * r;
+      area += sector;
+      cx += sector * (a.x + dist * (np.x + nk.x) / bis);
+      cy += sector * (a.y + dist * (np.y + nk.y) / bis);
+    }
+  } else {
+    for (const auto& p : s.pieces) {
+      Vec2d c;
+      const double a = polygon_area(p, &c);
+      area += a;
+      cx += a * c.x;
+      cy += a * c.y;
+    }
   }
   cx /= area;
   cy /= area;
@@ -102,7 +153,7 @@ RodShape make_rod_shape(const RodShapeDef& def, const std::string& prefix) {
     for (auto& v : p) {
       v.x -= cx;
       v.y -= cy;
-      s.radius = std::max(s.radius, std::hypot(v.x, v.y));
+      s.radius = std::max(s.radius, std::hypot(v.x, v.y) + s.rounding);
     }
   s.area = area;
   return s;

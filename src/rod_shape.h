@@ -15,7 +15,9 @@ struct RodShapeDef {
   // rods). "bullet": full width over the rear share `step_fraction`, then a
   // nose narrowing linearly to tip_width. "stepped": a thick part of full
   // width, then a thin part of tip_width, tapered in a single step (the
-  // run-and-tumble rods).
+  // run-and-tumble rods). "rounded": the paper's simulated rod, a row of
+  // overlapping discs shrinking linearly from the blunt end (diameter width)
+  // to the tip (diameter tip_width), as the rounded taper that encloses them.
   std::string kind = "tapered";
   double length_cm = 0.45;
   double width_cm = 0.11;
@@ -28,11 +30,12 @@ RodShapeDef rt_rod_shape();       // R&T: 3.5 mm, 1.1 mm thick end, one step
 
 struct RodShape {
   std::vector<std::vector<Vec2d>> pieces;  // convex, counter-clockwise
-  double area = 0.0;                       // internal units^2
+  double rounding = 0.0;  // every piece is its polygon widened by this radius (internal units)
+  double area = 0.0;      // internal units^2
   double length = 0.0;
   double width = 0.0;
   double min_width = 0.0;
-  double radius = 0.0;  // largest distance of any vertex from the centroid
+  double radius = 0.0;  // largest distance of any point of the outline from the centroid
 };
 
 // Throws std::invalid_argument naming `flag_prefix` keys when out of range.

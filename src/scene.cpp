@@ -39,7 +39,7 @@ void add_species_options(po::options_description& d, const std::string& p) {
     ((p + "run-time").c_str(), po::value<std::string>(), "run-and-tumble: mean run duration (s; 'inf' = no tumbles) [inf]")
     ((p + "tumble-time").c_str(), po::value<double>(), "run-and-tumble: mean tumble duration (s) [0.5]")
     ((p + "tumble-speed").c_str(), po::value<double>(), "run-and-tumble: axial speed while tumbling (cm/s) [0]")
-    ((p + "shape").c_str(), po::value<std::string>(), "rod outline: tapered | bullet | stepped | rt (the R&T rod: 3.5 mm, stepped) [tapered]")
+    ((p + "shape").c_str(), po::value<std::string>(), "rod outline: tapered | bullet | stepped | rounded (the paper's simulated rod: shrinking discs, as their rounded hull) | rt (the R&T rod: 3.5 mm, stepped) [tapered]")
     ((p + "length").c_str(), po::value<double>(), "rod length (cm) [0.45]")
     ((p + "width").c_str(), po::value<double>(), "width at the blunt end (cm) [0.11]")
     ((p + "tip-width").c_str(), po::value<double>(), "width at the pointed end (cm) [0.035]")

@@ -50,7 +50,7 @@ std::vector<b2Polygon> rod_polygons(const RodShape& shape) {
       throw std::invalid_argument(
           "Box2D's hull rejects the rod outline (corners closer than its slop; "
           "lower --engine.length-units or widen the rod)");
-    out.push_back(b2MakePolygon(&hull, 0.0f));
+    out.push_back(b2MakePolygon(&hull, float(shape.rounding)));
   }
   return out;
 }

@@ -107,8 +107,18 @@ void draw_rods(cairo_t* cr, const View& v, const Sim& sim, const PngStyle& style
         polygon(cr, v, pts);
       }
       // Outline first, fill over it: the seams between pieces vanish and
-      // what stays is the rod's outer outline.
+      // what stays is the rod's outer outline. A rounded outline is its
+      // polygon stroked with round joins, as wide as the rounding.
       cairo_set_source_rgb(cr, 0.1, 0.1, 0.12);
+      if (sp.shape.rounding > 0.0) {
+        cairo_set_line_width(cr, 2.0 * sp.shape.rounding * v.scale + 2 * line);
+        cairo_stroke_preserve(cr);
+        cairo_set_source_rgb(cr, col.r, col.g, col.b);
+        cairo_set_line_width(cr, 2.0 * sp.shape.rounding * v.scale);
+        cairo_stroke_preserve(cr);
+        cairo_fill(cr);
+        continue;
+      }
       cairo_set_line_width(cr, 2 * line);
       cairo_stroke_preserve(cr);
       cairo_set_source_rgb(cr, col.r, col.g, col.b);

@@ -122,4 +122,22 @@ TEST(RodShapes, AreasOfTheOutlines) {
   EXPECT_NEAR(area("tapered"), 4.5 * (1.1 + 0.35) / 2, 1e-9);
   EXPECT_NEAR(area("bullet"), 4.5 * 1.1 * 0.6 + 4.5 * 0.4 * (1.1 + 0.35) / 2, 1e-9);
   EXPECT_NEAR(area("stepped"), 4.5 * (0.6 * 1.1 + 0.4 * 0.35), 1e-9);
+  // Rounded: the hull of the shrinking discs is its core polygon widened by
+  // the tip radius r, of area A_core + P_core r + pi r^2 (Steiner). The core:
+  // the rear arc (radius 0.55 - r, five points) and the front centre.
+  const double r = 0.175, rr = 0.55 - r;
+  std::vector<abrods::Vec2d> core;
+  for (int k = 0; k < 5; ++k) {
+    const double phi = M_PI / 2 + M_PI * k / 4;
+    core.push_back({-2.25 + 0.55 + rr * std::cos(phi), rr * std::sin(phi)});
+  }
+  core.push_back({2.25 - r, 0.0});
+  double a_core = 0.0, perimeter = 0.0;
+  for (size_t k = 0; k < core.size(); ++k) {
+    const auto& u = core[k];
+    const auto& w = core[(k + 1) % core.size()];
+    a_core += 0.5 * (u.x * w.y - w.x * u.y);
+    perimeter += std::hypot(w.x - u.x, w.y - u.y);
+  }
+  EXPECT_NEAR(area("rounded"), a_core + perimeter * r + M_PI * r * r, 1e-9);
 }
