@@ -60,8 +60,7 @@ int main(int argc, char** argv) {
     std::vector<long> origin_step;
     auto state = [&] {
       std::vector<Sample> s(n);
-      for (size_t i = 0; i < n; ++i)
-        s[i] = {sim.unwrapped_position(int(i)), sim.rods().angle[i]};
+      for (size_t i = 0; i < n; ++i) s[i] = {sim.unwrapped_position(int(i)), sim.rods().angle[i]};
       return s;
     };
     const auto t0 = std::chrono::steady_clock::now();

@@ -22,10 +22,10 @@ abrods::Scene bulk(int n, double phi, const char* box, const char* tau) {
   const double side = std::sqrt(n * 0.032625 / phi);  // cm; tapered rod area 0.032625 cm^2
   const std::string ns = std::to_string(n), ss = std::to_string(side);
   // The built-in default scene has a trap and a fill; bench/scenes/bulk.ini neither.
-  const char* argv[] = {"bench",      "--config",    ABRODS_BULK_INI, "--count", ns.c_str(),
-                        "--box.side", ss.c_str(),    "--box.type",    box,       "--tau",
-                        tau,          "--placement", "lattice",       "--threads",
-                        "1",          "-q"};
+  const char* argv[] = {"bench",      "--config",    ABRODS_BULK_INI, "--count",   ns.c_str(),
+                        "--box.side", ss.c_str(),    "--box.type",    box,         "--tau",
+                        tau,          "--placement", "lattice",       "--threads", "1",
+                        "-q"};
   return *abrods::parse_scene(int(sizeof(argv) / sizeof(*argv)), argv);
 }
 

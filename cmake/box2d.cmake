@@ -23,7 +23,8 @@ set(BOX2D_UNIT_TESTS OFF CACHE BOOL "" FORCE)
 set(BOX2D_BENCHMARKS OFF CACHE BOOL "" FORCE)
 set(BOX2D_DOCS OFF CACHE BOOL "" FORCE)
 if(EXISTS "${ABRODS_BOX2D_TARBALL}")
-  FetchContent_Declare(box2d URL "${ABRODS_BOX2D_TARBALL}" URL_HASH SHA256=${ABRODS_BOX2D_SHA256})
+  FetchContent_Declare(box2d URL "${ABRODS_BOX2D_TARBALL}" URL_HASH SHA256=${ABRODS_BOX2D_SHA256}
+                       DOWNLOAD_EXTRACT_TIMESTAMP TRUE)
 else()
   FetchContent_Declare(box2d GIT_REPOSITORY https://github.com/erincatto/box2d.git
                        GIT_TAG 8c661469c9507d3ad6fbd2fea3f1aa71669c2fe3)  # v3.1.1

@@ -9,7 +9,6 @@
 
 namespace abrods {
 
-
 struct RodShapeDef {
   // "tapered": blunt end of full width narrowing linearly to tip_width (type-A
   // rods). "bullet": full width over the rear share `step_fraction`, then a

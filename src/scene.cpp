@@ -439,8 +439,8 @@ Scene read_scene(const po::variables_map& vm, const std::set<std::string>& cli) 
 
 void print_version() {
   std::cout << "abrods " << kAbrodsVersion << "\n"
-            << "  " << Engine::version() << ", GSL " << gsl_version
-            << ", Boost " << BOOST_VERSION / 100000 << "." << BOOST_VERSION / 100 % 1000 << "."
+            << "  " << Engine::version() << ", GSL " << gsl_version << ", Boost "
+            << BOOST_VERSION / 100000 << "." << BOOST_VERSION / 100 % 1000 << "."
             << BOOST_VERSION % 100 << "\n";
 }
 

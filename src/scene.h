@@ -56,11 +56,11 @@ struct ContactDef {
   double rod_rod_friction = 0.05, rod_rod_restitution = 0.3;
   double rod_trap_friction = 0.03, rod_trap_restitution = 0.65;
   double rod_wall_friction = 0.03, rod_wall_restitution = 0.65;
-  double restitution_threshold = 0.1;    // cm/s: slower impacts are perfectly inelastic
-  bool rods_collide = true;              // false: ideal (non-interacting) rods
-  double hertz = 200.0;         // Hz, contact stiffness of Box2D's soft step
-  double damping_ratio = 10.0;  // of the soft contact
-  double push_speed = 0.0;      // cm/s, fastest overlap recovery; 0 = auto (Sim::engine_def)
+  double restitution_threshold = 0.1;  // cm/s: slower impacts are perfectly inelastic
+  bool rods_collide = true;            // false: ideal (non-interacting) rods
+  double hertz = 200.0;                // Hz, contact stiffness of Box2D's soft step
+  double damping_ratio = 10.0;         // of the soft contact
+  double push_speed = 0.0;             // cm/s, fastest overlap recovery; 0 = auto (Sim::engine_def)
 };
 
 struct OutputDef {
@@ -90,11 +90,11 @@ struct Scene {
   double dt = 0.01;           // s
   double duration = 300.0;    // s
   uint64_t seed = 1;
-  std::string dynamics = "overdamped";  // overdamped | inertial
-  double momentum_time = 0.01;          // s, inertial only
-  int substeps = 16;           // Box2D soft-step substeps per step
-  int threads = 0;             // 0 = the machine's cores
-  double length_units = 10.0;  // b2SetLengthUnitsPerMeter per internal unit (1 mm)
+  std::string dynamics = "overdamped";   // overdamped | inertial
+  double momentum_time = 0.01;           // s, inertial only
+  int substeps = 16;                     // Box2D soft-step substeps per step
+  int threads = 0;                       // 0 = the machine's cores
+  double length_units = 10.0;            // b2SetLengthUnitsPerMeter per internal unit (1 mm)
   bool continuous = false;               // Box2D time of impact against static bodies
   std::string placement = "random";      // random | lattice | overlapping | file
   std::string placement_file;            // CSV: species,x,y,angle (cm, rad)

@@ -30,8 +30,7 @@ Vec2d BoxGeometry::center() const {
 }
 
 Sim::Sim(const Scene& scene)
-    : scene_(scene),
-      integrator_(scene.dynamics == "inertial", scene.momentum_time, scene.dt) {
+    : scene_(scene), integrator_(scene.dynamics == "inertial", scene.momentum_time, scene.dt) {
   box_.type = scene_.box.type;
   box_.lx = box_.ly = units::to_internal(scene_.box.side);
   box_.radius = units::to_internal(0.5 * scene_.box.diameter);
@@ -72,12 +71,11 @@ EngineDef Sim::engine_def() const {
   double fastest = 0.0;
   for (const auto& s : species_)
     fastest = std::max(fastest, std::max(s.v, s.tumble_speed) + 4.0 * s.shuffle);
-  d.push_speed = scene_.contact.push_speed > 0.0
-                     ? units::to_internal(scene_.contact.push_speed)
-                     : std::max(units::to_internal(2.0), 3.0 * fastest);
+  d.push_speed = scene_.contact.push_speed > 0.0 ? units::to_internal(scene_.contact.push_speed)
+                                                 : std::max(units::to_internal(2.0), 3.0 * fastest);
   d.length_units = scene_.length_units;
-  d.threads = scene_.threads > 0 ? scene_.threads
-                                 : std::max(1, int(std::thread::hardware_concurrency()));
+  d.threads =
+      scene_.threads > 0 ? scene_.threads : std::max(1, int(std::thread::hardware_concurrency()));
   d.continuous = scene_.continuous;
   d.rods_collide = scene_.contact.rods_collide;
   d.momentum_time = scene_.dynamics == "inertial" ? scene_.momentum_time : 0.0;

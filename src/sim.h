@@ -42,9 +42,9 @@ struct TrapGeometry {
   Vec2d apex;
   Vec2d axis;
   double half_angle = 0.0;
-  double arm = 0.0;               // internal units
-  double area = 0.0;              // A_t = L^2 sin(theta) / 2, internal units^2
-  double rest_speed = 0.0;        // internal units/s
+  double arm = 0.0;              // internal units
+  double area = 0.0;             // A_t = L^2 sin(theta) / 2, internal units^2
+  double rest_speed = 0.0;       // internal units/s
   bool contains(Vec2d p) const;  // inside the triangle apex + the two arm tips
 };
 

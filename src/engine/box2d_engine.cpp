@@ -18,8 +18,7 @@ float mix_material(float a, int material_a, float b, int material_b) {
   return material_a == int(Material::Rod) ? b : a;
 }
 
-void* enqueue_task(b2TaskCallback* task, int count, int min_range, void* task_context,
-                   void* pool) {
+void* enqueue_task(b2TaskCallback* task, int count, int min_range, void* task_context, void* pool) {
   return static_cast<TaskPool*>(pool)->enqueue(task, count, min_range, task_context);
 }
 
@@ -249,9 +248,7 @@ void Engine::set_angle(int rod, double a) {
   e.angle[size_t(rod)] = a;
 }
 
-size_t Engine::image_bodies() const {
-  return impl_->periodic ? impl_->periodic->ghost_count() : 0;
-}
+size_t Engine::image_bodies() const { return impl_->periodic ? impl_->periodic->ghost_count() : 0; }
 
 double Engine::mass(int rod) const { return impl_->mass[size_t(rod)]; }
 double Engine::inertia(int rod) const { return impl_->inertia[size_t(rod)]; }
@@ -265,8 +262,7 @@ void Engine::begin_step() {
     double reach = 0.0;
     for (const RodShape* s : e.shape) reach = std::max(reach, s->radius);
     const double skin = (4.0 * 0.005 + 0.05) * def_.length_units;
-    e.periodic = std::make_unique<PeriodicImages>(
-        e, reach + skin + 2.0 * def_.max_speed * def_.dt);
+    e.periodic = std::make_unique<PeriodicImages>(e, reach + skin + 2.0 * def_.max_speed * def_.dt);
     e.periodic->resize(e.body.size());
     b2World_SetCustomFilterCallback(e.world, PeriodicImages::should_collide, nullptr);
   }

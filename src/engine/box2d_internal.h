@@ -24,8 +24,8 @@ struct ShapeTag {
   int rod = -1;
 
   void* pack() const {
-    return reinterpret_cast<void*>((static_cast<uintptr_t>(rod + 1) << 3) |
-                                   (ghost ? 4u : 0u) | static_cast<uintptr_t>(material));
+    return reinterpret_cast<void*>((static_cast<uintptr_t>(rod + 1) << 3) | (ghost ? 4u : 0u) |
+                                   static_cast<uintptr_t>(material));
   }
   static ShapeTag unpack(const void* p) {
     const auto u = reinterpret_cast<uintptr_t>(p);
@@ -58,11 +58,11 @@ struct Engine::Impl {
   EngineDef def;
   b2WorldId world{};
   std::unique_ptr<TaskPool> pool;
-  std::vector<b2BodyId> body;            // per rod id
-  std::vector<const RodShape*> shape;    // per rod id; owned by the caller, outlives the engine
-  std::vector<double> angle;             // continuous angle per rod
+  std::vector<b2BodyId> body;             // per rod id
+  std::vector<const RodShape*> shape;     // per rod id; owned by the caller, outlives the engine
+  std::vector<double> angle;              // continuous angle per rod
   std::vector<std::array<int, 2>> image;  // periodic images crossed per rod
-  std::vector<double> mass, inertia;     // of the whole rod (its copies share them)
+  std::vector<double> mass, inertia;      // of the whole rod (its copies share them)
   std::vector<b2BodyId> statics;
   std::unique_ptr<PeriodicImages> periodic;
   mutable std::map<const RodShape*, std::vector<b2Polygon>> polygon_cache;

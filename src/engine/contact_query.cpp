@@ -62,7 +62,8 @@ bool collect(b2ShapeId s, void* context) {
 
 b2AABB aabb_of(const std::vector<b2Polygon>& polys, b2Transform xf) {
   b2AABB box = b2ComputePolygonAABB(&polys[0], xf);
-  for (size_t k = 1; k < polys.size(); ++k) box = b2AABB_Union(box, b2ComputePolygonAABB(&polys[k], xf));
+  for (size_t k = 1; k < polys.size(); ++k)
+    box = b2AABB_Union(box, b2ComputePolygonAABB(&polys[k], xf));
   return box;
 }
 
@@ -76,8 +77,7 @@ bool Engine::overlaps(const RodShape& shape, Vec2d p, double a, bool rods_too, i
   for (int ix = -images; ix <= images; ++ix)
     for (int iy = -images; iy <= images; ++iy) {
       const Vec2d q{p.x + ix * def_.lx, p.y + iy * def_.ly};
-      if (def_.periodic &&
-          (q.x < -r || q.x > def_.lx + r || q.y < -r || q.y > def_.ly + r))
+      if (def_.periodic && (q.x < -r || q.x > def_.lx + r || q.y < -r || q.y > def_.ly + r))
         continue;
       const b2Transform xf{{float(q.x), float(q.y)}, rot_of(a)};
       Query query{&e, {}};
@@ -127,8 +127,8 @@ std::vector<ContactPoint> Engine::contacts() const {
         // The other body's image shift relative to its rod, in box lengths.
         int sx = 0, sy = 0;
         if (t.ghost) {
-          const b2Vec2 d =
-              b2Sub(b2Body_GetPosition(b2Shape_GetBody(s)), b2Body_GetPosition(e.body[size_t(t.rod)]));
+          const b2Vec2 d = b2Sub(b2Body_GetPosition(b2Shape_GetBody(s)),
+                                 b2Body_GetPosition(e.body[size_t(t.rod)]));
           sx = int(std::lround(d.x / def_.lx));
           sy = int(std::lround(d.y / def_.ly));
         }
@@ -147,12 +147,14 @@ std::vector<ContactPoint> Engine::contacts() const {
   for (size_t i = 0; i < e.body.size(); ++i) {
     query_body(int(i), e.body[i], 0, 0);
     if (e.periodic)
-      e.periodic->for_each_ghost(int(i), [&](b2BodyId g, int sx, int sy) { query_body(int(i), g, sx, sy); });
+      e.periodic->for_each_ghost(
+          int(i), [&](b2BodyId g, int sx, int sy) { query_body(int(i), g, sx, sy); });
   }
   auto key = [](const Pair& p) {
     return std::make_tuple(p.a, p.b, p.sx, p.sy, p.other.index1, p.sxa, p.sya);
   };
-  std::sort(pairs.begin(), pairs.end(), [&](const Pair& x, const Pair& y) { return key(x) < key(y); });
+  std::sort(pairs.begin(), pairs.end(),
+            [&](const Pair& x, const Pair& y) { return key(x) < key(y); });
   pairs.erase(std::unique(pairs.begin(), pairs.end(),
                           [&](const Pair& x, const Pair& y) { return key(x) == key(y); }),
               pairs.end());
@@ -175,7 +177,8 @@ std::vector<ContactPoint> Engine::contacts() const {
         for (const b2Polygon& poly : pa) {
           const b2Manifold m = b2CollidePolygons(&poly, xa, &q, xb);
           for (int k = 0; k < m.pointCount; ++k)
-            if (m.points[k].separation < touch) depths.push_back(std::max(0.0f, -m.points[k].separation));
+            if (m.points[k].separation < touch)
+              depths.push_back(std::max(0.0f, -m.points[k].separation));
         }
     }
     const bool image = p.sx != 0 || p.sy != 0 || p.sxa != 0 || p.sya != 0;

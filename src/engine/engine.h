@@ -39,7 +39,7 @@ struct EngineDef {
 struct ContactPoint {
   double depth = 0.0;  // overlap, internal units, >= 0
   bool rod_rod = true;
-  int a = -1, b = -1;  // rods (b = -1 against static geometry)
+  int a = -1, b = -1;          // rods (b = -1 against static geometry)
   bool through_image = false;  // the pair meets across a periodic seam
 };
 

@@ -29,7 +29,8 @@ void* TaskPool::enqueue(Fn* fn, int count, int min_range, void* context) {
   tasks_.push_back({fn, context, ranges});
   Task* task = &tasks_.back();
   for (int k = 0; k < ranges; ++k)
-    queue_.push_back({task, int(int64_t(count) * k / ranges), int(int64_t(count) * (k + 1) / ranges)});
+    queue_.push_back(
+        {task, int(int64_t(count) * k / ranges), int(int64_t(count) * (k + 1) / ranges)});
   queued_ranges_.fetch_add(ranges, std::memory_order_release);
   lock.unlock();
   if (ranges == 1)

@@ -119,8 +119,7 @@ TEST(Inertial, FreeRodRelaxesToItsSpeedAndDiffusesInAngle) {
   EXPECT_NEAR(v.mean, 0.34, 0.01);
   sim.run_for(1.0);
   std::vector<double> co;
-  for (size_t i = 0; i < a0.size(); ++i)
-    co.push_back(std::cos(sim.rods().angle[i] - a0[i]));
+  for (size_t i = 0; i < a0.size(); ++i) co.push_back(std::cos(sim.rods().angle[i] - a0[i]));
   const Moments c = moments(co);
   const double t = 1.0;
   const double exact = std::exp(-(t - tau_m * (1.0 - std::exp(-t / tau_m))) / tau);

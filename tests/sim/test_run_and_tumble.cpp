@@ -56,8 +56,7 @@ TEST(RunAndTumble, BimodalAxialSpeedAndTimeFractions) {
   // With no other rotational noise, only tumbles turn the rods: after ~26
   // cycles each rod's direction has forgotten its start.
   std::vector<double> c;
-  for (int i = 0; i < n; ++i)
-    c.push_back(std::cos(sim.rods().angle[size_t(i)] - a0[size_t(i)]));
+  for (int i = 0; i < n; ++i) c.push_back(std::cos(sim.rods().angle[size_t(i)] - a0[size_t(i)]));
   const Moments cm = moments(c);
   EXPECT_NEAR(cm.mean, 0.0, 4.0 * cm.se) << "orientation memory after tumbles";
 }
