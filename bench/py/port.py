@@ -17,7 +17,7 @@ port_wp       work-precision grid on the filled default trap (dt, substeps,
 import os
 import time
 
-from common import csv_rows, median, run, say, side_for
+from common import csv_rows, median, read_csv, run, say, side_for, write_csv
 
 
 def load1():
@@ -233,18 +233,26 @@ def work_precision(ctx):
     v 0.34 cm/s (0.0206 s) and is left out."""
     warm, meas = (0.2, 0.2) if ctx.quick else (120, 20)
     grid = WP_GRID[:2] if ctx.quick else WP_GRID
-    out = []
-    for dt, ss, hz, lu in grid:
-        row = step_row(ctx, ctx.bin("bench-step"), wp_flags(dt, ss, hz, lu) + quick_trap(ctx), warm, meas)
-        out.append({"engine": "v3", "dt": dt, "substeps": ss, "hertz": hz, "length_units": lu,
-                    "rods": row["rods"], "cpu_per_sim_s": f"{float(row['cpu_s']) / meas:.4f}",
-                    "ns_cpu_per_rod_step": row["ns_cpu_per_rod_step"], "rod_s_per_cpu_s": row["rod_s_per_cpu_s"],
-                    "p90_overlap_mm": row["p90_overlap_mm"], "max_overlap_mm": row["max_overlap_mm"],
-                    "eta_300s": "", "load1_before": row["load1_before"]})
-        say(f"wp dt={dt} ss={ss} hz={hz} lu={lu}: {out[-1]['cpu_per_sim_s']} CPU s/sim s, "
-            f"p90 {row['p90_overlap_mm']} mm")
+    # Rows are kept in a partial CSV as they come, and a rerun resumes from it
+    # (the part takes half an hour on a loaded machine).
+    part = ctx.tmp("port_wp.partial.csv") if ctx.quick else os.path.join(ctx.data, "port_wp.partial.csv")
+    out = read_csv(part) if os.path.exists(part) else []
+    if os.path.exists(part + ".commands"):
+        ctx.log[:0] = open(part + ".commands").read().splitlines()
+
+    def keep():
+        write_csv(part, out)
+        with open(part + ".commands", "w") as f:
+            f.write("\n".join(ctx.log) + "\n")
+
+    def done(eng, dt, ss, hz, lu):
+        return any(r["engine"] == eng and float(r["dt"]) == dt and str(r["substeps"]) == str(ss) and
+                   str(r["hertz"]) == str(hz) and str(r["length_units"]) == str(lu) for r in out)
+
     if have_old(ctx):
         for dt in (0.01, 0.02):
+            if done("2.4.1", dt, "8/3 it.", "", ""):
+                continue
             row = step_row(ctx, old_bin(ctx, "bench-step"), ["--dt", str(dt)], warm, meas)
             o = abrods_run(ctx, old_bin(ctx, "abrods"), ["--dt", str(dt), "--duration", str(warm + meas)])
             out.append({"engine": "2.4.1", "dt": dt, "substeps": "8/3 it.", "hertz": "", "length_units": "",
@@ -253,19 +261,38 @@ def work_precision(ctx):
                         "rod_s_per_cpu_s": f"{rod_s(row, dt):.1f}",
                         "p90_overlap_mm": f"{o['p90']:.5f}", "max_overlap_mm": f"{o['max']:.5f}",
                         "eta_300s": "", "load1_before": row["load1_before"]})
+            keep()
+    for dt, ss, hz, lu in grid:
+        if done("v3", dt, ss, hz, lu):
+            continue
+        row = step_row(ctx, ctx.bin("bench-step"), wp_flags(dt, ss, hz, lu) + quick_trap(ctx), warm, meas)
+        out.append({"engine": "v3", "dt": dt, "substeps": ss, "hertz": hz, "length_units": lu,
+                    "rods": row["rods"], "cpu_per_sim_s": f"{float(row['cpu_s']) / meas:.4f}",
+                    "ns_cpu_per_rod_step": row["ns_cpu_per_rod_step"], "rod_s_per_cpu_s": row["rod_s_per_cpu_s"],
+                    "p90_overlap_mm": row["p90_overlap_mm"], "max_overlap_mm": row["max_overlap_mm"],
+                    "eta_300s": "", "load1_before": row["load1_before"]})
+        say(f"wp dt={dt} ss={ss} hz={hz} lu={lu}: {out[-1]['cpu_per_sim_s']} CPU s/sim s, "
+            f"p90 {row['p90_overlap_mm']} mm")
+        keep()
     dur = "4" if ctx.quick else "300"
-    for st in (WP_ETA[:1] if ctx.quick else WP_ETA):
-        e = abrods_run(ctx, ctx.bin("abrods"), wp_flags(*st) + ["--duration", dur, *quick_trap(ctx)])
-        for row in out:
-            if row["engine"] == "v3" and (row["dt"], row["substeps"], row["hertz"], row["length_units"]) == st:
-                row["eta_300s"] = e["eta"]
-        say(f"eta {st}: {e['eta']}")
-    if have_old(ctx):
-        e = abrods_run(ctx, old_bin(ctx, "abrods"), ["--duration", dur])
-        for row in out:
-            if row["engine"] == "2.4.1" and row["dt"] == 0.01:
-                row["eta_300s"] = e["eta"]
-        say(f"eta 2.4.1: {e['eta']}")
+    runs = [("v3", st) for st in (WP_ETA[:1] if ctx.quick else WP_ETA)] + ([("2.4.1", None)] if have_old(ctx) else [])
+    for eng, st in runs:
+        sel = [r for r in out if r["engine"] == eng and (
+            st is None and float(r["dt"]) == 0.01 or st is not None and done("v3", *st) and
+            (float(r["dt"]), str(r["substeps"]), str(r["hertz"]), str(r["length_units"])) ==
+            (st[0], str(st[1]), str(st[2]), str(st[3])))]
+        if not sel or sel[0]["eta_300s"]:
+            continue
+        if eng == "v3":
+            e = abrods_run(ctx, ctx.bin("abrods"), wp_flags(*st) + ["--duration", dur, *quick_trap(ctx)])
+        else:
+            e = abrods_run(ctx, old_bin(ctx, "abrods"), ["--duration", dur])
+        sel[0]["eta_300s"] = e["eta"]
+        keep()
+        say(f"eta {eng} {st}: {e['eta']}")
+    if not ctx.quick:
+        os.remove(part)
+        os.remove(part + ".commands")
     return out
 
 

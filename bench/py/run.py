@@ -49,8 +49,8 @@ def note_machine(data, part, started, load0):
 
 
 class Context:
-    def __init__(self, build, quick, tmp, baseline):
-        self.build, self.quick, self._tmp, self.baseline = build, quick, tmp, baseline
+    def __init__(self, build, quick, tmp, baseline, data):
+        self.build, self.quick, self._tmp, self.baseline, self.data = build, quick, tmp, baseline, data
         self.log = []
 
     def bin(self, name):
@@ -91,7 +91,7 @@ def main():
             if os.path.exists(path) and name not in force and not a.quick:
                 say(f"{name}: {path} exists, skipped (--force {name} to redo)")
                 continue
-            ctx = Context(a.build, a.quick, tmp, a.baseline)
+            ctx = Context(a.build, a.quick, tmp, a.baseline, data)
             load0 = os.getloadavg()[0]
             t0 = time.strftime("%Y-%m-%d %H:%M:%S")
             rows = fn(ctx)
