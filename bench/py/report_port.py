@@ -111,8 +111,15 @@ def sections(data, figdir, quick=False):
                       verdict(c <= 120, f"{c / 120:.1f}x over")))
         if two:
             w = float(two["wall_2700_s_extrapolated"])
-            T.append(("(b) 2700 s at 115 deg: <= 60 s wall with --threads 2", f"~{w:.0f} s (extrapolated)",
-                      verdict(w <= 60, f"{w / 60:.1f}x over")))
+            par = float(two["segment_cpu_s"]) / float(two["segment_wall_s"])
+            v = verdict(w <= 60, f"{w / 60:.1f}x over")
+            if par < 1.3:
+                v += (f"; but not a measurement of two threads: CPU / wall = {par:.2f}, the threads got one "
+                      "core between them (no free core, see (d))")
+            if one:
+                v += (f". Even a perfect 2x on the one-thread CPU figure would be "
+                      f"~{float(one['cpu_2700_s_extrapolated']) / 2:.0f} s")
+            T.append(("(b) 2700 s at 115 deg: <= 60 s wall with --threads 2", f"~{w:.0f} s (extrapolated)", v))
         L += commands(data, "port_longrun")
     if bk:
         L += ["## (c) Bulk scaling in N", "",
@@ -141,8 +148,11 @@ def sections(data, figdir, quick=False):
             if len(ns) >= 2:
                 lo = med(bk, "ns_cpu_per_rod_step", phi=phi, engine="v3", n=ns[0])
                 hi = med(bk, "ns_cpu_per_rod_step", phi=phi, engine="v3", n=ns[-1])
+                v = verdict(hi / lo <= 1.5, f"{hi / lo / 1.5:.2f}x over")
+                if ns[-1] < 100000:
+                    v += f" up to N = {ns[-1]:g} (10^5 not run at this density: time)"
                 T.append((f"(c) cost at N = {ns[-1]:g} within 1.5x of N = {ns[0]:g}, phi {phi}",
-                          f"{hi / lo:.2f}x", verdict(hi / lo <= 1.5, f"{hi / lo / 1.5:.2f}x over")))
+                          f"{hi / lo:.2f}x", v))
         L += commands(data, "port_bulk")
     if th:
         L += ["## (d) Threads: 1 against 2", "",
@@ -162,9 +172,14 @@ def sections(data, figdir, quick=False):
                 ratios.append(w["1"] / w["2"])
         if ratios:
             s = median(ratios)
+            par = median([float(x["cpu_s"]) / float(x["wall_s"]) for x in th if x["threads"] == "2"])
+            v = verdict(s >= 1.7, f"{1.7 - s:.2f} short")
+            if par < 1.3:
+                v = (f"not measured: the two-thread runs' CPU / wall is {par:.2f}, so their threads never ran "
+                     "at once (no free core on the shared machine); the measured ratio says nothing about "
+                     "the engine")
             T.append(("(d) --threads 2 >= 1.7x faster (wall) than 1, N = 1e4, phi 0.4",
-                      f"{s:.2f}x (rounds {', '.join(f'{x:.2f}' for x in ratios)})",
-                      verdict(s >= 1.7, f"{1.7 - s:.2f} short")))
+                      f"{s:.2f}x (rounds {', '.join(f'{x:.2f}' for x in ratios)})", v))
         L += commands(data, "port_threads")
     if wl:
         L += ["## (e) Periodic against walled box, same density", "",
@@ -213,6 +228,18 @@ def sections(data, figdir, quick=False):
                      "CPU ns / rod-step", "rod-s / CPU-s", "overlap p90 (mm)", "overlap max (mm)",
                      "eta (300 s run)", "load before"]), "",
               "![work-precision](figures/perf_work_precision.png)", ""]
+        for dt in ("0.01", "0.02"):
+            pts = [(float(r["substeps"]), float(r["ns_cpu_per_rod_step"])) for r in wp
+                   if r["engine"] == "v3" and r["dt"] == dt and r["hertz"] == "auto" and r["length_units"] == "10"]
+            if len(pts) >= 3:
+                n = len(pts)
+                mx, my = sum(p[0] for p in pts) / n, sum(p[1] for p in pts) / n
+                b = sum((x - mx) * (y - my) for x, y in pts) / sum((x - mx) ** 2 for x, _ in pts)
+                a = my - b * mx
+                L += [f"- Least-squares line through the dt {dt} s, hertz auto, length units 10 rows: "
+                      f"cost = {a:.0f} ns + {b:.0f} ns x substeps per rod-step, so at 16 substeps "
+                      f"{100 * a / (a + 16 * b):.0f} % of a step does not scale with the substeps."]
+        L += [""]
         old = [r for r in wp if r["engine"] == "2.4.1" and r["dt"] == "0.01"]
         if old:
             o = old[0]
