@@ -34,7 +34,7 @@ class Effect {
   virtual void finish(Sim&) {}  // end of run: flush and commit output files
 };
 
-// Every effect the scene calls for, in stage order (effect_registry.cpp).
+// Every effect the scene calls for, in stage order (effects/registry.cpp).
 std::vector<std::unique_ptr<Effect>> make_effects(const Scene& scene);
 
 }  // namespace abrods

@@ -9,8 +9,6 @@
 
 namespace abrods {
 
-RodShapeDef default_rod_shape() { return {}; }
-
 RodShapeDef rt_rod_shape() {
   RodShapeDef d;
   d.kind = "stepped";

@@ -24,8 +24,7 @@ struct RodShapeDef {
   double step_fraction = 0.5;  // stepped only: the thick part's share of the length
 };
 
-RodShapeDef default_rod_shape();  // type-A: 4.5 mm, 1.1 mm blunt end
-RodShapeDef rt_rod_shape();       // R&T: 3.5 mm, 1.1 mm thick end, one step
+RodShapeDef rt_rod_shape();  // R&T: 3.5 mm, 1.1 mm thick end, one step
 
 struct RodShape {
   std::vector<std::vector<Vec2d>> pieces;  // convex, counter-clockwise

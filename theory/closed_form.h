@@ -1,4 +1,4 @@
-// Closed-form results of the continuum theory (paper-notes.md, "Theory").
+// Closed-form results of the continuum theory (docs/theory.md).
 #pragma once
 
 #include "params.h"
