@@ -77,6 +77,14 @@ def sections(data, figdir, quick=False):
                     ["trap (deg)", "engine", "rods", "CPU ns / rod-step (median)", "rod-s / CPU-s",
                      "overlap p90 (mm)", "overlap max (mm)", "rounds (ns)", "load before"]), ""]
         for theta in ("90", "115"):
+            po, pn = med(tr, "p90_overlap_mm", theta_deg=theta, engine="2.4.1"), \
+                med(tr, "p90_overlap_mm", theta_deg=theta, engine="v3")
+            if po == po and pn == pn:
+                L += [f"- {theta} deg: at the defaults v3's 90th-percentile overlap is {po / pn:.0f}x smaller "
+                      f"than 2.4.1's ({po:.3f} -> {pn:.3f} mm) at about the same cost; what that accuracy "
+                      "can be traded for is in (f)."]
+        L += [""]
+        for theta in ("90", "115"):
             o, n = med(tr, "ns_cpu_per_rod_step", theta_deg=theta, engine="2.4.1"), \
                 med(tr, "ns_cpu_per_rod_step", theta_deg=theta, engine="v3")
             if o == o and n == n:
@@ -239,6 +247,15 @@ def sections(data, figdir, quick=False):
                 L += [f"- Least-squares line through the dt {dt} s, hertz auto, length units 10 rows: "
                       f"cost = {a:.0f} ns + {b:.0f} ns x substeps per rod-step, so at 16 substeps "
                       f"{100 * a / (a + 16 * b):.0f} % of a step does not scale with the substeps."]
+        same = [float(r["ns_cpu_per_rod_step"]) for r in wp if r["engine"] == "v3" and r["dt"] == "0.01" and
+                r["substeps"] == "16" and r["hertz"] == "auto" and r["length_units"] == "10"]
+        same += [float(r["ns_cpu_per_rod_step"]) for r in (tr or []) if r["engine"] == "v3" and r["theta_deg"] == "90"]
+        if len(same) >= 2:
+            L += [f"- Noise: each grid point is one run on the loaded machine. The default setting, measured "
+                  f"{len(same)} times (this grid and the rounds of (a)), spans {min(same):.0f}-{max(same):.0f} "
+                  f"CPU ns per rod-step ({100 * (max(same) / min(same) - 1):.0f} %), so cost differences "
+                  "smaller than that (e.g. between the length-unit rows) are not resolved. The overlaps are "
+                  "deterministic for a setting (same seed, same steps) and are resolved."]
         L += [""]
         old = [r for r in wp if r["engine"] == "2.4.1" and r["dt"] == "0.01"]
         if old:
