@@ -134,6 +134,20 @@ double parse_tau(const std::string& flag, const std::string& text) {
   }
 }
 
+// A value that is a number or one word (auto): nullopt for the word.
+std::optional<double> number_or_word(const std::string& flag, const std::string& text,
+                                     const char* word, const char* unit) {
+  if (text == word) return std::nullopt;
+  try {
+    size_t used = 0;
+    const double x = std::stod(text, &used);
+    if (used != text.size()) throw std::invalid_argument(text);
+    return x;
+  } catch (const std::exception&) {
+    fail("--" + flag + " = '" + text + "' is not a number: give " + unit + ", or " + word);
+  }
+}
+
 template <class T>
 void take(const po::variables_map& vm, const std::string& key, T& out) {
   if (vm.count(key)) out = vm[key].as<T>();
@@ -376,42 +390,25 @@ Scene read_scene(const po::variables_map& vm, const std::set<std::string>& cli) 
   check(c.restitution_threshold >= 0.0 && c.restitution_threshold <= 1e3,
         "contact.restitution-threshold", c.restitution_threshold, "0 to 1000 cm/s");
   {
-    const std::string h = vm["contact.hertz"].as<std::string>();
     // Box2D would silently cap a stiffer contact: refuse it instead.
     const double cap = 0.125 * sc.substeps / sc.dt;
-    if (h == "auto") {
-      c.hertz = cap;
-    } else {
-      try {
-        size_t used = 0;
-        c.hertz = std::stod(h, &used);
-        if (used != h.size()) throw std::invalid_argument(h);
-      } catch (const std::exception&) {
-        fail("--contact.hertz = '" + h + "' is not a number: give Hz, or auto");
-      }
-      std::ostringstream range;
-      range << "0 < hertz <= 0.125 substeps / dt = " << cap << " Hz (Box2D's cap), or auto";
-      check(c.hertz > 0.0 && c.hertz <= cap * (1.0 + 1e-9), "contact.hertz", c.hertz, range.str());
-    }
+    const auto h =
+        number_or_word("contact.hertz", vm["contact.hertz"].as<std::string>(), "auto", "Hz");
+    c.hertz = h.value_or(cap);
+    std::ostringstream range;
+    range << "0 < hertz <= 0.125 substeps / dt = " << cap << " Hz (Box2D's cap), or auto";
+    check(c.hertz > 0.0 && c.hertz <= cap * (1.0 + 1e-9), "contact.hertz", c.hertz, range.str());
   }
   c.damping_ratio = vm["contact.damping-ratio"].as<double>();
   check(c.damping_ratio >= 0.1 && c.damping_ratio <= 100.0, "contact.damping-ratio",
         c.damping_ratio, "0.1 to 100");
-  {
-    const std::string p = vm["contact.push-speed"].as<std::string>();
-    if (p == "auto") {
-      c.push_speed = 0.0;  // Sim::engine_def: from the rods' speeds
-    } else {
-      try {
-        size_t used = 0;
-        c.push_speed = std::stod(p, &used);
-        if (used != p.size()) throw std::invalid_argument(p);
-      } catch (const std::exception&) {
-        fail("--contact.push-speed = '" + p + "' is not a number: give cm/s, or auto");
-      }
-      check(c.push_speed >= 0.01 && c.push_speed <= 1000.0, "contact.push-speed", c.push_speed,
-            "0.01 to 1000 cm/s, or auto");
-    }
+  if (const auto p = number_or_word("contact.push-speed",
+                                    vm["contact.push-speed"].as<std::string>(), "auto", "cm/s")) {
+    c.push_speed = *p;
+    check(c.push_speed >= 0.01 && c.push_speed <= 1000.0, "contact.push-speed", c.push_speed,
+          "0.01 to 1000 cm/s, or auto");
+  } else {
+    c.push_speed = 0.0;  // Sim::engine_def: from the rods' speeds
   }
 
   auto& o = sc.output;
