@@ -81,8 +81,11 @@ def port_work_precision(rows, path):
                 a.annotate(f"{r['substeps']}", (x, y), fontsize=6, xytext=(2, 2), textcoords="offset points")
     for r in [r for r in rows if r["engine"] == "2.4.1"]:
         for a, col in zip(ax, ("p90_overlap_mm", "max_overlap_mm")):
-            a.loglog([float(r["rod_s_per_cpu_s"])], [float(r[col])], "k*", ms=10,
-                     label=f"2.4.1 (06ec24f) dt {r['dt']}, 8/3 iterations")
+            a.loglog([float(r["rod_s_per_cpu_s"])], [float(r[col])], "k*", ms=10)
+            a.annotate(f"2.4.1 dt {r['dt']}", (float(r["rod_s_per_cpu_s"]), float(r[col])), fontsize=7,
+                       xytext=(4, -10), textcoords="offset points")
+    for a in ax:
+        a.plot([], [], "k*", ms=10, label="2.4.1 (06ec24f), 8/3 iterations")
     ax[0].set_ylabel("overlap, 90th percentile (mm)")
     ax[1].set_ylabel("overlap, deepest (mm)")
     for a in ax:

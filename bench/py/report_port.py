@@ -90,10 +90,10 @@ def sections(data, figdir, quick=False):
             if o == o and n == n:
                 T.append((f"(a) filled trap {theta} deg: cost per rod-step >= 4x lower than 2.4.1",
                           f"{o / n:.2f}x lower ({o:.0f} -> {n:.0f} CPU ns)",
-                          verdict(o / n >= 4, f"{4 / (o / n):.1f}x short")))
+                          verdict(o / n >= 4, f"a further {4 / (o / n):.1f}x needed")))
                 T.append((f"(a) filled trap {theta} deg: rod-s per CPU-s >= 8x 2.4.1, dt 0.01 both",
                           f"{o / n:.2f}x ({0.01e9 / o:.2f} -> {0.01e9 / n:.2f})",
-                          verdict(o / n >= 8, f"{8 / (o / n):.1f}x short")))
+                          verdict(o / n >= 8, f"a further {8 / (o / n):.1f}x needed")))
         L += commands(data, "port_trap")
     if lr:
         L += ["## (b) The paper's long run, `--trap.theta 115 --duration 2700`", "",
@@ -269,6 +269,6 @@ def sections(data, figdir, quick=False):
                           f"{ratio:.2f}x: dt {best['dt']}, {best['substeps']} substeps, hertz {best['hertz']}, "
                           f"length units {best['length_units']} ({best['rod_s_per_cpu_s']} rod-s/CPU-s, p90 "
                           f"{best['p90_overlap_mm']} mm) vs 2.4.1 dt 0.01 ({o['rod_s_per_cpu_s']}, p90 "
-                          f"{o['p90_overlap_mm']} mm)", verdict(ratio >= 8, f"{8 / ratio:.1f}x short")))
+                          f"{o['p90_overlap_mm']} mm)", verdict(ratio >= 8, f"a further {8 / ratio:.1f}x needed")))
         L += commands(data, "port_wp")
     return T, L
