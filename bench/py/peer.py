@@ -111,6 +111,7 @@ def main():
         for n in ns:
             steps = max(50, int((2e4 if a.quick else 2e6) / n))
             lam, ab = [], []
+            load = f"{os.getloadavg()[0]:.2f}"
             for r in range(rounds):
                 x, c1 = lammps(n, phi, steps, tmp)
                 y, c2 = abrods(a.build, n, phi, steps)
@@ -119,7 +120,7 @@ def main():
             cmds += [c1.replace(tmp, "$TMP"), c2]
             row = {"n": n, "phi": phi, "lammps_ns_cpu_per_rod_step": f"{median(lam):.1f}",
                    "abrods_ns_cpu_per_rod_step": f"{median(ab):.1f}",
-                   "abrods_speedup": f"{median(lam) / median(ab):.3f}", "rounds": rounds, "steps": steps}
+                   "abrods_speedup": f"{median(lam) / median(ab):.3f}", "rounds": rounds, "steps": steps, "load1_before": load}
             print(row, flush=True)
             rows.append(row)
         if not a.quick:

@@ -99,6 +99,12 @@ def write(data, out, quick=False):
     lr, sw, pe, ke, hs = (load(data, n) for n in ("long_run", "sweep", "peer", "kernels", "hotspots"))
     sf = load(data, "sweep_full")
     T, P = report_port.sections(data, figdir, quick)
+    for r in pe or []:
+        sp = float(r["abrods_speedup"])
+        T.append((f"(g) >= 1.2x faster than LAMMPS per rod-step, N = {r['n']}, phi {r['phi']}",
+                  f"{sp:.2f}x (LAMMPS {r['lammps_ns_cpu_per_rod_step']} ns, abrods v3 "
+                  f"{r['abrods_ns_cpu_per_rod_step']} ns)",
+                  "met" if sp >= 1.2 else f"missed (a further {1.2 / sp:.1f}x needed)"))
     if T:
         L += ["## Targets of the port", "", table(T, [0, 1, 2], ["target", "measured", "verdict"]), ""]
         notes = os.path.join(os.path.dirname(__file__), "notes_port.md")
@@ -227,20 +233,24 @@ def write(data, out, quick=False):
               "`bench/peer`: Debian's LAMMPS, each rod a rigid body of 4 WCA beads (diameter 1.1 mm, "
               "4.5 mm long) with `fix rigid/small ... langevin`, propulsion by `fix addforce` along the "
               "dipole, `fix enforce2d`, dt 0.005, in the same periodic box at phi = 0.1 with abrods' rod "
-              "area; abrods runs `bench-step` on the bulk scene with the same N and box, alternating. "
-              "The deck is `docs/data/bench/peer.in`. " + source("peer"), "",
+              "area; abrods (v3, one thread) runs `bench-step` on the bulk scene with the same N and box, "
+              "1 s warm-up then as many steps as LAMMPS runs (2e6 rod-steps), alternating; the rods of "
+              "abrods' persistent bulk cluster within seconds (see the perf notes under (c)), LAMMPS' "
+              "start from a lattice. The deck is `docs/data/bench/peer.in`. " + source("peer"), "",
               table(pe, ["n", "phi", "lammps_ns_cpu_per_rod_step", "abrods_ns_cpu_per_rod_step",
-                         "abrods_speedup"],
+                         "abrods_speedup", "steps", lambda r: r.get("load1_before", "-")],
                     ["N", "phi", "LAMMPS CPU ns / rod-step", "abrods CPU ns / rod-step",
-                     "abrods faster by"]), ""]
+                     "abrods faster by", "steps", "load before"]), "",
+              "```", *open(os.path.join(data, "peer.commands")).read().strip().split(chr(10)), "```", ""]
     base = os.path.join(ROOT, "docs", "data", "bench", "baseline-06ec24f")
     if os.path.isdir(base):
         L += ["## Baseline: Box2D 2.4.1, measured at commit 06ec24f", "",
               "Everything in this section was measured on the Box2D 2.4.1 build before the port (Debian's "
               "libbox2d 2.4.1, 8 velocity / 3 position iterations, the optional contact projection) and "
               "is kept as the baseline; it says nothing about the v3 build. Its CSVs and commands are "
-              "under `docs/data/bench/baseline-06ec24f/`, its figures are `docs/figures/bench-*.png`. "
-              "The LAMMPS peer comparison (target 5) was not re-measured on v3: its numbers below are "
-              "2.4.1's.", "", report_baseline.sections(base)]
+              "under `docs/data/bench/baseline-06ec24f/`, its figures are `docs/figures/bench-*.png`. " +
+              ("The LAMMPS peer comparison (target 5) was re-measured on v3 above."
+               if pe else "The LAMMPS peer comparison (target 5) was not re-measured on v3: its numbers "
+               "below are 2.4.1's."), "", report_baseline.sections(base)]
     with open(out, "w") as f:
         f.write("\n".join(L).rstrip() + "\n")
