@@ -32,4 +32,8 @@ prof bulk_1e5 "$b/bench/bench-step" -c "$root/bench/scenes/bulk.ini" --count 100
   --box.type periodic --threads 1 --bench.header 1 --bench.warmup 1 --bench.measure 0.1
 prof bulk_1e3 "$b/bench/bench-step" -c "$root/bench/scenes/bulk.ini" --count 1000 --box.side 18.0624 \
   --box.type periodic --threads 1 --bench.header 1 --bench.warmup 1 --bench.measure 20
+prof threads2 "$b/bench/bench-step" -c "$root/bench/scenes/bulk.ini" --count 10000 --box.side 28.5591 \
+  --box.type periodic --threads 2 --bench.header 1 --bench.warmup 1 --bench.measure 1
+prof threads1 "$b/bench/bench-step" -c "$root/bench/scenes/bulk.ini" --count 10000 --box.side 28.5591 \
+  --box.type periodic --threads 1 --bench.header 1 --bench.warmup 1 --bench.measure 1
 sed -i "s|$root/||g; s|$b/|/tmp/v3/build/|g" "$out/perf.commands" "$out"/perf_*.txt
