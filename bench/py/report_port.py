@@ -166,9 +166,12 @@ def sections(data, figdir, quick=False):
         L += ["## (d) Threads: 1 against 2", "",
               "`bench/scenes/bulk.ini`, N = 1e4, phi 0.4, warm-up 1 s, 1 s (100 steps) measured, wall time of "
               "the measured steps; three rounds alternating, speed-up = median over rounds of "
-              "wall(1) / wall(2) within the round. " + loads(th) + "; the machine's second core is shared "
-              "with the other engineer's jobs, which a two-thread run feels and a one-thread run mostly "
-              "does not.", "",
+              "wall(1) / wall(2) within the round. " + loads(th) + ". A two-thread run needs a second free "
+              "core, which this shared machine did not always have: `bench/py/cores_free.py` (two "
+              "CPU-burning processes for 3 s) measured how many cores our jobs got, over the session "
+              "(`docs/data/bench/port_cores_free.csv`): "
+              + ", ".join(f"{r['utc']} UTC {r['cores_got']} cores (load {r['load1_before']})"
+                          for r in (load(data, "port_cores_free") or [])) + ".", "",
               table(th, ["round", "threads", "wall_s", "cpu_s", "ns_wall_per_rod_step", "ns_cpu_per_rod_step",
                          "p90_overlap_mm", "load1_before"],
                     ["round", "threads", "wall (s)", "CPU (s)", "wall ns / rod-step", "CPU ns / rod-step",
@@ -182,6 +185,9 @@ def sections(data, figdir, quick=False):
             s = median(ratios)
             par = median([float(x["cpu_s"]) / float(x["wall_s"]) for x in th if x["threads"] == "2"])
             v = verdict(s >= 1.7, f"{1.7 - s:.2f} short")
+            if s < 1:
+                v = (f"missed: two threads are slower than one, with two free cores (the two-thread runs "
+                     f"used {par:.2f} cores)")
             if par < 1.3:
                 v = (f"not measured: the two-thread runs' CPU / wall is {par:.2f}, so their threads never ran "
                      "at once (no free core on the shared machine); the measured ratio says nothing about "
