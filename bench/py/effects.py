@@ -15,7 +15,7 @@ VARIANTS = [
     ("no trap", "bench/scenes/paper-notrap.ini, same rod count; eta not computed",
      ["-c", "@notrap", "--count", "@count"]),
     ("walls instead of periodic", "--box.type square: walls, no ghosts", ["--box.type", "square"]),
-    ("observables every step", "--output.sample-every 0.01", ["--output.sample-every", "0.01"]),
+    ("observables every step", "--output.sample-every 0.02 (= dt)", ["--output.sample-every", "0.02"]),
     ("observables never", "--output.sample-every 1e6", ["--output.sample-every", "1e6"]),
     ("+ snapshots every 1 s", "--output.snapshot-every 1", ["--output.snapshot", "@xyz",
                                                             "--output.snapshot-every", "1"]),

@@ -122,8 +122,9 @@ def sections(data, figdir, quick=False):
             par = float(two["segment_cpu_s"]) / float(two["segment_wall_s"])
             v = verdict(w <= 60, f"{w / 60:.1f}x over")
             if par < 1.3:
-                v += (f"; but not a measurement of two threads: CPU / wall = {par:.2f}, the threads got one "
-                      "core between them (no free core, see (d))")
+                v += (f"; but not a clean measurement of two threads: CPU / wall = {par:.2f}, the threads got about one "
+                      "core between them (no free core at the time; with two free cores, two threads were slower "
+                      "than one in (d))")
             if one:
                 v += (f". Even a perfect 2x on the one-thread CPU figure would be "
                       f"~{float(one['cpu_2700_s_extrapolated']) / 2:.0f} s")
