@@ -152,6 +152,18 @@ def sections(data, figdir, quick=False):
         L += [table(rows, ["n", "phi", "engine", "ns", "rs", "p90", "max", "b", "rounds", "load"],
                     ["N", "phi", "engine", "CPU ns / rod-step", "rod-s / CPU-s", "overlap p90 (mm)",
                      "overlap max (mm)", "peak RSS / rod (B)", "rounds", "load before"]), ""]
+        rat = []
+        for n in sorted({int(r["n"]) for r in bk}):
+            for phi in ("0.1", "0.4"):
+                o = med(bk, "ns_cpu_per_rod_step", n=n, phi=phi, engine="2.4.1")
+                v = med(bk, "ns_cpu_per_rod_step", n=n, phi=phi, engine="v3")
+                if o == o and v == v:
+                    rat.append(f"N = {n}, phi {phi}: {v / o:.2f}x")
+        if rat:
+            L += ["- v3 cost per rod-step / 2.4.1's (medians, same session): " + "; ".join(rat) +
+                  ". In the dilute bulk v3 is the costlier engine per step; cost per unit of accuracy was "
+                  "compared only in the trap ((a), (f)), where v3's overlaps are far smaller (2.4.1's "
+                  "bench-step has no p90 column).", ""]
         for phi in ("0.1", "0.4"):
             ns = sorted({int(r["n"]) for r in bk if r["phi"] == phi and r["engine"] == "v3"})
             if len(ns) >= 2:
