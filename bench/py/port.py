@@ -172,6 +172,18 @@ def bulk(ctx):
     return out
 
 
+def bulk_big(ctx):
+    """N = 1e5 at phi 0.4, v3 only, once (a separate part: its placement is slow)."""
+    n, phi = (300, 0.4) if ctx.quick else (100000, 0.4)
+    row = step_row(ctx, ctx.bin("bench-step"), bulk_flags(ctx, n, phi) + ["--threads", "1"],
+                   0.2 if ctx.quick else 1, 0.2 if ctx.quick else 0.1)
+    return [{"engine": "v3", "n": n, "phi": phi, "round": 1, "steps": row["steps"],
+             "ns_cpu_per_rod_step": row["ns_cpu_per_rod_step"], "rod_s_per_cpu_s": f"{rod_s(row, 0.01):.1f}",
+             "p90_overlap_mm": row["p90_overlap_mm"], "max_overlap_mm": row["max_overlap_mm"],
+             "bytes_per_rod": row["bytes_per_rod"], "load1_before": row["load1_before"],
+             "process_cpu_s": row["process_cpu_s"], "process_wall_s": row["process_wall_s"]}]
+
+
 def threads(ctx):
     """Wall time of the measured steps, --threads 1 vs 2, three rounds alternating."""
     n, phi = (300, 0.4) if ctx.quick else (10000, 0.4)
@@ -296,5 +308,6 @@ def work_precision(ctx):
     return out
 
 
-PARTS = {"port_trap": trap, "port_longrun": longrun, "port_bulk": bulk, "port_threads": threads,
+PARTS = {"port_trap": trap, "port_longrun": longrun, "port_bulk": bulk, "port_bulk_big": bulk_big,
+         "port_threads": threads,
          "port_walls": walls, "port_wp": work_precision}

@@ -50,6 +50,9 @@ def sections(data, figdir, quick=False):
     """Returns (targets table rows, markdown lines of the port sections)."""
     tr, lr, bk, th, wl, wp = (load(data, n) for n in ("port_trap", "port_longrun", "port_bulk",
                                                        "port_threads", "port_walls", "port_wp"))
+    big = load(data, "port_bulk_big")
+    if bk and big:
+        bk = bk + big
     T, L = [], []
     if tr:
         L += ["## (a) Filled trap, the costliest state: v3 against 2.4.1", "",
@@ -174,7 +177,7 @@ def sections(data, figdir, quick=False):
                     v += f" up to N = {ns[-1]:g} (10^5 not run at this density: time)"
                 T.append((f"(c) cost at N = {ns[-1]:g} within 1.5x of N = {ns[0]:g}, phi {phi}",
                           f"{hi / lo:.2f}x", v))
-        L += commands(data, "port_bulk")
+        L += commands(data, "port_bulk") + (commands(data, "port_bulk_big") if big else [])
     if th:
         L += ["## (d) Threads: 1 against 2", "",
               "`bench/scenes/bulk.ini`, N = 1e4, phi 0.4, warm-up 1 s, 1 s (100 steps) measured, wall time of "
