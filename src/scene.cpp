@@ -52,12 +52,12 @@ po::options_description scene_options() {
       "Scene keys (INI key = flag without the dashes; [sec] key = --sec.key)");
   // clang-format off
   d.add_options()
-    ("dt", po::value<double>()->default_value(0.01), "time step (s)")
+    ("dt", po::value<double>()->default_value(0.02), "time step (s)")
     ("duration", po::value<double>()->default_value(300.0), "simulated time (s)")
     ("seed", po::value<uint64_t>()->default_value(1), "random seed")
     ("dynamics", po::value<std::string>()->default_value("overdamped"), "overdamped | inertial")
-    ("momentum-time", po::value<double>()->default_value(0.01), "inertial: momentum relaxation time (s)")
-    ("substeps", po::value<int>()->default_value(16), "Box2D soft-step substeps per step (1-256)")
+    ("momentum-time", po::value<double>()->default_value(0.05), "inertial: momentum relaxation time (s; dt to 1000)")
+    ("substeps", po::value<int>()->default_value(24), "Box2D soft-step substeps per step (1-256)")
     ("threads", po::value<int>()->default_value(0), "worker threads for Box2D's step (0 = the machine's cores; results are the same for any count)")
     ("engine.length-units", po::value<double>()->default_value(10.0), "Box2D's b2SetLengthUnitsPerMeter, per internal unit (1 mm): its slop 0.005, speculative distance 0.02 and AABB margin 0.05 scale with it (0.1-10)")
     ("continuous", po::value<bool>()->default_value(false), "Box2D time of impact against trap and walls (true|false); off: dt is bounded instead")

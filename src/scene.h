@@ -87,12 +87,12 @@ struct InitialRod {
 struct Scene {
   std::string source = "<built-in default>";
   std::string export_lammps;  // --export-lammps DIR: write a LAMMPS deck instead of running
-  double dt = 0.01;           // s
+  double dt = 0.02;           // s
   double duration = 300.0;    // s
   uint64_t seed = 1;
   std::string dynamics = "overdamped";   // overdamped | inertial
-  double momentum_time = 0.01;           // s, inertial only
-  int substeps = 16;                     // Box2D soft-step substeps per step
+  double momentum_time = 0.05;           // s, inertial only
+  int substeps = 24;                     // Box2D soft-step substeps per step
   int threads = 0;                       // 0 = the machine's cores
   double length_units = 10.0;            // b2SetLengthUnitsPerMeter per internal unit (1 mm)
   bool continuous = false;               // Box2D time of impact against static bodies

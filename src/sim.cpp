@@ -95,7 +95,11 @@ EngineDef Sim::engine_def() const {
 }
 
 void Sim::build_species() {
-  const double max_step = 0.2;  // fraction of the narrowest rod width one step may cross
+  // Two rods closing at twice the fastest speed must not cover Box2D's
+  // speculative distance (4 slops) in one step: every contact a step makes is
+  // then among the contact points found at its start, and solved before the
+  // rods overlap. 0.2 mm at the default 10 length units per mm.
+  const double speculative = 4.0 * 0.005 * scene_.length_units;
   int total = 0;
   for (const auto& def : scene_.species) {
     Species s;
@@ -122,17 +126,16 @@ void Sim::build_species() {
       const double phi = def.area_fraction.value_or(0.1);
       s.count = int(std::lround(phi * units::area_to_cm2(box_.area()) / rod_area_cm2));
     }
-    // A step must not carry a rod across a sizeable part of its own width:
-    // the solver would then resolve contacts from the wrong side.
     const double speed = std::max(s.v, s.tumble_speed) + 4.0 * s.shuffle +
                          4.0 * std::sqrt(2.0 * s.trans_diff / scene_.dt);
-    if (speed * scene_.dt > max_step * s.shape.min_width) {
+    if (2.0 * speed * scene_.dt > speculative) {
       std::ostringstream os;
-      os << "--dt = " << scene_.dt << " s is too large for species " << def.name << ": a rod at "
-         << units::to_cm(speed) << " cm/s would move " << units::to_cm(speed * scene_.dt)
-         << " cm per step, more than a fifth of its narrowest width ("
-         << units::to_cm(s.shape.min_width)
-         << " cm); use dt <= " << max_step * s.shape.min_width / speed << " s";
+      os << "--dt = " << scene_.dt << " s is too large for species " << def.name
+         << ": two rods at " << units::to_cm(speed) << " cm/s would close by "
+         << units::to_cm(2.0 * speed * scene_.dt)
+         << " cm per step, more than Box2D's speculative distance ("
+         << units::to_cm(speculative) << " cm at --engine.length-units " << scene_.length_units
+         << "); use dt <= " << speculative / (2.0 * speed) << " s";
       throw SceneError(os.str());
     }
     total += s.count;

@@ -16,8 +16,8 @@
 namespace abrods {
 
 struct EngineDef {
-  double dt = 0.01;              // s
-  int substeps = 16;             // soft-step substeps per step
+  double dt = 0.02;              // s
+  int substeps = 24;             // soft-step substeps per step
   double contact_hertz = 200.0;  // contact stiffness (Hz); Box2D caps it at 0.125 substeps / dt
   double damping_ratio = 10.0;   // contact damping ratio
   double push_speed = 20.0;      // internal units/s: fastest overlap recovery

@@ -139,8 +139,8 @@ TEST(HardCases, DenseOverlappingStart) {
 }
 
 TEST(HardCases, HundredTimesTheSpeedAtTheLargestAllowedStep) {
-  // dt = 0.2 x tip width / v = 0.2 x 0.035 / 34 s, the largest that is accepted.
-  run_stable(scene_from({"--trap.theta", "60", "--v", "34", "--dt", "0.000205", "--tau", "20"}),
+  // dt = 0.02 cm / (2 x 34 cm/s), nearly the largest that is accepted.
+  run_stable(scene_from({"--trap.theta", "60", "--v", "34", "--dt", "0.00029", "--tau", "20"}),
              1.0);
 }
 
@@ -156,10 +156,10 @@ TEST(HardCases, NoRotationalNoise) {
 }
 
 TEST(HardCases, LargestDocumentedTimeStep) {
-  // dt = 0.02 s: 0.0068 cm per step at v = 0.34 cm/s, just under a fifth of
-  // the tip width, the largest step accepted at this speed (at 0.025 s a
-  // jammed rod was once pushed through an arm: hence the bound).
-  run_stable(scene_from({"--trap.theta", "90", "--dt", "0.02", "--tau", "20"}), 100.0);
+  // dt = 0.029 s: two rods at v = 0.34 cm/s close by 0.0197 cm per step,
+  // just under Box2D's speculative distance (0.02 cm), the largest step
+  // accepted at this speed; a 90 deg trap jammed for 100 s.
+  run_stable(scene_from({"--trap.theta", "90", "--dt", "0.029", "--tau", "20"}), 100.0);
 }
 
 TEST(HardCases, RodOnACornerAndOnASeam) {
