@@ -54,7 +54,7 @@ po::options_description scene_options() {
   d.add_options()
     ("dt", po::value<double>()->default_value(0.02), "time step (s)")
     ("duration", po::value<double>()->default_value(300.0), "simulated time (s)")
-    ("seed", po::value<uint64_t>()->default_value(1), "random seed")
+    ("seed", po::value<std::string>()->default_value("1"), "random seed (0 to 18446744073709551615)")
     ("dynamics", po::value<std::string>()->default_value("overdamped"), "overdamped | inertial")
     ("momentum-time", po::value<double>()->default_value(0.05), "inertial: momentum relaxation time (s; dt to 1000)")
     ("substeps", po::value<int>()->default_value(24), "Box2D soft-step substeps per step (1-256)")
@@ -314,7 +314,17 @@ Scene read_scene(const po::variables_map& vm, const std::set<std::string>& cli) 
   Scene sc;
   sc.dt = vm["dt"].as<double>();
   sc.duration = vm["duration"].as<double>();
-  sc.seed = vm["seed"].as<uint64_t>();
+  {
+    // Boost would wrap a negative seed round to a huge one: read it ourselves.
+    const std::string t = vm["seed"].as<std::string>();
+    const bool digits = !t.empty() && t.find_first_not_of("0123456789") == std::string::npos;
+    try {
+      if (!digits) throw std::invalid_argument(t);
+      sc.seed = std::stoull(t);
+    } catch (const std::exception&) {
+      fail("--seed = " + t + " is out of range: a whole number from 0 to 18446744073709551615");
+    }
+  }
   sc.dynamics = vm["dynamics"].as<std::string>();
   sc.momentum_time = vm["momentum-time"].as<double>();
   sc.substeps = vm["substeps"].as<int>();
@@ -324,6 +334,13 @@ Scene read_scene(const po::variables_map& vm, const std::set<std::string>& cli) 
   sc.placement = vm["placement"].as<std::string>();
   check(sc.dt > 0.0 && sc.dt <= 0.1, "dt", sc.dt, "0 < dt <= 0.1 s");
   check(sc.duration >= 0.0 && sc.duration <= 1e7, "duration", sc.duration, "0 to 1e7 s");
+  if (sc.duration / sc.dt > 1e9) {
+    // A run of more steps than this would not end in any reasonable time.
+    std::ostringstream os;
+    os << "--duration " << sc.duration << " s at --dt " << sc.dt << " s is " << sc.duration / sc.dt
+       << " steps, more than 1e9: use a larger dt or a shorter duration";
+    fail(os.str());
+  }
   if (sc.dynamics != "overdamped" && sc.dynamics != "inertial")
     fail("--dynamics = " + sc.dynamics + " is not a dynamics: use overdamped or inertial");
   if (sc.dynamics == "inertial")
@@ -427,8 +444,12 @@ Scene read_scene(const po::variables_map& vm, const std::set<std::string>& cli) 
         "0 < share <= 1");
   read_png_output(vm, sc.dt, o);
 
-  for (const auto& name : split_names(vm["species"].as<std::string>()))
+  std::set<std::string> seen;
+  for (const auto& name : split_names(vm["species"].as<std::string>())) {
+    if (!seen.insert(name).second)
+      fail("--species names " + name + " twice: every species needs a name of its own");
     sc.species.push_back(read_species(vm, cli, name));
+  }
   if (sc.species.empty()) fail("--species names no species: give e.g. --species A");
   if (sc.placement == "file") sc.initial_rods = read_placement_file(sc);
   return sc;
