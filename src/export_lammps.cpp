@@ -21,6 +21,7 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -124,6 +125,19 @@ double bead_mass(double d) { return 0.25 * units::kPi * d * d; }
 }  // namespace
 
 LammpsExport export_lammps(const Sim& sim, const std::string& dir) {
+  // What the deck carries: the drive, rotational noise (the Langevin bath),
+  // the trap and walls; outputs have LAMMPS' own dumps. Anything else the
+  // scene switched on would be dropped silently: refuse instead.
+  static const std::set<std::string> kCarried = {
+      "trap",      "square-wall", "circular-wall", "propulsion", "rotational-diffusion",
+      "snapshots", "png-frames"};
+  std::string dropped;
+  for (const std::string& e : sim.effect_names())
+    if (!kCarried.count(e)) dropped += (dropped.empty() ? "" : ", ") + e;
+  if (!dropped.empty())
+    throw SceneError("--export-lammps: the scene uses " + dropped +
+                     ", which the LAMMPS deck does not carry (it has propulsion, rotational "
+                     "diffusion, the trap and walls); switch them off to export");
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error(dir + ": cannot create the directory (" + ec.message() + ")");

@@ -55,6 +55,8 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"--output.average-last 0", "--output.average-last", "0 < share"},
         Case{"--substeps 0", "--substeps", "1 to 256"},
         Case{"--species A,A", "--species", "names A twice"},
+        Case{"--epsilon 0.5 --diffusion 1e-6 --export-lammps lmp_refused", "--export-lammps",
+             "translational-diffusion, kick-noise, which the LAMMPS deck does not carry"},
         Case{"--seed -1", "--seed", "0 to 18446744073709551615"},
         Case{"--seed 1.5", "--seed", "whole number"},
         Case{"--dt 1e-12 --duration 1", "--dt", "more than 1e9"},
