@@ -138,7 +138,8 @@ def sections(data, figdir, quick=False):
               "`bench/scenes/bulk.ini` (periodic, no trap, tau 20 s, dt 0.01 s), box side "
               "sqrt(N a / phi) (a = 0.032625 cm^2, `bench/py/common.py` side_for), warm-up 1 s, then "
               "~2e6 rod-steps (N = 1e3), 5e5 (1e4) or 10 steps (1e5) measured; v3 one thread at its "
-              "defaults, 2.4.1 at its defaults for N <= 1e4; two rounds alternating (1e5 once), median. "
+              "defaults, 2.4.1 at its defaults for N <= 1e4; two rounds alternating (1e5 once; 1e5 at phi 0.4 "
+              "in the separate part port_bulk_big, later in the session), median. "
               + loads(bk) + ".", ""]
         rows = []
         for n in sorted({int(r["n"]) for r in bk}):
