@@ -51,6 +51,10 @@ def sections(data, figdir, quick=False):
     tr, lr, bk, th, wl, wp = (load(data, n) for n in ("port_trap", "port_longrun", "port_bulk",
                                                        "port_threads", "port_walls", "port_wp"))
     big = load(data, "port_bulk_big")
+    head_dir = os.path.join(data, "head")
+    hd = load(head_dir, "port_trap") if os.path.isdir(head_dir) else None
+    head_commit = (open(os.path.join(head_dir, "COMMIT")).read().strip()
+                   if hd and os.path.exists(os.path.join(head_dir, "COMMIT")) else "?")
     if bk and big:
         bk = bk + big
     T, L = [], []
@@ -76,6 +80,15 @@ def sections(data, figdir, quick=False):
                              "max": sel[0]["max_overlap_mm_summary"] or sel[0]["max_overlap_mm"],
                              "rounds": ", ".join(f"{float(r['ns_cpu_per_rod_step']):.0f}" for r in sel),
                              "load": ", ".join(r["load1_before"] for r in sel)})
+        for theta in ("90", "115"):
+            sel = [r for r in (hd or []) if r["theta_deg"] == theta and r["engine"] == "v3"]
+            if sel:
+                rows.append({"theta": theta, "engine": f"v3 at {head_commit} (dt 0.02, 24 substeps)",
+                             "rods": sel[0]["rods"], "ns": f"{med(sel, 'ns_cpu_per_rod_step'):.0f}",
+                             "rs": f"{med(sel, 'rod_s_per_cpu_s'):.2f}", "p90": sel[0]["p90_overlap_mm"],
+                             "max": sel[0]["max_overlap_mm_summary"] or sel[0]["max_overlap_mm"],
+                             "rounds": ", ".join(f"{float(r['ns_cpu_per_rod_step']):.0f}" for r in sel),
+                             "load": ", ".join(r["load1_before"] for r in sel)})
         L += [table(rows, ["theta", "engine", "rods", "ns", "rs", "p90", "max", "rounds", "load"],
                     ["trap (deg)", "engine", "rods", "CPU ns / rod-step (median)", "rod-s / CPU-s",
                      "overlap p90 (mm)", "overlap max (mm)", "rounds (ns)", "load before"]), ""]
@@ -98,6 +111,29 @@ def sections(data, figdir, quick=False):
                           f"{o / n:.2f}x ({0.01e9 / o:.2f} -> {0.01e9 / n:.2f})",
                           verdict(o / n >= 8, f"a further {8 / (o / n):.1f}x needed")))
         L += commands(data, "port_trap")
+        if hd:
+            L += [f"The `v3 at {head_commit}` rows: the same part run later in the session on a build of "
+                  f"{head_commit} (worktree `/tmp/head`, its defaults dt 0.02 s, 24 substeps; v3 only, so "
+                  "not alternated with the 2.4.1 runs above). Note that at dt 0.02 s its cost per rod-step "
+                  "and its rod-seconds per CPU-second are no longer the same comparison: the targets below "
+                  "compare rod-seconds per CPU-second.", ""]
+            L += [x.replace("docs/data/bench/port_trap", "docs/data/bench/head/port_trap")
+                  for x in commands(head_dir, "port_trap")]
+            for theta in ("90", "115"):
+                o = med(tr, "rod_s_per_cpu_s", theta_deg=theta, engine="2.4.1")
+                n = med(hd, "rod_s_per_cpu_s", theta_deg=theta, engine="v3")
+                po = med(tr, "p90_overlap_mm", theta_deg=theta, engine="2.4.1")
+                pn = med(hd, "p90_overlap_mm", theta_deg=theta, engine="v3")
+                co = med(tr, "ns_cpu_per_rod_step", theta_deg=theta, engine="2.4.1")
+                cn = med(hd, "ns_cpu_per_rod_step", theta_deg=theta, engine="v3")
+                if o == o and n == n:
+                    T.append((f"(a) filled trap {theta} deg, v3 at {head_commit} defaults (dt 0.02): rod-s per "
+                              "CPU-s >= 8x 2.4.1 (dt 0.01)",
+                              f"{n / o:.2f}x ({o:.0f} -> {n:.0f}; overlap p90 {po:.3f} -> {pn:.3f} mm)",
+                              verdict(n / o >= 8, f"a further {8 / (n / o):.1f}x needed")))
+                    T.append((f"(a) filled trap {theta} deg, v3 at {head_commit} defaults: cost per rod-step "
+                              ">= 4x lower than 2.4.1", f"{co / cn:.2f}x lower ({co:.0f} -> {cn:.0f} CPU ns)",
+                              verdict(co / cn >= 4, f"a further {4 / (co / cn):.1f}x needed")))
     if lr:
         L += ["## (b) The paper's long run, `--trap.theta 115 --duration 2700`", "",
               "**Extrapolated, not run whole.** `bench-step --trap.theta 115` with a 300 s warm-up and "
@@ -251,7 +287,8 @@ def sections(data, figdir, quick=False):
               "`abrods` run (one seed) for a few settings. dt 0.04 s is left out: abrods refuses dt above "
               "0.0206 s at v = 0.34 cm/s (a rod may move at most 1/5 of its tip width per step), and "
               "running it at `--v 0.17` would be a different scene (half the speed, a different fill "
-              "time), not a point on this curve. " + loads(wp) + ".", "",
+              "time), not a point on this curve (the bound is that of the measured build; since 46fa7b1 it is "
+              "dt <= 0.0294 s, which still excludes 0.04). " + loads(wp) + ".", "",
               table(wp, ["engine", "dt", "substeps", "hertz", "length_units", "cpu_per_sim_s",
                          "ns_cpu_per_rod_step", "rod_s_per_cpu_s", "p90_overlap_mm", "max_overlap_mm",
                          lambda r: r["eta_300s"] or "-", "load1_before"],
