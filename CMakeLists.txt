@@ -17,6 +17,7 @@ add_subdirectory(theory)
 
 if(ABRODS_BUILD_SIM)
   include(cmake/box2d.cmake)
+  include(cmake/gsd.cmake)
   add_subdirectory(src)
   add_subdirectory(bench)
 endif()

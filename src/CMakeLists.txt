@@ -42,13 +42,14 @@ add_library(abrods_core STATIC
   observables/registry.cpp
   observables/png_frames.cpp
   observables/snapshot_xyz.cpp
+  observables/trajectory_gsd.cpp
   observables/trap_efficiency.cpp
   observables/trap_order.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
 target_include_directories(abrods_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 # Box2D is private to the engine (engine/*.cpp): no other file includes it.
 target_link_libraries(abrods_core PUBLIC Boost::program_options GSL::gsl PkgConfig::CAIRO Threads::Threads
-                      PRIVATE box2d::box2d)
+                      PRIVATE box2d::box2d gsd)
 set_source_files_properties(engine/box2d_engine.cpp PROPERTIES
                             COMPILE_DEFINITIONS ABRODS_BOX2D_SIMD="${ABRODS_BOX2D_SIMD}")
 

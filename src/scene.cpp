@@ -89,6 +89,8 @@ po::options_description scene_options() {
     ("output.snapshot", po::value<std::string>()->default_value(""), "extended-XYZ trajectory path (empty = none)")
     ("output.sample-every", po::value<double>()->default_value(1.0), "time-series interval (s)")
     ("output.snapshot-every", po::value<double>()->default_value(0.0), "snapshot interval (s; 0 = last frame only)")
+    ("output.gsd", po::value<std::string>()->default_value(""), "GSD trajectory path, HOOMD schema, for OVITO / freud / gsd.hoomd (empty = none)")
+    ("output.gsd-every", po::value<double>()->default_value(0.0), "GSD frame interval (s; 0 = last frame only)")
     ("output.summary", po::value<std::string>()->default_value(""), "one-row CSV: mean and std of every time-series column over the averaging window, rods, wall time (empty = none)")
     ("output.average-last", po::value<double>()->default_value(0.5), "share of the run the summary averages over (0-1]")
     ("output.png", po::value<std::string>()->default_value(""), "PNG frames: path with one %d or %05d for the frame number (empty = none)")
@@ -433,6 +435,10 @@ Scene read_scene(const po::variables_map& vm, const std::set<std::string>& cli) 
   o.snapshot = vm["output.snapshot"].as<std::string>();
   o.sample_every = vm["output.sample-every"].as<double>();
   o.snapshot_every = vm["output.snapshot-every"].as<double>();
+  o.gsd = vm["output.gsd"].as<std::string>();
+  o.gsd_every = vm["output.gsd-every"].as<double>();
+  check(o.gsd_every == 0.0 || (o.gsd_every >= sc.dt && o.gsd_every <= 1e6), "output.gsd-every",
+        o.gsd_every, "0, or dt to 1e6 s");
   o.summary = vm["output.summary"].as<std::string>();
   o.average_last = vm["output.average-last"].as<double>();
   o.quiet = vm.count("quiet") > 0;

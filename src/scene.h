@@ -66,6 +66,8 @@ struct ContactDef {
 struct OutputDef {
   std::string timeseries;       // CSV path; empty = none
   std::string snapshot;         // extended-XYZ path; empty = none
+  std::string gsd;              // GSD (HOOMD schema) path; empty = none
+  double gsd_every = 0.0;       // s; 0 = final frame only
   double sample_every = 1.0;    // s
   double snapshot_every = 0.0;  // s; 0 = final frame only
   std::string summary;          // one-row summary CSV path; empty = none

@@ -98,7 +98,7 @@ TEST(Output, InterruptedRunLeavesNoFiles) {
   std::remove(xyz.c_str());
   const std::string cmd =
       std::string(ABRODS_BIN) + " --duration 100000 -q --output.timeseries " + csv +
-      " --output.snapshot " + xyz +
+      " --output.snapshot " + xyz + " --output.gsd interrupted.gsd --output.gsd-every 1" +
       " --output.snapshot-every 1 & pid=$!; sleep 2; kill -INT $pid; wait $pid; "
       "echo rc=$?; ls interrupted.* 2>/dev/null | wc -l";
   FILE* p = popen(cmd.c_str(), "r");

@@ -41,3 +41,14 @@ set_tests_properties(viz.png.species viz.png.orientation PROPERTIES LABELS viz)
 add_test(NAME viz.plot_scripts COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plots.sh
          ${PROJECT_SOURCE_DIR}/docs/plots $<TARGET_FILE:abrods> ${WORK}/plots)
 set_tests_properties(viz.plot_scripts PROPERTIES LABELS viz)
+
+# The GSD trajectory, read by Debian's python3-gsd (gsd.hoomd).
+add_test(NAME viz.gsd.periodic_trap
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_gsd.py $<TARGET_FILE:xyz_reference>
+                 ${WORK}/gsd_periodic 4 --duration 3 --output.gsd-every 1 --seed 7)
+add_test(NAME viz.gsd.circle_rounded_and_stepped
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_gsd.py $<TARGET_FILE:xyz_reference>
+                 ${WORK}/gsd_circle 1 --config /dev/null --box.type circle --box.diameter 6
+                 --species A,RT --A.shape rounded --A.count 40 --RT.count 30 --duration 2 --seed 3)
+set_tests_properties(viz.gsd.periodic_trap viz.gsd.circle_rounded_and_stepped
+                     PROPERTIES LABELS viz SKIP_RETURN_CODE 77)
