@@ -15,6 +15,10 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 
 add_library(abrods_core STATIC
   atomic_file.cpp
+  box/circular_cell.cpp
+  box/periodic.cpp
+  box/registry.cpp
+  box/square.cpp
   engine/box2d_engine.cpp
   engine/contact_query.cpp
   engine/periodic_images.cpp

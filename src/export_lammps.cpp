@@ -174,9 +174,10 @@ LammpsExport export_lammps(const Sim& sim, const std::string& dir) {
   const double omega = std::sqrt(300.0 * eps / (min_d * min_d) / (min_mass / 3.0));
   const double dt_lmp = std::min(td / 20.0, 0.3 / omega);
 
-  const BoxGeometry& box = sim.box();
+  const Box& box = sim.box();
   const bool periodic = box.periodic();
-  double xlo = 0, xhi = box.lx, ylo = 0, yhi = box.ly;
+  double xlo = box.lo().x, xhi = box.lo().x + box.size().x, ylo = box.lo().y,
+         yhi = box.lo().y + box.size().y;
   if (!periodic) {
     xlo = ylo = INFINITY, xhi = yhi = -INFINITY;
     for (const Point& p : walls)

@@ -21,31 +21,8 @@ void add_rod(Sim& sim, int species, Vec2d p, double a) {
 // Whether p is somewhere a rod's centre may start: inside the box or cell,
 // out of the trap (so eta starts from zero).
 bool allowed(const Sim& sim, int species, Vec2d p) {
-  const BoxGeometry& box = sim.box();
-  const double r = sim.species()[size_t(species)].shape.radius;
   if (sim.trap() && sim.trap()->contains(p)) return false;
-  if (box.type == "circle") {
-    // Inside the rim itself, not only the circle through the scallops' crests:
-    // between two cusps a rod could otherwise start behind the wall, where no
-    // edge of the rim crosses it and the overlap query cannot see it.
-    const BoxDef& def = sim.scene().box;
-    double rim = box.radius;
-    if (def.scallops > 0)
-      rim -= units::to_internal(def.scallop_depth) *
-             (1.0 - std::fabs(std::sin(0.5 * def.scallops * std::atan2(p.y, p.x))));
-    return std::hypot(p.x, p.y) < rim - r;
-  }
-  if (box.type == "square") return p.x > r && p.x < box.lx - r && p.y > r && p.y < box.ly - r;
-  return true;
-}
-
-Vec2d uniform_point(const BoxGeometry& box, Rng& rng) {
-  if (box.type == "circle") {
-    const double rr = box.radius * std::sqrt(rng.uniform());
-    const double ph = 2.0 * units::kPi * rng.uniform();
-    return {rr * std::cos(ph), rr * std::sin(ph)};
-  }
-  return {rng.uniform() * box.lx, rng.uniform() * box.ly};
+  return sim.box().can_hold(p, sim.species()[size_t(species)].shape.radius);
 }
 
 [[noreturn]] void cannot_place(int placed, int total, const char* why) {
@@ -63,22 +40,19 @@ namespace {
 // separates them), a centre outside the box is not.
 void place_given(Sim& sim) {
   const auto& given = sim.scene().initial_rods;
-  const BoxGeometry& box = sim.box();
+  const Box& box = sim.box();
   for (size_t k = 0; k < given.size(); ++k) {
     const InitialRod& g = given[k];
     if (g.species < 0 || g.species >= int(sim.species().size()))
       throw SceneError("initial rod " + std::to_string(k) + ": no species " +
                        std::to_string(g.species));
     Vec2d p{units::to_internal(g.x), units::to_internal(g.y)};
-    const bool inside = box.type == "circle"
-                            ? std::hypot(p.x, p.y) < box.radius
-                            : p.x >= 0 && p.x <= box.lx && p.y >= 0 && p.y <= box.ly;
-    if (!inside)
+    if (!box.contains(p))
       throw SceneError("initial rod " + std::to_string(k) + " at (" + std::to_string(g.x) + ", " +
                        std::to_string(g.y) + ") cm is outside the box");
     if (box.periodic()) {  // the seam itself belongs to the low side
-      if (p.x >= box.lx) p.x -= box.lx;
-      if (p.y >= box.ly) p.y -= box.ly;
+      if (p.x >= box.size().x) p.x -= box.size().x;
+      if (p.y >= box.size().y) p.y -= box.size().y;
     }
     add_rod(sim, g.species, p, g.angle);
   }
@@ -115,11 +89,8 @@ void place_rods(Sim& sim) {
           w = std::max(w, 2.0 * (std::fabs(v.y) + s.shape.rounding));
         }
     }
-    const BoxGeometry& box = sim.box();
-    const double x0 = box.type == "circle" ? -box.radius : 0.0;
-    const double y0 = x0;
-    const double ex = box.type == "circle" ? 2 * box.radius : box.lx;
-    const double ey = box.type == "circle" ? 2 * box.radius : box.ly;
+    const Vec2d lo = sim.box().lo(), extent = sim.box().size();
+    const double x0 = lo.x, y0 = lo.y, ex = extent.x, ey = extent.y;
     const int nx = int(ex / (1.02 * l)), ny = int(ey / (1.05 * w));
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i)
@@ -144,7 +115,7 @@ void place_rods(Sim& sim) {
     } else {
       const bool avoid_rods = how == "random";
       for (int attempt = 0; attempt < 20000 && !ok; ++attempt) {
-        p = uniform_point(sim.box(), rng);
+        p = sim.box().uniform_point(rng);
         a = 2.0 * units::kPi * rng.uniform() - units::kPi;
         ok = allowed(sim, s, p) && !overlaps(sim, s, p, a, avoid_rods);
       }

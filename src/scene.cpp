@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "box/box.h"
 #include "engine/engine.h"
 #include "version.h"
 
@@ -64,7 +65,7 @@ po::options_description scene_options() {
     ("placement", po::value<std::string>()->default_value("random"), "initial rods: random (no overlaps) | lattice | overlapping | file")
     ("placement-file", po::value<std::string>()->default_value(""), "placement = file: CSV with a header and rows species,x,y,angle (species name, cm, cm, rad)")
     ("species", po::value<std::string>()->default_value("A"), "comma-separated species names; each may have a [NAME] section")
-    ("box.type", po::value<std::string>()->default_value("periodic"), "periodic | square (walled) | circle (walled)")
+    ("box.type", po::value<std::string>()->default_value("periodic"), "periodic | square (walled) | circle (walled; box.scallops)")
     ("box.side", po::value<double>()->default_value(19.3 * 0.45), "periodic or square box side (cm) [19.3 rod lengths]")
     ("box.diameter", po::value<double>()->default_value(13.0), "circle: cell diameter (cm)")
     ("box.scallops", po::value<int>()->default_value(0), "circle: number of scallops in the rim (0 = smooth)")
@@ -367,8 +368,7 @@ Scene read_scene(const po::variables_map& vm, const std::set<std::string>& cli) 
   b.diameter = vm["box.diameter"].as<double>();
   b.scallops = vm["box.scallops"].as<int>();
   b.scallop_depth = vm["box.scallop-depth"].as<double>();
-  if (b.type != "periodic" && b.type != "square" && b.type != "circle")
-    fail("--box.type = " + b.type + " is not a box: use periodic, square or circle");
+  make_box(b);  // refuses a type that is not a box, with the list of those that are
   check(b.side >= 0.2 && b.side <= 1000.0, "box.side", b.side, "0.2 to 1000 cm");
   check(b.diameter >= 0.2 && b.diameter <= 1000.0, "box.diameter", b.diameter, "0.2 to 1000 cm");
   check(b.scallops == 0 || (b.scallops >= 6 && b.scallops <= 2000), "box.scallops", b.scallops,

@@ -21,19 +21,9 @@ bool TrapGeometry::contains(Vec2d p) const {
          along <= arm * std::cos(half_angle);
 }
 
-double BoxGeometry::area() const {
-  return type == "circle" ? units::kPi * radius * radius : lx * ly;
-}
-
-Vec2d BoxGeometry::center() const {
-  return type == "circle" ? Vec2d{0.0, 0.0} : Vec2d{0.5 * lx, 0.5 * ly};
-}
-
 Sim::Sim(const Scene& scene)
     : scene_(scene), integrator_(scene.dynamics == "inertial", scene.momentum_time, scene.dt) {
-  box_.type = scene_.box.type;
-  box_.lx = box_.ly = units::to_internal(scene_.box.side);
-  box_.radius = units::to_internal(0.5 * scene_.box.diameter);
+  box_ = make_box(scene_.box);
 
   // Static geometry first: the rod count may follow from the trap's area,
   // and placement must avoid the trap and the walls.
@@ -88,9 +78,9 @@ EngineDef Sim::engine_def() const {
   d.restitution[1] = c.rod_trap_restitution;
   d.restitution[2] = c.rod_wall_restitution;
   for (const auto& s : species_) d.max_speed = std::max(d.max_speed, std::max(s.v, s.tumble_speed));
-  d.periodic = box_.periodic();
-  d.lx = box_.lx;
-  d.ly = box_.ly;
+  d.periodic = box_->periodic();
+  d.lx = box_->size().x;
+  d.ly = box_->size().y;
   return d;
 }
 
@@ -124,17 +114,16 @@ void Sim::build_species() {
       s.count = int(std::lround(fill * units::area_to_cm2(trap_->area) / rod_area_cm2));
     } else {
       const double phi = def.area_fraction.value_or(0.1);
-      s.count = int(std::lround(phi * units::area_to_cm2(box_.area()) / rod_area_cm2));
+      s.count = int(std::lround(phi * units::area_to_cm2(box_->area()) / rod_area_cm2));
     }
     const double speed = std::max(s.v, s.tumble_speed) + 4.0 * s.shuffle +
                          4.0 * std::sqrt(2.0 * s.trans_diff / scene_.dt);
     if (2.0 * speed * scene_.dt > speculative) {
       std::ostringstream os;
-      os << "--dt = " << scene_.dt << " s is too large for species " << def.name
-         << ": two rods at " << units::to_cm(speed) << " cm/s would close by "
-         << units::to_cm(2.0 * speed * scene_.dt)
-         << " cm per step, more than Box2D's speculative distance ("
-         << units::to_cm(speculative) << " cm at --engine.length-units " << scene_.length_units
+      os << "--dt = " << scene_.dt << " s is too large for species " << def.name << ": two rods at "
+         << units::to_cm(speed) << " cm/s would close by " << units::to_cm(2.0 * speed * scene_.dt)
+         << " cm per step, more than Box2D's speculative distance (" << units::to_cm(speculative)
+         << " cm at --engine.length-units " << scene_.length_units
          << "); use dt <= " << speculative / (2.0 * speed) << " s";
       throw SceneError(os.str());
     }
@@ -143,7 +132,7 @@ void Sim::build_species() {
   }
   double rod_area = 0.0;
   for (const auto& s : species_) rod_area += s.count * s.shape.area;
-  const double free_area = box_.area();
+  const double free_area = box_->area();
   if (rod_area > 0.9 * free_area) {
     std::ostringstream os;
     os << "more rods than fit: " << total << " rods cover " << units::area_to_cm2(rod_area)
@@ -156,7 +145,8 @@ void Sim::build_species() {
 Vec2d Sim::unwrapped_position(int i) const {
   const Vec2d p = rods_.position[size_t(i)];
   const auto& im = rods_.image[size_t(i)];
-  return {p.x + im[0] * box_.lx, p.y + im[1] * box_.ly};
+  const Vec2d l = box_->size();
+  return {p.x + im[0] * l.x, p.y + im[1] * l.y};
 }
 
 void Sim::step() {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "box/box.h"
 #include "engine/engine.h"
 #include "integrator.h"
 #include "keyed_rng.h"
@@ -48,15 +49,6 @@ struct TrapGeometry {
   bool contains(Vec2d p) const;  // inside the triangle apex + the two arm tips
 };
 
-struct BoxGeometry {
-  std::string type;
-  double lx = 0.0, ly = 0.0;  // periodic/square side, internal
-  double radius = 0.0;        // circle, internal
-  bool periodic() const { return type == "periodic"; }
-  double area() const;
-  Vec2d center() const;
-};
-
 class Sim {
  public:
   explicit Sim(const Scene& scene);
@@ -81,7 +73,7 @@ class Sim {
   const RodShape& shape_of(int rod) const {
     return species_[size_t(rods_.species[size_t(rod)])].shape;
   }
-  const BoxGeometry& box() const { return box_; }
+  const Box& box() const { return *box_; }
   const std::optional<TrapGeometry>& trap() const { return trap_; }
   void set_trap(const TrapGeometry& t) { trap_ = t; }
 
@@ -120,7 +112,7 @@ class Sim {
   Integrator integrator_;
   std::vector<Species> species_;
   Rods rods_;
-  BoxGeometry box_;
+  std::unique_ptr<Box> box_;
   std::optional<TrapGeometry> trap_;
   std::vector<StaticShape> statics_;
   std::vector<std::unique_ptr<Effect>> effects_;

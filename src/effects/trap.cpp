@@ -28,22 +28,12 @@ class Trap : public Effect {
     const double depth = l * std::cos(half) + t * std::sin(half);  // along the axis
     const double span = 2.0 * (l * std::sin(half) + t * std::cos(half));
 
-    const BoxGeometry& box = sim.box();
+    const Box& box = sim.box();
     const Vec2d c = box.center();
-    std::ostringstream why;
-    if (box.type == "circle") {
-      const double reach = std::hypot(0.5 * depth + t, 0.5 * span);
-      const double room = box.radius - units::to_internal(sim.scene().box.scallop_depth);
-      if (reach >= room)
-        why << "it reaches " << units::to_cm(reach) << " cm from the centre, the cell only "
-            << units::to_cm(room) << " cm";
-    } else if (span >= box.ly || depth >= box.lx) {
-      why << "it spans " << units::to_cm(span) << " cm across and " << units::to_cm(depth)
-          << " cm along its axis, the box side is " << units::to_cm(box.lx) << " cm";
-    }
-    if (!why.str().empty())
+    const std::string why = box.misfit(depth, span, t);
+    if (!why.empty())
       throw SceneError("trap larger than the box (--trap.theta " + fmt(def_.theta_deg) +
-                       ", --trap.arm " + fmt(def_.arm) + "): " + why.str() +
+                       ", --trap.arm " + fmt(def_.arm) + "): " + why +
                        "; use a larger --box.side or --box.diameter");
 
     TrapGeometry g;

@@ -42,14 +42,13 @@ class Snapshots : public Effect {
  private:
   void write_frame(const Sim& sim) {
     std::ostream& o = file_->out();
-    const BoxGeometry& box = sim.box();
-    const bool circle = box.type == "circle";
-    const double lx = units::to_cm(circle ? 2 * box.radius : box.lx);
-    const double ly = units::to_cm(circle ? 2 * box.radius : box.ly);
+    const Box& box = sim.box();
+    const double lx = units::to_cm(box.size().x), ly = units::to_cm(box.size().y);
+    const Vec2d lo{units::to_cm(box.lo().x), units::to_cm(box.lo().y)};
     const double lz = units::to_cm(sim.species().empty() ? 1.0 : sim.species()[0].shape.width);
     o << sim.rods().size() << "\n";
     o << "Lattice=\"" << lx << " 0 0 0 " << ly << " 0 0 0 " << lz << "\"";
-    if (circle) o << " Origin=\"" << -0.5 * lx << " " << -0.5 * ly << " 0\"";
+    if (lo.x != 0.0 || lo.y != 0.0) o << " Origin=\"" << lo.x << " " << lo.y << " 0\"";
     o << " Properties=type:S:1:pos:R:3:orientation:R:4:dipole:R:3:velo:R:3:image:I:2"
       << " Time=" << sim.time() << " pbc=\"" << (box.periodic() ? "T T F" : "F F F") << "\"\n";
     const Rods& rods = sim.rods();

@@ -134,13 +134,12 @@ class GsdTrajectory : public Effect {
   }
 
   void write_frame(const Sim& sim) {
-    const BoxGeometry& box = sim.box();
+    const Box& box = sim.box();
     const Rods& rods = sim.rods();
     const size_t n = rods.size();
-    const bool circle = box.type == "circle";
-    const double lx = units::to_cm(circle ? 2 * box.radius : box.lx);
-    const double ly = units::to_cm(circle ? 2 * box.radius : box.ly);
-    const Vec2d shift = circle ? Vec2d{0.0, 0.0} : Vec2d{-0.5 * lx, -0.5 * ly};
+    const double lx = units::to_cm(box.size().x), ly = units::to_cm(box.size().y);
+    // HOOMD's box is centred on the origin.
+    const Vec2d shift{-units::to_cm(box.center().x), -units::to_cm(box.center().y)};
 
     chunk("configuration/step", GSD_TYPE_UINT64, 1, 1,
           std::vector<uint64_t>{uint64_t(sim.steps())});

@@ -78,7 +78,7 @@ void draw_trap_region(cairo_t* cr, const View& v, const TrapGeometry& t) {
 }
 
 void draw_rods(cairo_t* cr, const View& v, const Sim& sim, const PngStyle& style) {
-  const BoxGeometry& box = sim.box();
+  const Box& box = sim.box();
   const double line = std::max(0.6, 0.04 * units::to_internal(0.1) * v.scale);
   cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
   const Rods& rods = sim.rods();
@@ -90,11 +90,12 @@ void draw_rods(cairo_t* cr, const View& v, const Sim& sim, const PngStyle& style
     std::vector<Vec2d> shifts = {{0.0, 0.0}};
     if (box.periodic()) {
       const double m = sp.shape.radius;
-      const int sx = c.x < m ? 1 : (c.x > box.lx - m ? -1 : 0);
-      const int sy = c.y < m ? 1 : (c.y > box.ly - m ? -1 : 0);
-      if (sx) shifts.push_back({sx * box.lx, 0.0});
-      if (sy) shifts.push_back({0.0, sy * box.ly});
-      if (sx && sy) shifts.push_back({sx * box.lx, sy * box.ly});
+      const double lx = box.size().x, ly = box.size().y;
+      const int sx = c.x < m ? 1 : (c.x > lx - m ? -1 : 0);
+      const int sy = c.y < m ? 1 : (c.y > ly - m ? -1 : 0);
+      if (sx) shifts.push_back({sx * lx, 0.0});
+      if (sy) shifts.push_back({0.0, sy * ly});
+      if (sx && sy) shifts.push_back({sx * lx, sy * ly});
     }
     const Rgb col = style.color_by_orientation
                         ? hue(rods.angle[i])
@@ -196,28 +197,23 @@ cairo_status_t write_chunk(void* closure, const unsigned char* data, unsigned in
 }  // namespace
 
 void render_png(const Sim& sim, const PngStyle& style, const std::string& path) {
-  const BoxGeometry& box = sim.box();
-  const bool circle = box.type == "circle";
-  const double wx = circle ? 2 * box.radius : box.lx, wy = circle ? 2 * box.radius : box.ly;
+  const Box& box = sim.box();
+  const double wx = box.size().x, wy = box.size().y;
   const int w = style.width;
   const double margin = 0.02 * w;
   const double scale = (w - 2 * margin) / wx;
   const int footer = int(std::lround(std::max(10.0, 0.028 * w) * 2.2));
   const int h = int(std::lround(wy * scale + 2 * margin)) + footer;
   // The left margin is a Cairo translation; the view maps the box from x = 0.
-  const View v{circle ? -box.radius : 0.0, circle ? -box.radius : 0.0, scale, margin + wy * scale};
+  const View v{box.lo().x, box.lo().y, scale, margin + wy * scale};
   cairo_surface_t* surf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
   cairo_t* cr = cairo_create(surf);
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
   cairo_save(cr);
   cairo_translate(cr, margin, 0);
-  cairo_rectangle(cr, 0, margin, wx * scale, wy * scale);
-  if (circle) {
-    cairo_new_path(cr);
-    cairo_arc(cr, box.radius * scale, margin + box.radius * scale, box.radius * scale, 0,
-              2 * units::kPi);
-  }
+  // The box's own outline: the inside is painted and clips what follows.
+  polygon(cr, v, box.outline());
   cairo_set_source_rgb(cr, 0.97, 0.97, 0.95);
   cairo_fill_preserve(cr);
   cairo_clip(cr);
@@ -225,9 +221,10 @@ void render_png(const Sim& sim, const PngStyle& style, const std::string& path) 
   draw_rods(cr, v, sim, style);
   draw_static_geometry(cr, v, sim.statics());
   cairo_reset_clip(cr);
-  if (!circle) {
-    // A periodic box is drawn dashed: its edge is a seam, not a wall.
-    cairo_rectangle(cr, 0, margin, wx * scale, wy * scale);
+  if (box.periodic()) {
+    // A periodic box is drawn dashed: its edge is a seam, not a wall (walls
+    // are static geometry, drawn above).
+    polygon(cr, v, box.outline());
     cairo_set_source_rgb(cr, 0.35, 0.35, 0.38);
     cairo_set_line_width(cr, box.periodic() ? 1.0 : 3.0);
     const double dash[] = {6.0, 4.0};

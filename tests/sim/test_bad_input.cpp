@@ -45,7 +45,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"--v 20", "--dt", "use dt <="}, Case{"--duration -5", "--duration", "0 to 1e7"},
         Case{"--config /nonexistent/scene.ini", "/nonexistent/scene.ini", "cannot open"},
         Case{"--bogus 1", "bogus", "unrecognised"},
-        Case{"--box.type hexagon", "--box.type", "periodic, square or circle"},
+        Case{"--box.type hexagon", "--box.type", "periodic, square, circle"},
         Case{"--box.side 0", "--box.side", "0.2 to 1000"},
         Case{"--count 10 --fill 1.2", "species A", "only one of"},
         Case{"--species A,B --B.shape round", "--B.shape",

@@ -88,16 +88,14 @@ void run_stable(abrods::Scene sc, double seconds, double max_overlap_mm = 0.2,
     const abrods::Vec2d c = rods.position[i], v = rods.velocity[i];
     ASSERT_TRUE(std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(rods.angle[i]));
     ASSERT_TRUE(std::isfinite(v.x) && std::isfinite(v.y));
-    if (sim.box().periodic()) {
+    const abrods::Box& box = sim.box();
+    if (box.periodic()) {
       ASSERT_GE(c.x, 0.0);
-      ASSERT_LT(c.x, sim.box().lx);
-    } else if (sim.box().type == "square") {
-      ASSERT_GT(c.x, 0.0);
-      ASSERT_LT(c.x, sim.box().lx);
-      ASSERT_GT(c.y, 0.0);
-      ASSERT_LT(c.y, sim.box().ly);
+      ASSERT_LT(c.x, box.size().x);
+      ASSERT_GE(c.y, 0.0);
+      ASSERT_LT(c.y, box.size().y);
     } else {
-      ASSERT_LT(abrods::length(c), sim.box().radius) << "a rod left the circular cell";
+      ASSERT_TRUE(box.can_hold(c, 0.0)) << "a rod left the " << box.type() << " box";
     }
   }
   for (const auto& row : sim.recorder().rows())

@@ -28,10 +28,8 @@ int main(int argc, char** argv) {
     FILE* f = std::fopen(reference.c_str(), "w");
     if (!f) throw std::runtime_error(reference + ": cannot write");
     const auto& box = sim.box();
-    const bool circle = box.type == "circle";
-    std::fprintf(f, "box %s %.17g %.17g time %.17g rods %zu\n", box.type.c_str(),
-                 to_cm(circle ? 2 * box.radius : box.lx), to_cm(circle ? 2 * box.radius : box.ly),
-                 sim.time(), sim.rods().size());
+    std::fprintf(f, "box %s %.17g %.17g time %.17g rods %zu\n", box.type(), to_cm(box.size().x),
+                 to_cm(box.size().y), sim.time(), sim.rods().size());
     const abrods::Rods& rods = sim.rods();
     for (size_t i = 0; i < rods.size(); ++i) {
       const abrods::Vec2d c = rods.position[i], v = rods.velocity[i];
