@@ -9,8 +9,6 @@ when python3-gsd is not installed: `scripts/deps --test` installs it.
 """
 import json
 import math
-import os
-import subprocess
 import sys
 
 try:
@@ -20,19 +18,12 @@ except ImportError:
     sys.exit(77)
 import numpy as np
 
-exe, workdir, frames_expected, flags = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4:]
-os.makedirs(workdir, exist_ok=True)
-path = os.path.join(workdir, "traj.gsd")
-ref_path = os.path.join(workdir, "reference.txt")
-subprocess.run([exe, ref_path, "--quiet", "--output.gsd", path] + flags, check=True)
+import reference_run  # noqa: E402
 
-with open(ref_path) as f:
-    head = f.readline().split()
-    rows = [line.split() for line in f]
-box_type, lx, ly, time, n = head[1], float(head[2]), float(head[3]), float(head[5]), int(head[7])
-names = [r[0] for r in rows]
-x = np.array([[float(v) for v in r[1:6]] for r in rows]).reshape(-1, 5)  # x y angle vx vy
-image = np.array([[int(v) for v in r[6:8]] for r in rows]).reshape(-1, 2)
+path, frames_expected, r = reference_run.run("--output.gsd", "traj.gsd")
+box_type, lx, ly, time, n, names = r.box_type, r.lx, r.ly, r.time, len(r.rows), r.names
+x = np.array([[float(v) for v in row[:5]] for row in r.rows]).reshape(-1, 5)  # x y angle vx vy
+image = np.array([[int(v) for v in row[5:7]] for row in r.rows]).reshape(-1, 2)
 
 fail = []
 with gsd.hoomd.open(path, "rb") as traj:

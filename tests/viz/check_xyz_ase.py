@@ -6,8 +6,6 @@ FRAMES is the number of frames the flags must produce. Exit 77 (skipped)
 when ASE is not installed: `scripts/deps --test` installs python3-ase.
 """
 import math
-import os
-import subprocess
 import sys
 
 try:
@@ -17,18 +15,11 @@ except ImportError:
     sys.exit(77)
 import numpy as np
 
-exe, workdir, frames_expected, flags = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4:]
-os.makedirs(workdir, exist_ok=True)
-xyz = os.path.join(workdir, "traj.xyz")
-ref_path = os.path.join(workdir, "reference.txt")
-subprocess.run([exe, ref_path, "--quiet", "--output.snapshot", xyz] + flags, check=True)
+import reference_run  # noqa: E402
 
-with open(ref_path) as f:
-    head = f.readline().split()
-    rows = [line.split() for line in f]
-box_type, lx, ly, time, n = head[1], float(head[2]), float(head[3]), float(head[5]), int(head[7])
-names = [r[0] for r in rows]
-ref = np.array([[float(x) for x in r[1:]] for r in rows])
+xyz, frames_expected, r = reference_run.run("--output.snapshot", "traj.xyz")
+box_type, lx, ly, time, n, names = r.box_type, r.lx, r.ly, r.time, len(r.rows), r.names
+ref = np.array([[float(x) for x in row] for row in r.rows])
 
 frames = ase.io.read(xyz, index=":", format="extxyz")
 failures = []
