@@ -88,10 +88,11 @@ def trap(ctx):
                     continue
                 exe = ctx.bin("bench-step") if eng == "v3" else old_bin(ctx, "bench-step")
                 row = step_row(ctx, exe, flags + (["--threads", "1"] if eng == "v3" else []), warm, meas)
+                dt = meas / float(row["steps"])  # the build's default dt
                 out.append({"engine": eng, "theta_deg": theta, "round": r + 1, "rods": row["rods"],
-                            "steps": row["steps"], "dt": 0.01, "cpu_s": row["cpu_s"],
+                            "steps": row["steps"], "dt": f"{dt:g}", "cpu_s": row["cpu_s"],
                             "ns_cpu_per_rod_step": row["ns_cpu_per_rod_step"],
-                            "rod_s_per_cpu_s": f"{rod_s(row, 0.01):.1f}",
+                            "rod_s_per_cpu_s": f"{rod_s(row, dt):.1f}",
                             "p90_overlap_mm": row.get("p90_overlap_mm", ""),
                             "max_overlap_mm": row["max_overlap_mm"], "load1_before": row["load1_before"]})
                 say(f"trap {theta} {eng} r{r + 1}: {row['ns_cpu_per_rod_step']} ns/rod-step")

@@ -105,7 +105,7 @@ def sections(data, figdir, quick=False):
                 med(tr, "ns_cpu_per_rod_step", theta_deg=theta, engine="v3")
             if o == o and n == n:
                 T.append((f"(a) filled trap {theta} deg: cost per rod-step >= 4x lower than 2.4.1",
-                          f"{o / n:.2f}x lower ({o:.0f} -> {n:.0f} CPU ns)",
+                          (f"{o / n:.2f}x lower" if o >= n else f"{n / o:.2f}x higher") + f" ({o:.0f} -> {n:.0f} CPU ns)",
                           verdict(o / n >= 4, f"a further {4 / (o / n):.1f}x needed")))
                 T.append((f"(a) filled trap {theta} deg: rod-s per CPU-s >= 8x 2.4.1, dt 0.01 both",
                           f"{o / n:.2f}x ({0.01e9 / o:.2f} -> {0.01e9 / n:.2f})",
@@ -132,7 +132,7 @@ def sections(data, figdir, quick=False):
                               f"{n / o:.2f}x ({o:.0f} -> {n:.0f}; overlap p90 {po:.3f} -> {pn:.3f} mm)",
                               verdict(n / o >= 8, f"a further {8 / (n / o):.1f}x needed")))
                     T.append((f"(a) filled trap {theta} deg, v3 at {head_commit} defaults: cost per rod-step "
-                              ">= 4x lower than 2.4.1", f"{co / cn:.2f}x lower ({co:.0f} -> {cn:.0f} CPU ns)",
+                              ">= 4x lower than 2.4.1", (f"{co / cn:.2f}x lower" if co >= cn else f"{cn / co:.2f}x higher") + f" ({co:.0f} -> {cn:.0f} CPU ns)",
                               verdict(co / cn >= 4, f"a further {4 / (co / cn):.1f}x needed")))
     if lr:
         L += ["## (b) The paper's long run, `--trap.theta 115 --duration 2700`", "",
