@@ -59,7 +59,7 @@ po::options_description scene_options() {
     ("dynamics", po::value<std::string>()->default_value("overdamped"), "overdamped | inertial")
     ("momentum-time", po::value<double>()->default_value(0.05), "inertial: momentum relaxation time (s; dt to 1000)")
     ("substeps", po::value<int>()->default_value(24), "Box2D soft-step substeps per step (1-256)")
-    ("threads", po::value<int>()->default_value(0), "worker threads for Box2D's step (0 = the machine's cores; results are the same for any count)")
+    ("threads", po::value<int>()->default_value(1), "worker threads for Box2D's step (0 = the machine's cores; results are the same for any count) [1: two were slower than one on the 2-core test machine, docs/performance.md (d)]")
     ("engine.length-units", po::value<double>()->default_value(10.0), "Box2D's b2SetLengthUnitsPerMeter, per internal unit (1 mm): its slop 0.005, speculative distance 0.02 and AABB margin 0.05 scale with it (0.1-10)")
     ("continuous", po::value<bool>()->default_value(false), "Box2D time of impact against trap and walls (true|false); off: dt is bounded instead")
     ("placement", po::value<std::string>()->default_value("random"), "initial rods: random (no overlaps) | lattice | overlapping | file")

@@ -95,7 +95,7 @@ struct Scene {
   std::string dynamics = "overdamped";   // overdamped | inertial
   double momentum_time = 0.05;           // s, inertial only
   int substeps = 24;                     // Box2D soft-step substeps per step
-  int threads = 0;                       // 0 = the machine's cores
+  int threads = 1;                       // 0 = the machine's cores
   double length_units = 10.0;            // b2SetLengthUnitsPerMeter per internal unit (1 mm)
   bool continuous = false;               // Box2D time of impact against static bodies
   std::string placement = "random";      // random | lattice | overlapping | file
