@@ -35,11 +35,13 @@ size_t PeriodicImages::ghost_count() const {
 }
 
 bool PeriodicImages::touches_through_two(int i) const {
+  // Images first: most touch nothing, and then the rod's own (longer)
+  // contact list need not be walked.
   b2ContactData one[1];
-  if (b2Body_GetContactData(e_.body[size_t(i)], one, 1) == 0) return false;
+  bool image = false;
   for (const auto& g : ghosts_[size_t(i)])
-    if (b2Body_GetContactData(g.body, one, 1) > 0) return true;
-  return false;
+    if (!image && b2Body_GetContactData(g.body, one, 1) > 0) image = true;
+  return image && b2Body_GetContactData(e_.body[size_t(i)], one, 1) > 0;
 }
 
 void PeriodicImages::before_step() {
