@@ -3,6 +3,7 @@
 // a bench scene is given exactly as an `abrods` command line.
 #pragma once
 
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -18,9 +19,18 @@ struct Args {
   std::map<std::string, std::string> own;  // --bench.KEY VALUE
   Scene scene;
 
+  // A number, or a clear error naming --bench.KEY (not atof's silent 0).
   double num(const std::string& key, double fallback) const {
     auto it = own.find(key);
-    return it == own.end() ? fallback : std::atof(it->second.c_str());
+    if (it == own.end()) return fallback;
+    try {
+      size_t used = 0;
+      const double x = std::stod(it->second, &used);
+      if (used != it->second.size() || !std::isfinite(x)) throw std::invalid_argument(it->second);
+      return x;
+    } catch (const std::exception&) {
+      throw SceneError("--bench." + key + " = '" + it->second + "' is not a number");
+    }
   }
   std::string str(const std::string& key, const std::string& fallback) const {
     auto it = own.find(key);

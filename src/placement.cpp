@@ -32,10 +32,6 @@ bool allowed(const Sim& sim, int species, Vec2d p) {
   throw SceneError(os.str());
 }
 
-}  // namespace
-
-namespace {
-
 // Rods given one by one: checked, never moved. Overlaps are allowed (Box2D
 // separates them), a centre outside the box is not.
 void place_given(Sim& sim) {

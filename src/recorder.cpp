@@ -62,10 +62,6 @@ void Recorder::write_csv(const std::string& path) const {
   f.commit();
 }
 
-}  // namespace abrods
-
-namespace abrods {
-
 void Recorder::write_summary_csv(const std::string& path, double from_time,
                                  const std::vector<std::pair<std::string, double>>& extra) const {
   AtomicFile f(path);
