@@ -221,6 +221,10 @@ void PeriodicImages::wrap(int i, int wx, int wy) {
     untie(i);
     return;
   }
+  // The image becomes the rod where it stands, with its contacts' pose: an
+  // untied image misses that step's response of the rod's own side. Moving it
+  // onto the rod's shifted pose instead was measured worse (dense noisy box,
+  // seams at p90 0.27 against 0.025 mm), and is left for a later look.
   const b2BodyId nb = gs[k].body;
   b2Body_SetLinearDamping(nb, b2Body_GetLinearDamping(old));
   b2Body_SetAngularDamping(nb, b2Body_GetAngularDamping(old));
