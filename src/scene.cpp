@@ -20,6 +20,20 @@ namespace po = boost::program_options;
 namespace abrods {
 namespace {
 
+// A double key whose default --help prints as a person writes it (8.685,
+// not Boost's 8.6850000000000005): the shortest form that reads back exactly.
+po::typed_value<double>* number(double v) {
+  std::string text;
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::ostringstream os;
+    os.precision(digits);
+    os << v;
+    text = os.str();
+    if (std::stod(text) == v) break;
+  }
+  return po::value<double>()->default_value(v, text);
+}
+
 // Keys every species has. At the top level they are defaults for every
 // species; inside a [NAME] section (or as --NAME.key) they set that species.
 void add_species_options(po::options_description& d, const std::string& p) {
@@ -53,49 +67,49 @@ po::options_description scene_options() {
       "Scene keys (INI key = flag without the dashes; [sec] key = --sec.key)");
   // clang-format off
   d.add_options()
-    ("dt", po::value<double>()->default_value(0.02), "time step (s)")
-    ("duration", po::value<double>()->default_value(300.0), "simulated time (s)")
+    ("dt", number(0.02), "time step (s)")
+    ("duration", number(300.0), "simulated time (s)")
     ("seed", po::value<std::string>()->default_value("1"), "random seed (0 to 18446744073709551615)")
     ("dynamics", po::value<std::string>()->default_value("overdamped"), "overdamped | inertial")
-    ("momentum-time", po::value<double>()->default_value(0.05), "inertial: momentum relaxation time (s; dt to 1000)")
+    ("momentum-time", number(0.05), "inertial: momentum relaxation time (s; dt to 1000)")
     ("substeps", po::value<int>()->default_value(24), "Box2D soft-step substeps per step (1-256)")
     ("threads", po::value<int>()->default_value(1), "worker threads for Box2D's step (0 = the machine's cores; results are the same for any count) [1: two were slower than one on the 2-core test machine, docs/performance.md (d)]")
-    ("engine.length-units", po::value<double>()->default_value(10.0), "Box2D's b2SetLengthUnitsPerMeter, per internal unit (1 mm): its slop 0.005, speculative distance 0.02 and AABB margin 0.05 scale with it (0.1-10)")
+    ("engine.length-units", number(10.0), "Box2D's b2SetLengthUnitsPerMeter, per internal unit (1 mm): its slop 0.005, speculative distance 0.02 and AABB margin 0.05 scale with it (0.1-10)")
     ("continuous", po::value<bool>()->default_value(false), "Box2D time of impact against trap and walls (true|false); off: dt is bounded instead")
     ("placement", po::value<std::string>()->default_value("random"), "initial rods: random (no overlaps) | lattice | overlapping | file")
     ("placement-file", po::value<std::string>()->default_value(""), "placement = file: CSV with a header and rows species,x,y,angle (species name, cm, cm, rad)")
     ("species", po::value<std::string>()->default_value("A"), "comma-separated species names; each may have a [NAME] section")
     ("box.type", po::value<std::string>()->default_value("periodic"), "periodic | square (walled) | circle (walled; box.scallops)")
-    ("box.side", po::value<double>()->default_value(19.3 * 0.45), "periodic or square box side (cm) [19.3 rod lengths]")
-    ("box.diameter", po::value<double>()->default_value(13.0), "circle: cell diameter (cm)")
+    ("box.side", number(19.3 * 0.45), "periodic or square box side (cm) [19.3 rod lengths]")
+    ("box.diameter", number(13.0), "circle: cell diameter (cm)")
     ("box.scallops", po::value<int>()->default_value(0), "circle: number of scallops in the rim (0 = smooth)")
-    ("box.scallop-depth", po::value<double>()->default_value(0.3), "circle: depth of each scallop (cm)")
+    ("box.scallop-depth", number(0.3), "circle: depth of each scallop (cm)")
     ("trap.theta", po::value<double>(), "V-trap opening angle (degrees, 0-180); no trap unless given")
     ("trap.enabled", po::value<bool>()->default_value(true), "false: drop the scene's trap")
-    ("trap.arm", po::value<double>()->default_value(4.5), "trap arm length L (cm) [10 rod lengths]")
-    ("trap.thickness", po::value<double>()->default_value(0.2), "trap arm thickness (cm)")
-    ("trap.rest-speed", po::value<double>()->default_value(0.05), "rods in the trap slower than this count as trapped, N0 (cm/s)")
-    ("contact.rod-rod-friction", po::value<double>()->default_value(0.05), "friction coefficient mu")
-    ("contact.rod-rod-restitution", po::value<double>()->default_value(0.3), "restitution e")
-    ("contact.rod-trap-friction", po::value<double>()->default_value(0.03), "friction coefficient mu")
-    ("contact.rod-trap-restitution", po::value<double>()->default_value(0.65), "restitution e")
-    ("contact.rod-wall-friction", po::value<double>()->default_value(0.03), "friction coefficient mu")
-    ("contact.rod-wall-restitution", po::value<double>()->default_value(0.65), "restitution e")
+    ("trap.arm", number(4.5), "trap arm length L (cm) [10 rod lengths]")
+    ("trap.thickness", number(0.2), "trap arm thickness (cm)")
+    ("trap.rest-speed", number(0.05), "rods in the trap slower than this count as trapped, N0 (cm/s)")
+    ("contact.rod-rod-friction", number(0.05), "friction coefficient mu")
+    ("contact.rod-rod-restitution", number(0.3), "restitution e")
+    ("contact.rod-trap-friction", number(0.03), "friction coefficient mu")
+    ("contact.rod-trap-restitution", number(0.65), "restitution e")
+    ("contact.rod-wall-friction", number(0.03), "friction coefficient mu")
+    ("contact.rod-wall-restitution", number(0.65), "restitution e")
     ("contact.rods-collide", po::value<bool>()->default_value(true), "false: rods pass through each other (ideal active Brownian rods)")
-    ("contact.restitution-threshold", po::value<double>()->default_value(0.1), "impacts slower than this are inelastic (cm/s)")
+    ("contact.restitution-threshold", number(0.1), "impacts slower than this are inelastic (cm/s)")
     ("contact.hertz", po::value<std::string>()->default_value("auto"), "contact stiffness (Hz; auto = Box2D's cap, 0.125 substeps / dt)")
-    ("contact.damping-ratio", po::value<double>()->default_value(10.0), "contact damping ratio (0.1-100)")
+    ("contact.damping-ratio", number(10.0), "contact damping ratio (0.1-100)")
     ("contact.push-speed", po::value<std::string>()->default_value("auto"), "fastest overlap recovery (cm/s, 0.01-1000; auto = the larger of 2 cm/s and 3 x the fastest rod's drive)")
     ("output.timeseries", po::value<std::string>()->default_value(""), "time-series CSV path (empty = none)")
     ("output.snapshot", po::value<std::string>()->default_value(""), "extended-XYZ trajectory path (empty = none)")
-    ("output.sample-every", po::value<double>()->default_value(1.0), "time-series interval (s)")
-    ("output.snapshot-every", po::value<double>()->default_value(0.0), "snapshot interval (s; 0 = last frame only)")
+    ("output.sample-every", number(1.0), "time-series interval (s)")
+    ("output.snapshot-every", number(0.0), "snapshot interval (s; 0 = last frame only)")
     ("output.gsd", po::value<std::string>()->default_value(""), "GSD trajectory path, HOOMD schema, for OVITO / freud / gsd.hoomd (empty = none)")
-    ("output.gsd-every", po::value<double>()->default_value(0.0), "GSD frame interval (s; 0 = last frame only)")
+    ("output.gsd-every", number(0.0), "GSD frame interval (s; 0 = last frame only)")
     ("output.summary", po::value<std::string>()->default_value(""), "one-row CSV: mean and std of every time-series column over the averaging window, rods, wall time (empty = none)")
-    ("output.average-last", po::value<double>()->default_value(0.5), "share of the run the summary averages over (0-1]")
+    ("output.average-last", number(0.5), "share of the run the summary averages over (0-1]")
     ("output.png", po::value<std::string>()->default_value(""), "PNG frames: path with one %d or %05d for the frame number (empty = none)")
-    ("output.png-every", po::value<double>()->default_value(0.0), "PNG frame interval (s; 0 = last frame only)")
+    ("output.png-every", number(0.0), "PNG frame interval (s; 0 = last frame only)")
     ("output.png-color", po::value<std::string>()->default_value("species"), "colour rods by species | orientation")
     ("output.png-size", po::value<int>()->default_value(800), "PNG width in pixels (100-8000)");
   // clang-format on

@@ -118,6 +118,10 @@ TEST(Output, HelpListsEveryFlagWithUnit) {
                            "--box.side", "--fill", "--output.timeseries", "--trap.rest-speed"})
     EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
   EXPECT_NE(r.out.find("(cm/s)"), std::string::npos);
+  // Defaults as a person writes them: 8.685, not 8.6850000000000005.
+  EXPECT_NE(r.out.find("(=8.685)"), std::string::npos);
+  EXPECT_EQ(r.out.find("0000000"), std::string::npos);
+  EXPECT_EQ(r.out.find("9999999"), std::string::npos);
 }
 
 }  // namespace
