@@ -139,19 +139,7 @@ void check(bool ok, const std::string& flag, double value, const std::string& ra
   fail(os.str());
 }
 
-double parse_tau(const std::string& flag, const std::string& text) {
-  if (text == "inf" || text == "infinity") return INFINITY;
-  try {
-    size_t used = 0;
-    const double t = std::stod(text, &used);
-    if (used != text.size()) throw std::invalid_argument(text);
-    return t;
-  } catch (const std::exception&) {
-    fail("--" + flag + " = '" + text + "' is not a number: give seconds > 0, or inf");
-  }
-}
-
-// A value that is a number or one word (auto): nullopt for the word.
+// A value that is a number or one word (auto, inf): nullopt for the word.
 std::optional<double> number_or_word(const std::string& flag, const std::string& text,
                                      const char* word, const char* unit) {
   if (text == word) return std::nullopt;
@@ -163,6 +151,11 @@ std::optional<double> number_or_word(const std::string& flag, const std::string&
   } catch (const std::exception&) {
     fail("--" + flag + " = '" + text + "' is not a number: give " + unit + ", or " + word);
   }
+}
+
+double parse_tau(const std::string& flag, const std::string& text) {
+  if (text == "infinity") return INFINITY;
+  return number_or_word(flag, text, "inf", "seconds > 0").value_or(INFINITY);
 }
 
 template <class T>

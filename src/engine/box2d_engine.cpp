@@ -25,7 +25,17 @@ void* enqueue_task(b2TaskCallback* task, int count, int min_range, void* task_co
 void finish_task(void* task, void* pool) { static_cast<TaskPool*>(pool)->finish(task); }
 
 uint64_t rod_mask(bool rods_collide) {
-  return (rods_collide ? (kStaticBits | kRodBits) : kStaticBits) | 0x4000;
+  return (rods_collide ? (kStaticBits | kRodBits) : kStaticBits) | kParityStart;
+}
+
+// A surface of material m: its friction and restitution, and its id for the
+// mixing callbacks.
+b2SurfaceMaterial surface(const EngineDef& def, Material m) {
+  b2SurfaceMaterial s = b2DefaultSurfaceMaterial();
+  s.friction = float(def.friction[int(m)]);
+  s.restitution = float(def.restitution[int(m)]);
+  s.userMaterialId = int(m);
+  return s;
 }
 
 }  // namespace
@@ -110,9 +120,7 @@ b2BodyId Engine::Impl::create_body(const RodShape& s, Vec2d p, double a, ShapeTa
   const b2BodyId b = b2CreateBody(world, &bd);
   b2ShapeDef sd = b2DefaultShapeDef();
   sd.density = 1.0f;
-  sd.material.friction = float(def.friction[0]);
-  sd.material.restitution = float(def.restitution[0]);
-  sd.material.userMaterialId = int(Material::Rod);
+  sd.material = surface(def, Material::Rod);
   sd.filter.categoryBits = kRodBits;
   sd.filter.maskBits = rod_mask(def.rods_collide);
   sd.userData = tag.pack();
@@ -136,14 +144,10 @@ void Engine::add_static(const StaticShape& s) {
   b2BodyDef bd = b2DefaultBodyDef();
   bd.type = b2_staticBody;
   const b2BodyId body = b2CreateBody(impl_->world, &bd);
-  const int m = int(s.material);
   std::vector<b2Vec2> v;
   for (const Vec2d& p : s.points) v.push_back({float(p.x), float(p.y)});
   if (s.loop) {
-    b2SurfaceMaterial mat = b2DefaultSurfaceMaterial();
-    mat.friction = float(def_.friction[m]);
-    mat.restitution = float(def_.restitution[m]);
-    mat.userMaterialId = m;
+    const b2SurfaceMaterial mat = surface(def_, s.material);
     b2ChainDef cd = b2DefaultChainDef();
     // Box2D v3 chains collide on the right of each edge: walk the loop the
     // other way round.
@@ -161,9 +165,7 @@ void Engine::add_static(const StaticShape& s) {
     if (hull.count == 0) throw std::invalid_argument("static outline is not a convex polygon");
     const b2Polygon poly = b2MakePolygon(&hull, 0.0f);
     b2ShapeDef sd = b2DefaultShapeDef();
-    sd.material.friction = float(def_.friction[m]);
-    sd.material.restitution = float(def_.restitution[m]);
-    sd.material.userMaterialId = m;
+    sd.material = surface(def_, s.material);
     sd.filter.categoryBits = kStaticBits;
     sd.userData = ShapeTag{s.material, false, -1}.pack();
     b2CreatePolygonShape(body, &sd, &poly);

@@ -38,6 +38,7 @@ struct ShapeTag {
 // spare bits, flipped to make Box2D drop and re-find a rod's contacts when its
 // body changes role at a periodic wrap (b2Shape_SetFilter resets the proxy).
 inline constexpr uint64_t kStaticBits = 0x1, kRodBits = 0x2, kParityBits = 0xC000;
+inline constexpr uint64_t kParityStart = 0x4000;  // the parity bit a rod's mask starts with
 
 class PeriodicImages;
 

@@ -50,13 +50,8 @@ void collide(const b2Polygon& poly, b2Transform xf, b2ShapeId other, b2Transform
   }
 }
 
-struct Query {
-  const Engine::Impl* e;
-  std::vector<b2ShapeId> hits;
-};
-
-bool collect(b2ShapeId s, void* context) {
-  static_cast<Query*>(context)->hits.push_back(s);
+bool collect(b2ShapeId s, void* hits) {
+  static_cast<std::vector<b2ShapeId>*>(hits)->push_back(s);
   return true;
 }
 
@@ -71,7 +66,7 @@ b2AABB aabb_of(const std::vector<b2Polygon>& polys, b2Transform xf) {
 
 bool Engine::overlaps(const RodShape& shape, Vec2d p, double a, bool rods_too, int self) const {
   const Impl& e = *impl_;
-  const auto polys = rod_polygons(shape);
+  const auto& polys = e.polygons_of(&shape);
   const int images = def_.periodic ? 1 : 0;
   const double r = shape.radius + 0.05;
   for (int ix = -images; ix <= images; ++ix)
@@ -80,11 +75,11 @@ bool Engine::overlaps(const RodShape& shape, Vec2d p, double a, bool rods_too, i
       if (def_.periodic && (q.x < -r || q.x > def_.lx + r || q.y < -r || q.y > def_.ly + r))
         continue;
       const b2Transform xf{{float(q.x), float(q.y)}, rot_of(a)};
-      Query query{&e, {}};
+      std::vector<b2ShapeId> hits;
       b2QueryFilter filter = b2DefaultQueryFilter();
       filter.maskBits = rods_too ? (kStaticBits | kRodBits) : kStaticBits;
-      b2World_OverlapAABB(e.world, aabb_of(polys, xf), filter, collect, &query);
-      for (b2ShapeId s : query.hits) {
+      b2World_OverlapAABB(e.world, aabb_of(polys, xf), filter, collect, &hits);
+      for (b2ShapeId s : hits) {
         if (self >= 0 && ShapeTag::of(s).rod == self) continue;
         const b2Transform xo = b2Body_GetTransform(b2Shape_GetBody(s));
         float deepest = -INFINITY;
@@ -113,10 +108,10 @@ std::vector<ContactPoint> Engine::contacts() const {
     b2ShapeId shapes[8];
     const int n = b2Body_GetShapes(body, shapes, 8);
     for (int k = 0; k < n; ++k) {
-      Query q{&e, {}};
-      b2AABB box = b2Shape_GetAABB(shapes[k]);
-      b2World_OverlapAABB(e.world, box, b2DefaultQueryFilter(), collect, &q);
-      for (b2ShapeId s : q.hits) {
+      std::vector<b2ShapeId> hits;
+      b2World_OverlapAABB(e.world, b2Shape_GetAABB(shapes[k]), b2DefaultQueryFilter(), collect,
+                          &hits);
+      for (b2ShapeId s : hits) {
         if (B2_ID_EQUALS(b2Shape_GetBody(s), body)) continue;
         const ShapeTag t = ShapeTag::of(s);
         if (t.material != Material::Rod) {
