@@ -11,6 +11,7 @@
 
 #include "effect.h"
 #include "effects/registry.h"
+#include "observables/frame_schedule.h"
 #include "render/png_render.h"
 #include "sim.h"
 
@@ -29,17 +30,17 @@ class PngFrames : public Effect {
   }
   const char* name() const override { return "png-frames"; }
   int stage() const override { return kObserve; }
-  bool acts_after_step() const override { return every_ > 0; }
+  bool acts_after_step() const override { return schedule_.periodic(); }
 
   void rods_created(Sim& sim) override {
-    every_ = def_.png_every > 0 ? std::max(1L, std::lround(def_.png_every / sim.dt())) : 0;
-    if (every_ > 0) write_frame(sim);
+    schedule_.start(def_.png_every, sim.dt());
+    if (schedule_.periodic()) write_frame(sim);
   }
   void after_step(Sim& sim) override {
-    if (sim.steps() % every_ == 0) write_frame(sim);
+    if (schedule_.due(sim.steps())) write_frame(sim);
   }
   void finish(Sim& sim) override {
-    if (sim.steps() != last_step_) write_frame(sim);
+    if (!schedule_.wrote_at(sim.steps())) write_frame(sim);
     finished_ = true;
   }
 
@@ -49,13 +50,12 @@ class PngFrames : public Effect {
     std::snprintf(buf.data(), buf.size(), def_.png.c_str(), frame_++);
     written_.emplace_back(buf.data());
     render_png(sim, style_, written_.back());
-    last_step_ = sim.steps();
+    schedule_.wrote(sim.steps());
   }
 
   OutputDef def_;
   PngStyle style_;
-  long every_ = 0;
-  long last_step_ = -1;
+  FrameSchedule schedule_;
   int frame_ = 0;
   bool finished_ = false;
   std::vector<std::string> written_;

@@ -12,6 +12,7 @@
 #include "atomic_file.h"
 #include "effect.h"
 #include "effects/registry.h"
+#include "observables/frame_schedule.h"
 #include "sim.h"
 #include "units.h"
 
@@ -23,19 +24,18 @@ class Snapshots : public Effect {
   explicit Snapshots(const OutputDef& o) : def_(o) {}
   const char* name() const override { return "snapshots"; }
   int stage() const override { return kObserve; }
-  bool acts_after_step() const override { return every_ > 0; }
+  bool acts_after_step() const override { return schedule_.periodic(); }
 
   void rods_created(Sim& sim) override {
     file_ = std::make_unique<AtomicFile>(def_.snapshot);
-    every_ =
-        def_.snapshot_every > 0 ? std::max(1L, std::lround(def_.snapshot_every / sim.dt())) : 0;
-    if (every_ > 0) write_frame(sim);  // every = 0 promises the last frame only
+    schedule_.start(def_.snapshot_every, sim.dt());
+    if (schedule_.periodic()) write_frame(sim);
   }
   void after_step(Sim& sim) override {
-    if (sim.steps() % every_ == 0) write_frame(sim);
+    if (schedule_.due(sim.steps())) write_frame(sim);
   }
   void finish(Sim& sim) override {
-    if (sim.steps() != last_frame_step_) write_frame(sim);
+    if (!schedule_.wrote_at(sim.steps())) write_frame(sim);
     file_->commit();
   }
 
@@ -60,13 +60,12 @@ class Snapshots : public Effect {
         << std::cos(a) << " " << std::sin(a) << " 0 " << units::to_cm(v.x) << " "
         << units::to_cm(v.y) << " 0 " << rods.image[i][0] << " " << rods.image[i][1] << "\n";
     }
-    last_frame_step_ = sim.steps();
+    schedule_.wrote(sim.steps());
   }
 
   OutputDef def_;
   std::unique_ptr<AtomicFile> file_;
-  long every_ = 0;
-  long last_frame_step_ = -1;
+  FrameSchedule schedule_;
 };
 
 }  // namespace

@@ -22,6 +22,7 @@
 
 #include "effect.h"
 #include "effects/registry.h"
+#include "observables/frame_schedule.h"
 #include "sim.h"
 #include "units.h"
 
@@ -97,7 +98,7 @@ class GsdTrajectory : public Effect {
   }
   const char* name() const override { return "gsd-trajectory"; }
   int stage() const override { return kObserve; }
-  bool acts_after_step() const override { return every_ > 0; }
+  bool acts_after_step() const override { return schedule_.periodic(); }
 
   void rods_created(Sim& sim) override {
     tmp_ = def_.gsd + ".partial-" + std::to_string(getpid());
@@ -107,14 +108,14 @@ class GsdTrajectory : public Effect {
       throw std::runtime_error(def_.gsd + ": cannot write the GSD trajectory (gsd error " +
                                std::to_string(rc) + ")");
     open_ = true;
-    every_ = def_.gsd_every > 0 ? std::max(1L, std::lround(def_.gsd_every / sim.dt())) : 0;
-    if (every_ > 0) write_frame(sim);  // every = 0 promises the last frame only
+    schedule_.start(def_.gsd_every, sim.dt());
+    if (schedule_.periodic()) write_frame(sim);
   }
   void after_step(Sim& sim) override {
-    if (sim.steps() % every_ == 0) write_frame(sim);
+    if (schedule_.due(sim.steps())) write_frame(sim);
   }
   void finish(Sim& sim) override {
-    if (sim.steps() != last_step_) write_frame(sim);
+    if (!schedule_.wrote_at(sim.steps())) write_frame(sim);
     check(gsd_close(&handle_), "close");
     open_ = false;
     if (std::rename(tmp_.c_str(), def_.gsd.c_str()) != 0)
@@ -185,14 +186,15 @@ class GsdTrajectory : public Effect {
     chunk("log/abrods/time", GSD_TYPE_DOUBLE, 1, 1, std::vector<double>{sim.time()});
     check(gsd_end_frame(&handle_), "end of frame");
     ++frames_;
-    last_step_ = sim.steps();
+    schedule_.wrote(sim.steps());
   }
 
   OutputDef def_;
   gsd_handle handle_{};
   bool open_ = false, committed_ = false;
   std::string tmp_;
-  long every_ = 0, last_step_ = -1, frames_ = 0;
+  FrameSchedule schedule_;
+  long frames_ = 0;
 };
 
 }  // namespace
