@@ -4,19 +4,8 @@ Every number printed here is read from a CSV; the commands are shown next to
 each table (all of them, deduplicated, from PART.commands)."""
 import os
 
-from common import median, read_csv
-
-
-def load(data, name):
-    path = os.path.join(data, name + ".csv")
-    return read_csv(path) if os.path.exists(path) else None
-
-
-def table(rows, cols, heads):
-    out = ["| " + " | ".join(heads) + " |", "|" + "---|" * len(heads)]
-    for r in rows:
-        out.append("| " + " | ".join(str(c(r) if callable(c) else r[c]) for c in cols) + " |")
-    return "\n".join(out)
+from common import median
+from report_util import load, table
 
 
 def commands(data, part):
