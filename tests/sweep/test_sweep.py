@@ -77,6 +77,24 @@ class ShardsMerge(unittest.TestCase):
                     self.assertEqual(r["wall_s"], old[r["trap.theta"]]["wall_s"])
                     self.assertEqual(r["eta_mean"], old[r["trap.theta"]]["eta_mean"])
 
+    def test_timeseries_are_kept_beside_the_summaries(self):
+        import gzip
+        with tempfile.TemporaryDirectory() as d:
+            work = os.path.join(d, "work")
+            out = os.path.join(d, "out.csv")
+            p = run(SWEEP, "--grid", "trap.theta=40", "--workdir", work, "--binary", BINARY,
+                    "--quiet", "--timeseries", "--out", out, "--", "--duration", "4", "--dt", "0.02",
+                    "--output.average-last", "1")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            with gzip.open(os.path.join(work, "trap.theta=40,seed=1.ts.csv.gz"), "rt") as f:
+                series = list(csv.DictReader(f))
+            summary = rows(out)[0]
+            self.assertEqual(len(series), int(summary["samples"]))
+            mean = sum(float(r["polar_order[1]"]) for r in series) / len(series)
+            self.assertAlmostEqual(mean, float(summary["polar_order_mean"]), places=6)
+            self.assertEqual(sorted(os.listdir(work)),
+                             ["trap.theta=40,seed=1.csv", "trap.theta=40,seed=1.ts.csv.gz"])
+
     def test_bad_shard_is_refused(self):
         p = run(SWEEP, "--grid", "trap.theta=40", "--shard", "3/2", "--out", "/tmp/x.csv")
         self.assertEqual(p.returncode, 2)
