@@ -21,10 +21,13 @@ add_library(abrods_core STATIC
   box/square.cpp
   engine/box2d_engine.cpp
   engine/contact_query.cpp
+  engine/engine_keys.cpp
   engine/periodic_images.cpp
   engine/task_pool.cpp
   export_lammps.cpp
   integrator.cpp
+  keys/catalog.cpp
+  keys/key.cpp
   placement.cpp
   recorder.cpp
   render/png_render.cpp

@@ -1,12 +1,36 @@
 #include "integrator.h"
 
 #include <cmath>
+#include <sstream>
 
 #include "engine/engine.h"
+#include "keys/catalog.h"
 #include "sim.h"
 #include "units.h"
 
 namespace abrods {
+
+KeyGroup dynamics_keys() {
+  KeyGroup g("Dynamics", "integrator.cpp");
+  g.keys = {
+      Key::choice("dynamics", {"overdamped", "inertial"}, "overdamped",
+                  "overdamped: contacts leave no momentum; inertial: rods carry momentum, "
+                  "damped in momentum-time")
+          .to(&Scene::dynamics),
+      Key::number("momentum-time", "s", "0.05", "inertial: momentum relaxation time tau_m")
+          .range(0.0, 1e3)
+          .to(&Scene::momentum_time),
+  };
+  g.check = [](const Scene& sc) {
+    if (sc.dynamics == "inertial" && sc.momentum_time < sc.dt) {
+      std::ostringstream os;
+      os << "--momentum-time = " << sc.momentum_time << " is out of range: dt (" << sc.dt
+         << " s) to 1000 s";
+      scene_fail(os.str());
+    }
+  };
+  return g;
+}
 namespace {
 constexpr double kSolverTurn = 0.25 * units::kPi;
 }

@@ -1,13 +1,50 @@
 #include "placement.h"
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
+#include "keys/catalog.h"
 #include "sim.h"
 #include "units.h"
 
 namespace abrods {
 namespace {
+
+std::vector<InitialRod> read_placement_file(const Scene& sc) {
+  std::ifstream f(sc.placement_file);
+  if (!f) scene_fail("--placement-file " + sc.placement_file + ": cannot open the file");
+  std::vector<InitialRod> out;
+  std::string line;
+  int lineno = 0;
+  while (std::getline(f, line)) {
+    ++lineno;
+    if (lineno == 1 || line.empty() || line[0] == '#') continue;
+    const std::string where = sc.placement_file + ":" + std::to_string(lineno) + ": ";
+    std::stringstream ss(line);
+    std::string name, x, y, a;
+    if (!std::getline(ss, name, ',') || !std::getline(ss, x, ',') || !std::getline(ss, y, ',') ||
+        !std::getline(ss, a, ','))
+      scene_fail(where + "expected species,x,y,angle (4 columns)");
+    InitialRod r;
+    r.species = -1;
+    for (size_t k = 0; k < sc.species.size(); ++k)
+      if (sc.species[k].name == name) r.species = int(k);
+    if (r.species < 0) scene_fail(where + "species '" + name + "' is not in --species");
+    try {
+      r.x = std::stod(x);
+      r.y = std::stod(y);
+      r.angle = std::stod(a);
+    } catch (const std::exception&) {
+      scene_fail(where + "x, y and angle must be numbers");
+    }
+    if (!std::isfinite(r.x) || !std::isfinite(r.y) || !std::isfinite(r.angle))
+      scene_fail(where + "x, y and angle must be finite");
+    out.push_back(r);
+  }
+  if (out.empty()) scene_fail(sc.placement_file + ": no rods in the file");
+  return out;
+}
 
 bool overlaps(Sim& sim, int species, Vec2d p, double a, bool rods_too) {
   return sim.engine().overlaps(sim.species()[size_t(species)].shape, p, a, rods_too);
@@ -55,6 +92,59 @@ void place_given(Sim& sim) {
 }
 
 }  // namespace
+
+KeyGroup placement_keys() {
+  KeyGroup g("Species and placement", "placement.cpp");
+  g.keys = {
+      Key::text("species", "A",
+                "comma-separated species names; each may have keys of its own (--NAME.key, "
+                "INI section [NAME]); a species named RT takes the R&T rod's outline")
+          .to(&Scene::species_names),
+      Key::choice("placement", {"random", "lattice", "overlapping", "file"}, "random",
+                  "initial rods: random (no overlaps, none in the trap), lattice (aligned rows), "
+                  "overlapping (Box2D separates them), file")
+          .to(&Scene::placement),
+      Key::text("placement-file", "",
+                "placement = file: CSV with a header and rows species,x,y,angle (species name, "
+                "cm, cm, rad)")
+          .to(&Scene::placement_file),
+  };
+  g.finish = [](Scene& sc) {
+    if (sc.placement == "file") {
+      if (sc.placement_file.empty()) scene_fail("--placement file needs --placement-file PATH");
+      sc.initial_rods = read_placement_file(sc);
+    }
+  };
+  return g;
+}
+
+KeyGroup amount_keys() {
+  KeyGroup g("Number of rods (one of the three)", "placement.cpp");
+  g.keys = {
+      Key::integer("count", "rods", "", "number of rods")
+          .range(0, 2e6)
+          .one_of("amount")
+          .to(&SpeciesDef::count),
+      Key::number("fill", "1", "",
+                  "total rod area / trap area, phi_r/F (1.2 when there is a trap and no amount "
+                  "is given)")
+          .above(0.0)
+          .at_most(50)
+          .one_of("amount")
+          .to(&SpeciesDef::fill),
+      Key::number("area-fraction", "1", "",
+                  "total rod area / box area (0.1 without a trap and no amount given)")
+          .above(0.0)
+          .at_most(0.9)
+          .one_of("amount")
+          .to(&SpeciesDef::area_fraction),
+  };
+  g.check_species = [](const SpeciesDef& s, const std::string&) {
+    if (int(s.count.has_value()) + int(s.fill.has_value()) + int(s.area_fraction.has_value()) > 1)
+      scene_fail("species " + s.name + ": give only one of count, fill and area-fraction");
+  };
+  return g;
+}
 
 void place_rods(Sim& sim) {
   if (!sim.scene().initial_rods.empty()) {

@@ -3,9 +3,36 @@
 #include <cmath>
 
 #include "atomic_file.h"
+#include "keys/catalog.h"
 #include "sim.h"
 
 namespace abrods {
+
+KeyGroup timeseries_keys() {
+  KeyGroup g("Output: time series and summary", "recorder.cpp");
+  g.keys = {
+      Key::text("output.timeseries", "", "time-series CSV path (empty = none)")
+          .to(&Scene::output, &OutputDef::timeseries),
+      Key::number("output.sample-every", "s", "1", "time-series interval, at least dt")
+          .above(0.0)
+          .at_most(1e6)
+          .to(&Scene::output, &OutputDef::sample_every),
+      Key::text("output.summary", "",
+                "one-row CSV: mean and std of every time-series column over the averaging "
+                "window, rods, wall time (empty = none)")
+          .to(&Scene::output, &OutputDef::summary),
+      Key::number("output.average-last", "1", "0.5", "share of the run the summary averages over")
+          .above(0.0)
+          .at_most(1)
+          .to(&Scene::output, &OutputDef::average_last),
+  };
+  g.check = [](const Scene& sc) {
+    if (sc.output.sample_every < sc.dt)
+      scene_fail("--output.sample-every = " + number_text(sc.output.sample_every) +
+                 " is out of range: dt (" + number_text(sc.dt) + " s) to 1e6 s");
+  };
+  return g;
+}
 
 void Recorder::start(const Sim& sim) {
   observables_ = make_observables(sim);

@@ -5,9 +5,50 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "keys/catalog.h"
+#include "scene.h"
 #include "units.h"
 
 namespace abrods {
+
+KeyGroup rod_shape_keys() {
+  KeyGroup g("Rod outline", "rod_shape.cpp");
+  g.keys = {
+      // First in the table: the rt preset resets the sizes, which may follow.
+      Key::choice("shape", {"tapered", "bullet", "stepped", "rounded", "rt"}, "tapered",
+                  "rod outline: tapered (linear taper); bullet (full width, then a nose); "
+                  "stepped; rounded (the paper's simulated rod: shrinking discs, as their "
+                  "rounded hull); rt (the R&T rod: 3.5 mm, stepped)")
+          .to_species([](SpeciesDef& s, const KeyValue& v) {
+            if (v.text == "rt")
+              s.shape = rt_rod_shape();
+            else
+              s.shape.kind = v.text;
+          }),
+      Key::number("length", "cm", "", "rod length (unset: the shape's own, 0.45; rt 0.35)")
+          .range(0.01, 10)
+          .to(&SpeciesDef::shape, &RodShapeDef::length_cm),
+      Key::number("width", "cm", "",
+                  "width at the blunt end, up to the length (unset: the shape's own, 0.11)")
+          .range(0.005, 10)
+          .to(&SpeciesDef::shape, &RodShapeDef::width_cm),
+      Key::number("tip-width", "cm", "",
+                  "width at the pointed end, up to the width (unset: the shape's own, 0.035; "
+                  "rt 0.06)")
+          .range(0.005, 10)
+          .to(&SpeciesDef::shape, &RodShapeDef::tip_width_cm),
+      Key::number("step", "1", "",
+                  "bullet, stepped: the full-width part's share of the length (unset: 0.5)")
+          .above(0.05)
+          .below(0.95)
+          .to(&SpeciesDef::shape, &RodShapeDef::step_fraction),
+  };
+  // The sizes' joint checks, and the outline's own, at the time the keys are read.
+  g.check_species = [](const SpeciesDef& s, const std::string& prefix) {
+    (void)make_rod_shape(s.shape, prefix);
+  };
+  return g;
+}
 
 RodShapeDef rt_rod_shape() {
   RodShapeDef d;
@@ -41,7 +82,7 @@ double polygon_area(const std::vector<Vec2d>& p, Vec2d* centroid) {
 [[noreturn]] void bad(const std::string& key, const std::string& range, double value) {
   std::ostringstream os;
   os << "--" << key << " = " << value << " is out of range: " << range;
-  throw std::invalid_argument(os.str());
+  scene_fail(os.str());
 }
 
 }  // namespace
@@ -96,8 +137,8 @@ RodShape make_rod_shape(const RodShapeDef& def, const std::string& prefix) {
     s.pieces.push_back(core);
     s.rounding = r;
   } else {
-    throw std::invalid_argument("--" + prefix + "shape = " + def.kind +
-                                " is not a shape: use tapered, bullet, stepped, rounded or rt");
+    scene_fail("--" + prefix + "shape = " + def.kind +
+               " is not a shape: use tapered, bullet, stepped, rounded or rt");
   }
 
   // Recentre on the centroid so that Box2D rotates the rod about its own

@@ -36,7 +36,7 @@ struct RodShape {
   double radius = 0.0;  // largest distance of any point of the outline from the centroid
 };
 
-// Throws std::invalid_argument naming `flag_prefix` keys when out of range.
+// Throws SceneError naming `flag_prefix` keys when out of range.
 RodShape make_rod_shape(const RodShapeDef& def, const std::string& flag_prefix);
 
 }  // namespace abrods

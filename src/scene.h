@@ -1,6 +1,6 @@
 // A scene: everything a run needs, in the user's units (cm, s, degrees).
-// Read from an INI file and the command line (flags win); see scene.cpp for
-// every key, its unit, default and valid range.
+// Read from an INI file and the command line (flags win) through the key
+// tables (keys/catalog.h; docs/keys.md lists every key).
 #pragma once
 
 #include <cmath>
@@ -10,73 +10,76 @@
 #include <string>
 #include <vector>
 
+#include "keys/key.h"
 #include "rod_shape.h"
 
 namespace abrods {
 
+// The scene's fields. Their defaults, units, ranges and meaning are in the
+// key tables beside the code each configures (keys/catalog.h lists them;
+// docs/keys.md is generated from them): a field here starts empty and is
+// filled from its key's default, so the default is written once.
+
 struct SpeciesDef {
-  std::string name = "A";
+  std::string name;
   RodShapeDef shape;
   // Exactly one way of giving the number of rods; none means the scene default.
   std::optional<int> count;
   std::optional<double> fill;           // phi_r / F: total rod area over trap area
   std::optional<double> area_fraction;  // total rod area over box area
-  double v = 0.34;                      // cm/s, free speed along the axis
-  double tau = 0.16;                    // s, persistence time; D_r = 1/tau; inf = none
-  double diffusion = 0.0;               // cm^2/s, translational diffusion
-  // Noise models beyond Gaussian rotational diffusion (docs/noise-models.md).
-  double epsilon = 0.0;             // cm^-1, kicks omega = +-epsilon v_rel per impact; 0 = off
-  double drive_frequency = 200.0;   // Hz, shaking frequency f: one kick per cycle
-  double gamma = 7.0;               // Gamma = a0 (2 pi f)^2 / g
-  std::string kick_speed = "peak";  // v_rel = a0 2 pi f (peak) or a0 2 pi f |sin phi| (phase)
-  double shuffle = 0.0;             // cm/s, std of the axial speed fluctuation; 0 = off
-  double shuffle_time = 0.05;       // s, its correlation time
-  double run_time = INFINITY;       // s, mean run duration; inf = no tumbles
-  double tumble_time = 0.5;         // s, mean tumble duration
-  double tumble_speed = 0.0;        // cm/s, axial speed while tumbling
+  double v{};                           // cm/s
+  double tau{};                         // s; inf = no rotational noise
+  double diffusion{};                   // cm^2/s
+  double epsilon{};                     // cm^-1; kick noise, 0 = off
+  double drive_frequency{};             // Hz
+  double gamma{};
+  std::string kick_speed;  // peak | phase
+  double shuffle{};        // cm/s; 0 = off
+  double shuffle_time{};   // s
+  double run_time{};       // s; inf = no tumbles
+  double tumble_time{};    // s
+  double tumble_speed{};   // cm/s
 };
 
 struct BoxDef {
-  std::string type = "periodic";  // periodic | square | circle
-  double side = 19.3 * 0.45;      // cm (periodic, square)
-  double diameter = 13.0;         // cm (circle)
-  int scallops = 0;               // circle: number of scallops in the rim (0 = smooth)
-  double scallop_depth = 0.3;     // cm
+  std::string type;   // a kind in box/registry.cpp
+  double side{};      // cm (periodic, square)
+  double diameter{};  // cm (circle)
+  int scallops{};
+  double scallop_depth{};  // cm
 };
 
 struct TrapDef {
-  bool enabled = false;
-  double theta_deg = 90.0;   // opening angle
-  double arm = 4.5;          // cm, arm length L
-  double thickness = 0.2;    // cm
-  double rest_speed = 0.05;  // cm/s: a rod in the trap slower than this counts in N0
+  bool enabled{};
+  double theta_deg{};   // opening angle; 0 = not given
+  double arm{};         // cm, arm length L
+  double thickness{};   // cm
+  double rest_speed{};  // cm/s
 };
 
 struct ContactDef {
-  double rod_rod_friction = 0.05, rod_rod_restitution = 0.3;
-  double rod_trap_friction = 0.03, rod_trap_restitution = 0.65;
-  double rod_wall_friction = 0.03, rod_wall_restitution = 0.65;
-  double restitution_threshold = 0.1;  // cm/s: slower impacts are perfectly inelastic
-  bool rods_collide = true;            // false: ideal (non-interacting) rods
-  double hertz = 200.0;                // Hz, contact stiffness of Box2D's soft step
-  double damping_ratio = 10.0;         // of the soft contact
-  double push_speed = 0.0;             // cm/s, fastest overlap recovery; 0 = auto (Sim::engine_def)
+  double rod_rod_friction{}, rod_rod_restitution{};
+  double rod_trap_friction{}, rod_trap_restitution{};
+  double rod_wall_friction{}, rod_wall_restitution{};
+  double restitution_threshold{};  // cm/s
+  bool rods_collide{};
+  double hertz{};  // Hz; 0 = auto (contact_hertz_cap)
+  double damping_ratio{};
+  double push_speed{};  // cm/s; 0 = auto (Sim::engine_def)
 };
 
 struct OutputDef {
-  std::string timeseries;       // CSV path; empty = none
-  std::string snapshot;         // extended-XYZ path; empty = none
-  std::string gsd;              // GSD (HOOMD schema) path; empty = none
-  double gsd_every = 0.0;       // s; 0 = final frame only
-  double sample_every = 1.0;    // s
-  double snapshot_every = 0.0;  // s; 0 = final frame only
-  std::string summary;          // one-row summary CSV path; empty = none
-  double average_last = 0.5;    // share of the run the summary averages over
-  std::string png;              // PNG frame path, a printf pattern like f%05d.png; empty = none
-  double png_every = 0.0;       // s; 0 = final frame only
-  std::string png_color = "species";  // species | orientation
-  int png_size = 800;                 // image width in pixels
-  bool quiet = false;
+  std::string timeseries;  // paths: empty = none
+  std::string snapshot;
+  std::string gsd;
+  std::string summary;
+  std::string png;  // a printf pattern like f%05d.png
+  double sample_every{};
+  double snapshot_every{}, gsd_every{}, png_every{};  // s; 0 = final frame only
+  double average_last{};
+  std::string png_color;
+  int png_size{};
+  bool quiet = false;  // -q: no progress display
 };
 
 // A rod given explicitly (placement = file, or set by a program): species
@@ -89,17 +92,18 @@ struct InitialRod {
 struct Scene {
   std::string source = "<built-in default>";
   std::string export_lammps;  // --export-lammps DIR: write a LAMMPS deck instead of running
-  double dt = 0.02;           // s
-  double duration = 300.0;    // s
-  uint64_t seed = 1;
-  std::string dynamics = "overdamped";   // overdamped | inertial
-  double momentum_time = 0.05;           // s, inertial only
-  int substeps = 24;                     // Box2D soft-step substeps per step
-  int threads = 1;                       // 0 = the machine's cores
-  double length_units = 10.0;            // b2SetLengthUnitsPerMeter per internal unit (1 mm)
-  bool continuous = false;               // Box2D time of impact against static bodies
-  std::string placement = "random";      // random | lattice | overlapping | file
-  std::string placement_file;            // CSV: species,x,y,angle (cm, rad)
+  double dt{};                // s
+  double duration{};          // s
+  uint64_t seed{};
+  std::string dynamics;  // overdamped | inertial
+  double momentum_time{};
+  int substeps{};
+  int threads{};  // 0 = the machine's cores
+  double length_units{};
+  bool continuous{};
+  std::string species_names;  // as given: comma-separated
+  std::string placement;
+  std::string placement_file;
   std::vector<InitialRod> initial_rods;  // used when non-empty, whatever `placement` says
   std::vector<SpeciesDef> species;
   BoxDef box;
@@ -108,16 +112,32 @@ struct Scene {
   OutputDef output;
 };
 
+// Box2D caps contact stiffness at 0.125 x substeps / dt (Hz).
+double contact_hertz_cap(const Scene& scene);
+
 // The scene in models/ that runs when no --config is given.
 extern const char* const kDefaultSceneIni;
 
-// Parses argv (and the --config file or the built-in default scene). Throws
-// SceneError with one line naming the flag or file and the valid range.
-// Returns std::nullopt after printing --help or --version.
-std::optional<Scene> parse_scene(int argc, const char* const argv[]);
-
-struct SceneError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+// One key given a value, as on the command line (key without the dashes:
+// "trap.theta", "A.tau").
+struct KeySetting {
+  std::string key, value;
 };
+
+// The scene of an INI text (`source` names it in messages; "" = the
+// built-in default scene) with settings that override it, read through the
+// key tables and checked. Throws SceneError with one line naming the flag or
+// file and the valid range.
+Scene build_scene(const std::string& ini, const std::string& source,
+                  const std::vector<KeySetting>& settings,
+                  const std::string& settings_source = "command line");
+// A species of this name with every key at its default.
+SpeciesDef species_defaults(const std::string& name);
+// The text of a scene file; throws SceneError naming it if it cannot be read.
+std::string read_scene_file(const std::string& path);
+
+// Parses argv (and the --config file or the built-in default scene).
+// Returns std::nullopt after printing --help, --version or --list-keys.
+std::optional<Scene> parse_scene(int argc, const char* const argv[]);
 
 }  // namespace abrods

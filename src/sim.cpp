@@ -6,11 +6,37 @@
 #include <thread>
 
 #include "effect.h"
+#include "keys/catalog.h"
 #include "placement.h"
 #include "spatial_order.h"
 #include "units.h"
 
 namespace abrods {
+
+KeyGroup run_keys() {
+  KeyGroup g("Run", "sim.cpp");
+  g.keys = {
+      Key::number("dt", "s", "0.02",
+                  "time step (bounded by the speculative distance: docs/model.md)")
+          .above(0.0)
+          .at_most(0.1)
+          .to(&Scene::dt),
+      Key::number("duration", "s", "300", "simulated time").range(0.0, 1e7).to(&Scene::duration),
+      Key::integer("seed", "", "1", "random seed; the same seed and keys give the same run")
+          .range(0.0, 1.8446744073709552e19)
+          .to(&Scene::seed),
+  };
+  g.check = [](const Scene& sc) {
+    // A run of more steps than this would not end in any reasonable time.
+    if (sc.duration / sc.dt > 1e9) {
+      std::ostringstream os;
+      os << "--duration " << sc.duration << " s at --dt " << sc.dt << " s is "
+         << sc.duration / sc.dt << " steps, more than 1e9: use a larger dt or a shorter duration";
+      scene_fail(os.str());
+    }
+  };
+  return g;
+}
 
 bool TrapGeometry::contains(Vec2d p) const {
   const double dx = p.x - apex.x, dy = p.y - apex.y;
@@ -52,7 +78,7 @@ EngineDef Sim::engine_def() const {
   EngineDef d;
   d.dt = scene_.dt;
   d.substeps = scene_.substeps;
-  d.contact_hertz = scene_.contact.hertz;
+  d.contact_hertz = scene_.contact.hertz > 0.0 ? scene_.contact.hertz : contact_hertz_cap(scene_);
   d.damping_ratio = scene_.contact.damping_ratio;
   // Box2D's push-out speed caps how fast an overlap is undone; below the
   // rods' drive a jam ratchets deeper every step (at v = 34 cm/s and 2 cm/s

@@ -8,6 +8,7 @@
 
 #include "effects/noise_effect.h"
 #include "effects/registry.h"
+#include "keys/catalog.h"
 #include "sim.h"
 #include "units.h"
 
@@ -90,6 +91,27 @@ class KickNoise : public NoiseEffect {
 };
 
 }  // namespace
+
+KeyGroup kick_noise_keys() {
+  KeyGroup g("Kick noise", "effects/kick_noise.cpp");
+  g.keys = {
+      Key::number("epsilon", "cm^-1", "0",
+                  "angular kick omega = +-epsilon v_rel at each base/lid impact")
+          .range(0, 1e3)
+          .note("0 = off")
+          .to(&SpeciesDef::epsilon),
+      Key::number("drive-frequency", "Hz", "200", "shaking frequency f, one kick per cycle")
+          .range(1, 1e5)
+          .to(&SpeciesDef::drive_frequency),
+      Key::number("gamma", "1", "7", "reduced acceleration Gamma = a0 (2 pi f)^2 / g")
+          .range(0, 1e3)
+          .to(&SpeciesDef::gamma),
+      Key::choice("kick-speed", {"peak", "phase"}, "peak",
+                  "v_rel = a0 2 pi f (peak) or a0 2 pi f |sin phi|, phi random (phase)")
+          .to(&SpeciesDef::kick_speed),
+  };
+  return g;
+}
 
 std::unique_ptr<Effect> make_kick_noise(const Scene& sc) {
   if (!any_species(sc, [](const SpeciesDef& s) { return s.epsilon > 0.0; })) return nullptr;

@@ -6,6 +6,7 @@
 
 #include "effect.h"
 #include "effects/registry.h"
+#include "keys/catalog.h"
 #include "sim.h"
 
 namespace abrods {
@@ -32,6 +33,15 @@ class Propulsion : public Effect {
 };
 
 }  // namespace
+
+KeyGroup propulsion_keys() {
+  KeyGroup g("Propulsion", "effects/propulsion.cpp");
+  g.keys = {
+      Key::number("v", "cm/s", "0.34", "free speed along the rod axis, toward the pointed end")
+          .range(0, 100)
+          .to(&SpeciesDef::v)};
+  return g;
+}
 
 std::unique_ptr<Effect> make_propulsion(const Scene& sc) {
   // Passive rods need no drive: the integrator resets overdamped velocities.

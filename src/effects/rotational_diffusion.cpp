@@ -10,6 +10,7 @@
 #include "effect.h"
 #include "effects/noise_effect.h"
 #include "effects/registry.h"
+#include "keys/catalog.h"
 #include "sim.h"
 
 namespace abrods {
@@ -39,6 +40,16 @@ class RotationalDiffusion : public NoiseEffect {
 };
 
 }  // namespace
+
+KeyGroup rotational_keys() {
+  KeyGroup g("Rotational diffusion", "effects/rotational_diffusion.cpp");
+  g.keys = {
+      Key::number("tau", "s", "0.16", "persistence time, D_r = 1/tau; inf = no rotational noise")
+          .above(0.0)
+          .word("inf", INFINITY)
+          .to(&SpeciesDef::tau)};
+  return g;
+}
 
 std::unique_ptr<Effect> make_rotational_diffusion(const Scene& sc) {
   if (!any_species(sc, [](const SpeciesDef& s) { return std::isfinite(s.tau); })) return nullptr;

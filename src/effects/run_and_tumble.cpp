@@ -19,6 +19,7 @@
 
 #include "effects/noise_effect.h"
 #include "effects/registry.h"
+#include "keys/catalog.h"
 #include "sim.h"
 #include "units.h"
 
@@ -105,6 +106,23 @@ class RunAndTumble : public NoiseEffect {
 };
 
 }  // namespace
+
+KeyGroup run_and_tumble_keys() {
+  KeyGroup g("Run and tumble", "effects/run_and_tumble.cpp");
+  g.keys = {
+      Key::number("run-time", "s", "inf", "mean run duration; inf = no tumbles")
+          .above(0.0)
+          .word("inf", INFINITY)
+          .to(&SpeciesDef::run_time),
+      Key::number("tumble-time", "s", "0.5", "mean tumble duration")
+          .range(1e-6, 1e6)
+          .to(&SpeciesDef::tumble_time),
+      Key::number("tumble-speed", "cm/s", "0", "axial speed while tumbling")
+          .range(0, 100)
+          .to(&SpeciesDef::tumble_speed),
+  };
+  return g;
+}
 
 std::unique_ptr<Effect> make_run_and_tumble(const Scene& sc) {
   if (!any_species(sc, [](const SpeciesDef& s) { return std::isfinite(s.run_time); }))

@@ -11,6 +11,7 @@
 
 #include "effects/noise_effect.h"
 #include "effects/registry.h"
+#include "keys/catalog.h"
 #include "sim.h"
 
 namespace abrods {
@@ -52,6 +53,21 @@ class Shuffling : public NoiseEffect {
 };
 
 }  // namespace
+
+KeyGroup shuffling_keys() {
+  KeyGroup g("Shuffling", "effects/shuffling.cpp");
+  g.keys = {
+      Key::number("shuffle", "cm/s", "0",
+                  "standard deviation of the axial speed fluctuation (Ornstein-Uhlenbeck)")
+          .range(0, 100)
+          .note("0 = off")
+          .to(&SpeciesDef::shuffle),
+      Key::number("shuffle-time", "s", "0.05", "correlation time of the axial speed fluctuation")
+          .range(1e-6, 1e6)
+          .to(&SpeciesDef::shuffle_time),
+  };
+  return g;
+}
 
 std::unique_ptr<Effect> make_shuffling(const Scene& sc) {
   if (!any_species(sc, [](const SpeciesDef& s) { return s.shuffle > 0.0; })) return nullptr;

@@ -6,6 +6,7 @@
 #include "effect.h"
 #include "effects/noise_effect.h"
 #include "effects/registry.h"
+#include "keys/catalog.h"
 #include "sim.h"
 
 namespace abrods {
@@ -37,6 +38,15 @@ class TranslationalDiffusion : public NoiseEffect {
 };
 
 }  // namespace
+
+KeyGroup translational_keys() {
+  KeyGroup g("Translational diffusion", "effects/translational_diffusion.cpp");
+  g.keys = {Key::number("diffusion", "cm^2/s", "0", "translational diffusion coefficient")
+                .range(0, 1)
+                .note("0 = off")
+                .to(&SpeciesDef::diffusion)};
+  return g;
+}
 
 std::unique_ptr<Effect> make_translational_diffusion(const Scene& sc) {
   if (!any_species(sc, [](const SpeciesDef& s) { return s.diffusion > 0.0; })) return nullptr;

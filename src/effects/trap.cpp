@@ -9,6 +9,7 @@
 
 #include "effect.h"
 #include "effects/registry.h"
+#include "keys/catalog.h"
 #include "sim.h"
 #include "units.h"
 
@@ -70,6 +71,39 @@ class Trap : public Effect {
 };
 
 }  // namespace
+
+KeyGroup trap_keys() {
+  KeyGroup g("Trap", "effects/trap.cpp");
+  g.keys = {
+      Key::number("trap.theta", "degrees", "", "V-trap opening angle; no trap unless given")
+          .above(0.0)
+          .below(180.0)
+          .to(&Scene::trap, &TrapDef::theta_deg),
+      Key::flag("trap.enabled", "true", "false: drop the scene's trap")
+          .to(&Scene::trap, &TrapDef::enabled),
+      Key::number("trap.arm", "cm", "4.5", "arm length L (10 rod lengths)")
+          .above(0.0)
+          .at_most(1000)
+          .to(&Scene::trap, &TrapDef::arm),
+      Key::number("trap.thickness", "cm", "0.2", "arm thickness, up to the arm length")
+          .range(0.02, 1000)
+          .to(&Scene::trap, &TrapDef::thickness),
+      Key::number("trap.rest-speed", "cm/s", "0.05",
+                  "rods in the trap slower than this count as trapped, N0")
+          .above(0.0)
+          .at_most(100)
+          .to(&Scene::trap, &TrapDef::rest_speed),
+  };
+  // trap.theta's range excludes 0, so 0 means it was not given.
+  g.finish = [](Scene& sc) { sc.trap.enabled = sc.trap.enabled && sc.trap.theta_deg > 0.0; };
+  g.check = [](const Scene& sc) {
+    if (sc.trap.thickness > sc.trap.arm)
+      scene_fail("--trap.thickness = " + number_text(sc.trap.thickness) +
+                 " is out of range: 0.02 cm up to the arm length (" + number_text(sc.trap.arm) +
+                 " cm)");
+  };
+  return g;
+}
 
 std::unique_ptr<Effect> make_trap(const Scene& sc) {
   if (!sc.trap.enabled) return nullptr;

@@ -5,8 +5,27 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "keys/key.h"
+#include "scene.h"
 
 namespace abrods {
+
+// The key of a frame interval (0 = the last frame only), and its check that
+// a nonzero interval is at least one step.
+inline Key frame_interval_key(const char* name, const char* what, double OutputDef::*field) {
+  return Key::number(name, "s", "0", what)
+      .range(0, 1e6)
+      .note("0 = last frame only; else >= dt")
+      .to(&Scene::output, field);
+}
+inline void check_frame_interval(const Scene& sc, const char* name, double interval) {
+  if (interval != 0.0 && interval < sc.dt)
+    scene_fail(std::string("--") + name + " = " + number_text(interval) +
+               " is out of range: 0 (last frame only), or dt (" + number_text(sc.dt) +
+               " s) to 1e6 s");
+}
 
 class FrameSchedule {
  public:

@@ -5,12 +5,14 @@
 // Frames are written as they come, each one atomically, so that a movie can
 // be assembled while a long run goes on. A run that does not finish (an
 // error, an interrupt) removes the frames it wrote, like its other outputs.
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
 #include "effect.h"
 #include "effects/registry.h"
+#include "keys/catalog.h"
 #include "observables/frame_schedule.h"
 #include "render/png_render.h"
 #include "sim.h"
@@ -62,6 +64,49 @@ class PngFrames : public Effect {
 };
 
 }  // namespace
+
+namespace {
+
+// The frame pattern goes to snprintf: allow exactly one %d (with an optional
+// zero-padded width) and no other conversion, or none when there is one frame.
+bool valid_frame_pattern(const std::string& p, bool many) {
+  int conversions = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (p[i] != '%') continue;
+    size_t j = i + 1;
+    while (j < p.size() && std::isdigit(static_cast<unsigned char>(p[j]))) ++j;
+    if (j >= p.size() || p[j] != 'd' || j - i > 4) return false;
+    ++conversions;
+    i = j;
+  }
+  return conversions == 1 || (conversions == 0 && !many);
+}
+
+}  // namespace
+
+KeyGroup png_keys() {
+  KeyGroup g("Output: PNG frames", "observables/png_frames.cpp");
+  g.keys = {
+      Key::text("output.png", "",
+                "PNG frames: path with one %d or %05d for the frame number (empty = none)")
+          .to(&Scene::output, &OutputDef::png),
+      frame_interval_key("output.png-every", "PNG frame interval", &OutputDef::png_every),
+      Key::choice("output.png-color", {"species", "orientation"}, "species", "colour rods by")
+          .to(&Scene::output, &OutputDef::png_color),
+      Key::integer("output.png-size", "px", "800", "PNG width")
+          .range(100, 8000)
+          .to(&Scene::output, &OutputDef::png_size),
+  };
+  g.check = [](const Scene& sc) {
+    const OutputDef& o = sc.output;
+    check_frame_interval(sc, "output.png-every", o.png_every);
+    if (!o.png.empty() && !valid_frame_pattern(o.png, o.png_every > 0))
+      scene_fail("--output.png = '" + o.png +
+                 "' is not a frame pattern: give one %d or %05d (up to 3 digits of width) for "
+                 "the frame number, and no other %");
+  };
+  return g;
+}
 
 std::unique_ptr<Effect> make_png_frames(const Scene& sc) {
   if (sc.output.png.empty()) return nullptr;

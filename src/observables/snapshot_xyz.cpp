@@ -12,6 +12,7 @@
 #include "atomic_file.h"
 #include "effect.h"
 #include "effects/registry.h"
+#include "keys/catalog.h"
 #include "observables/frame_schedule.h"
 #include "sim.h"
 #include "units.h"
@@ -69,6 +70,19 @@ class Snapshots : public Effect {
 };
 
 }  // namespace
+
+KeyGroup snapshot_keys() {
+  KeyGroup g("Output: extended-XYZ snapshots", "observables/snapshot_xyz.cpp");
+  g.keys = {
+      Key::text("output.snapshot", "", "extended-XYZ trajectory path (empty = none)")
+          .to(&Scene::output, &OutputDef::snapshot),
+      frame_interval_key("output.snapshot-every", "snapshot interval", &OutputDef::snapshot_every),
+  };
+  g.check = [](const Scene& sc) {
+    check_frame_interval(sc, "output.snapshot-every", sc.output.snapshot_every);
+  };
+  return g;
+}
 
 std::unique_ptr<Effect> make_snapshots(const Scene& sc) {
   if (sc.output.snapshot.empty()) return nullptr;

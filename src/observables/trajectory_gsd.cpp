@@ -22,6 +22,7 @@
 
 #include "effect.h"
 #include "effects/registry.h"
+#include "keys/catalog.h"
 #include "observables/frame_schedule.h"
 #include "sim.h"
 #include "units.h"
@@ -198,6 +199,20 @@ class GsdTrajectory : public Effect {
 };
 
 }  // namespace
+
+KeyGroup gsd_keys() {
+  KeyGroup g("Output: GSD trajectory", "observables/trajectory_gsd.cpp");
+  g.keys = {
+      Key::text("output.gsd", "",
+                "GSD trajectory path, HOOMD schema, for OVITO / freud / gsd.hoomd (empty = none)")
+          .to(&Scene::output, &OutputDef::gsd),
+      frame_interval_key("output.gsd-every", "GSD frame interval", &OutputDef::gsd_every),
+  };
+  g.check = [](const Scene& sc) {
+    check_frame_interval(sc, "output.gsd-every", sc.output.gsd_every);
+  };
+  return g;
+}
 
 std::unique_ptr<Effect> make_gsd_trajectory(const Scene& sc) {
   if (sc.output.gsd.empty()) return nullptr;

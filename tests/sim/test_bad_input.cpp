@@ -34,7 +34,7 @@ INSTANTIATE_TEST_SUITE_P(
     Flags, BadInput,
     ::testing::Values(
         Case{"--v -1", "--v", "0 to 100 cm/s"}, Case{"--A.v -0.1", "--A.v", "0 to 100"},
-        Case{"--v abc", "--v", "invalid"}, Case{"--tau 0", "--tau", "tau > 0"},
+        Case{"--v abc", "--v", "not a number"}, Case{"--tau 0", "--tau", "tau > 0"},
         Case{"--tau -3", "--tau", "tau > 0"}, Case{"--tau fast", "--tau", "not a number"},
         Case{"--trap.theta 0", "--trap.theta", "0 < theta < 180"},
         Case{"--trap.theta 180", "--trap.theta", "0 < theta < 180"},
@@ -45,14 +45,14 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"--v 20", "--dt", "use dt <="}, Case{"--duration -5", "--duration", "0 to 1e7"},
         Case{"--config /nonexistent/scene.ini", "/nonexistent/scene.ini", "cannot open"},
         Case{"--bogus 1", "bogus", "unrecognised"},
-        Case{"--box.type hexagon", "--box.type", "periodic, square, circle"},
+        Case{"--box.type hexagon", "--box.type", "periodic | square | circle"},
         Case{"--box.side 0", "--box.side", "0.2 to 1000"},
         Case{"--count 10 --fill 1.2", "species A", "only one of"},
         Case{"--species A,B --B.shape round", "--B.shape",
-             "tapered, bullet, stepped, rounded or rt"},
-        Case{"--length 0.001", "--A.length", "0.01 to 10"},
+             "tapered | bullet | stepped | rounded | rt"},
+        Case{"--length 0.001", "--length", "0.01 to 10"},
         Case{"--contact.rod-rod-restitution 2", "--contact.rod-rod-restitution", "0 to 1"},
-        Case{"--output.average-last 0", "--output.average-last", "0 < share"},
+        Case{"--output.average-last 0", "--output.average-last", "0 < average-last <= 1"},
         Case{"--substeps 0", "--substeps", "1 to 256"},
         Case{"--species A,A", "--species", "names A twice"},
         Case{"--epsilon 0.5 --diffusion 1e-6 --export-lammps lmp_refused", "--export-lammps",
@@ -60,7 +60,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"--seed -1", "--seed", "0 to 18446744073709551615"},
         Case{"--seed 1.5", "--seed", "whole number"},
         Case{"--dt 1e-12 --duration 1", "--dt", "more than 1e9"},
-        Case{"--threads -1", "--threads", "0 (the machine's cores) to 256"},
+        Case{"--threads -1", "--threads", "0 to 256 (0 = the machine's cores)"},
         Case{"--contact.hertz 500", "--contact.hertz", "Box2D's cap"},
         Case{"--contact.hertz soft", "--contact.hertz", "not a number"},
         Case{"--contact.push-speed 0", "--contact.push-speed", "0.01 to 1000 cm/s"},
@@ -119,7 +119,7 @@ TEST(Output, HelpListsEveryFlagWithUnit) {
     EXPECT_NE(r.out.find(flag), std::string::npos) << flag;
   EXPECT_NE(r.out.find("(cm/s)"), std::string::npos);
   // Defaults as a person writes them: 8.685, not 8.6850000000000005.
-  EXPECT_NE(r.out.find("(=8.685)"), std::string::npos);
+  EXPECT_NE(r.out.find("default 8.685"), std::string::npos);
   EXPECT_EQ(r.out.find("0000000"), std::string::npos);
   EXPECT_EQ(r.out.find("9999999"), std::string::npos);
 }

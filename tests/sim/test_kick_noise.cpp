@@ -58,7 +58,7 @@ void check_kicks(double epsilon, double f, double dt, const std::string& law) {
 TEST(KickNoise, MappingAtThePapersValues) {
   // epsilon = 0.1 /cm, f = 200 Hz, Gamma = 7: v0 = 7 g / (2 pi 200) = 5.4627 cm/s,
   // D_r = epsilon^2 v0^2 / (2 f) = 7.46e-4 /s (peak), half that (phase).
-  abrods::SpeciesDef s;
+  abrods::SpeciesDef s = abrods::species_defaults("A");
   s.epsilon = 0.1;
   EXPECT_NEAR(abrods::kick_plate_speed(s), 5.46272, 1e-5);
   EXPECT_NEAR(abrods::kick_rot_diffusion(s), 7.4603e-4, 1e-7);
