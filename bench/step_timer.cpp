@@ -17,6 +17,7 @@
 #include <iostream>
 
 #include "bench_args.h"
+#include "observables/contact_overlap.h"
 #include "sim.h"
 
 namespace {
@@ -48,7 +49,7 @@ int main(int argc, char** argv) {
     const long peak = abrods::bench::proc_status_kb("VmHWM");
     const double n = double(sim.rods().size());
     const double rod_steps = n * double(steps);
-    const auto depth = sim.overlap_depths();
+    const auto depth = abrods::measure_overlaps(sim).depths;
     const double p90 = depth.empty() ? 0.0 : depth[size_t(0.9 * double(depth.size() - 1))];
     std::printf("%zu,%ld,%.6f,%.2f,%.4f,%ld,%ld,%.0f,%.5f,%.4f,%.2f,%.5f,%.1f\n", sim.rods().size(),
                 steps, wall, 1e9 * wall / rod_steps, rod_steps / wall / 1e6, base, peak,

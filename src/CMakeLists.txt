@@ -46,6 +46,9 @@ add_library(abrods_core STATIC
   effects/trap.cpp
   effects/walls.cpp
   observables/bulk_order.cpp
+  observables/checkpoint.cpp
+  observables/contact_overlap.cpp
+  observables/report.cpp
   observables/registry.cpp
   observables/png_frames.cpp
   observables/snapshot_xyz.cpp

@@ -1,8 +1,8 @@
-// An effect is one physical ingredient (propulsion, a noise, a trap, walls,
-// periodic wrapping) or one output (time series, snapshots). Each lives in
-// its own file under effects/ or observables/, reads its own keys from the
-// scene, and is created only when the scene calls for it. The step loop
-// calls the per-step hooks of the effects that exist, in stage order.
+// An effect is one physical ingredient (propulsion, a noise, a trap, walls).
+// Each lives in its own file under effects/, declares its keys in a table
+// beside its code, and is created only when the scene calls for it. The step
+// loop calls the per-step hooks of the effects that exist, in stage order.
+// Outputs are observers (observables/observer.h), not effects.
 #pragma once
 
 #include <memory>
@@ -13,13 +13,15 @@
 namespace abrods {
 
 class Sim;
+class CheckpointOut;
+class CheckpointIn;
 
 class Effect {
  public:
   // Within a step: geometry is declared once at set-up, drive and noise
   // write the rods' requests for the step (Rods::push), the integrator and
-  // the engine move the rods, observe reads the result.
-  enum Stage { kGeometry = 0, kDrive = 10, kNoise = 20, kObserve = 40 };
+  // the engine move the rods.
+  enum Stage { kGeometry = 0, kDrive = 10, kNoise = 20 };
 
   virtual ~Effect() = default;
   virtual const char* name() const = 0;
@@ -31,7 +33,10 @@ class Effect {
   virtual bool acts_after_step() const { return false; }
   virtual void before_step(Sim&) {}
   virtual void after_step(Sim&) {}
-  virtual void finish(Sim&) {}  // end of run: flush and commit output files
+  // Per-rod state carried from step to step (a tumble under way), for
+  // checkpoints; set up by rods_created() first, then overwritten.
+  virtual void save(CheckpointOut&) const {}
+  virtual void load(CheckpointIn&) {}
 };
 
 // Every effect the scene calls for, in stage order (effects/registry.cpp).

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "atomic_file.h"
+#include "checkpoint_io.h"
 #include "keys/catalog.h"
 #include "sim.h"
 
@@ -35,6 +36,7 @@ KeyGroup timeseries_keys() {
 }
 
 void Recorder::start(const Sim& sim) {
+  started_ = std::chrono::steady_clock::now();
   observables_ = make_observables(sim);
   columns_ = {"time[s]"};
   for (const auto& o : observables_) {
@@ -51,6 +53,33 @@ void Recorder::sample(const Sim& sim) {
   row.reserve(columns_.size());
   for (const auto& o : observables_) o->sample(sim, interval_, row);
   rows_.push_back(std::move(row));
+}
+
+void Recorder::finish(const Sim& sim) {
+  const OutputDef& o = sim.scene().output;
+  if (!o.timeseries.empty()) write_csv(o.timeseries);
+  if (!o.summary.empty()) {
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    write_summary_csv(
+        o.summary, sim.time() * (1.0 - o.average_last),
+        {{"rods", double(sim.rods().size())}, {"time_s", sim.time()}, {"wall_s", wall}});
+  }
+}
+
+void Recorder::save(CheckpointOut& out) const {
+  for (const auto& o : observables_) o->save(out);
+  out.put(uint64_t(rows_.size()));
+  for (const auto& r : rows_) out.put(r);
+}
+
+void Recorder::load(CheckpointIn& in) {
+  for (const auto& o : observables_) o->load(in);
+  rows_.resize(in.size(uint64_t(1) << 32));
+  for (auto& r : rows_) {
+    in.get(r);
+    if (r.size() != columns_.size()) in.fail("its time series has other columns than this scene's");
+  }
 }
 
 int Recorder::column(const std::string& name) const {

@@ -1,13 +1,17 @@
 // The time series: at every `output.sample-every` seconds, one row of every
 // observable the scene calls for. Kept in memory (a row is a few doubles) and
-// written atomically at the end, so an interrupted run leaves no partial CSV.
+// written atomically at the end (output.timeseries), so an interrupted run
+// leaves no partial CSV; with it the one-row summary (output.summary). Always
+// on: the report and the Python module read it.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "observables/observable.h"
+#include "observables/observer.h"
 
 namespace abrods {
 
@@ -19,10 +23,16 @@ struct ColumnStats {
   double from_time = 0.0;
 };
 
-class Recorder {
+class Recorder : public Observer {
  public:
-  void start(const Sim& sim);
-  bool due(long step) const { return every_ > 0 && step % every_ == 0; }
+  const char* name() const override { return "timeseries"; }
+  void start(const Sim& sim) override;
+  bool due(long step) const override { return every_ > 0 && step % every_ == 0; }
+  void observe(const Sim& sim) override { sample(sim); }
+  void finish(const Sim& sim) override;
+  void save(CheckpointOut& out) const override;
+  void load(CheckpointIn& in) override;
+
   void sample(const Sim& sim);
   void write_csv(const std::string& path) const;
   // One row: <column>_mean and <column>_std of every column over t >= from_time,
@@ -42,6 +52,7 @@ class Recorder {
   std::vector<std::vector<double>> rows_;
   long every_ = 0;
   double interval_ = 0.0;
+  std::chrono::steady_clock::time_point started_;
 };
 
 }  // namespace abrods

@@ -20,6 +20,7 @@
 
 #include "engine/engine.h"
 #include "keys/catalog.h"
+#include "observables/checkpoint.h"
 #include "version.h"
 
 namespace po = boost::program_options;
@@ -61,23 +62,33 @@ void read_ini(const std::string& ini, const std::string& source, std::vector<Ent
 // level, one species' own), by key name, in the order given.
 using Level = std::map<std::string, std::vector<const Entry*>>;
 
-// One key given on the command line replaces the scene file's keys of the
-// same set at the same level (count, fill and area-fraction say one thing).
-void cli_replaces_set(Level& level, const std::vector<KeyGroup>& groups) {
-  std::set<std::string> cli_sets;
-  for (const auto& g : groups)
-    for (const auto& k : g.keys)
-      if (!k.set().empty() && level.count(k.name()))
-        for (const Entry* e : level[k.name()])
-          if (e->cli) cli_sets.insert(k.set());
-  for (const auto& g : groups)
-    for (const auto& k : g.keys)
-      if (cli_sets.count(k.set()) && level.count(k.name())) {
-        auto& given = level[k.name()];
-        given.erase(
-            std::remove_if(given.begin(), given.end(), [](const Entry* e) { return !e->cli; }),
-            given.end());
-      }
+// Keys of one set say one thing (count, fill and area-fraction). Of the
+// places that may give one, only the first that does counts: the species'
+// own keys on the command line, the top level's on the command line, the
+// species' own in the scene file, the top level's in the file.
+void one_source_per_set(Level& top, Level& own, const std::vector<KeyGroup>& groups) {
+  std::map<std::string, int> best;  // set -> best rank given
+  auto rank = [](bool is_own, const Entry* e) { return (is_own ? 0 : 1) + (e->cli ? 0 : 2); };
+  auto each = [&](auto f) {
+    for (const auto& g : groups)
+      for (const auto& k : g.keys)
+        if (!k.set().empty())
+          for (Level* level : {&top, &own}) {
+            const auto it = level->find(k.name());
+            if (it != level->end()) f(k.set(), level == &own, it->second);
+          }
+  };
+  each([&](const std::string& set, bool is_own, std::vector<const Entry*>& given) {
+    for (const Entry* e : given) {
+      auto [it, fresh] = best.emplace(set, rank(is_own, e));
+      if (!fresh) it->second = std::min(it->second, rank(is_own, e));
+    }
+  });
+  each([&](const std::string& set, bool is_own, std::vector<const Entry*>& given) {
+    given.erase(std::remove_if(given.begin(), given.end(),
+                               [&](const Entry* e) { return rank(is_own, e) != best[set]; }),
+                given.end());
+  });
 }
 
 KeyValue parse_entry(const Key& k, const Entry& e) {
@@ -172,15 +183,16 @@ Scene build_scene(const std::string& ini, const std::string& source,
 
   Scene sc;
   sc.source = file;
+  sc.ini_text = ini;
+  sc.settings = settings;
   apply_level(sc, scene_key_groups(), &scene_level, true);
 
   const auto& sg = species_key_groups();
-  cli_replaces_set(species_top, sg);
   for (const auto& n : names) {
     SpeciesDef s = species_defaults(n);
-    apply_level(s, sg, &species_top, false);
-    Level& own = species_own[n];
-    cli_replaces_set(own, sg);
+    Level top = species_top, own = species_own[n];
+    one_source_per_set(top, own, sg);
+    apply_level(s, sg, &top, false);
     apply_level(s, sg, &own, false);
     for (const auto& g : sg)
       if (g.check_species) g.check_species(s, n + ".");
@@ -215,6 +227,9 @@ void print_help() {
          "  -q, --quiet                     no progress display\n"
          "  --export-lammps DIR             write a LAMMPS deck and data file for this scene\n"
          "                                  into DIR and exit (docs/visualization.md)\n"
+         "  --resume FILE                   continue the run saved in a checkpoint\n"
+         "                                  (output.checkpoint); --duration, --threads and\n"
+         "                                  --output.* may be given again\n"
          "  --list-keys [--format F]        every key with unit, default, range and help:\n"
          "                                  F = text (this list), json, markdown\n\n";
   print_key_help(std::cout);
@@ -224,7 +239,7 @@ void print_help() {
 
 std::optional<Scene> parse_scene(int argc, const char* const argv[]) {
   std::vector<KeySetting> settings;
-  std::optional<std::string> config, lammps;
+  std::optional<std::string> config, lammps, resume;
   bool quiet = false, list = false;
   std::string format = "text";
   for (int i = 1; i < argc; ++i) {
@@ -260,6 +275,8 @@ std::optional<Scene> parse_scene(int argc, const char* const argv[]) {
     }
     if (key == "config")
       config = value;
+    else if (key == "resume")
+      resume = value;
     else if (key == "export-lammps")
       lammps = value;
     else if (key == "format")
@@ -278,8 +295,25 @@ std::optional<Scene> parse_scene(int argc, const char* const argv[]) {
       scene_fail("--format = '" + format + "' is not a choice: use text | json | markdown");
     return std::nullopt;
   }
-  Scene sc = config ? build_scene(read_scene_file(*config), *config, settings)
-                    : build_scene(kDefaultSceneIni, "", settings);
+  Scene sc;
+  if (resume) {
+    // The scene is the checkpoint's; only what leaves the trajectory as it
+    // is may be given again: how long, how many threads, which outputs.
+    if (config)
+      scene_fail("--resume " + *resume + ": the scene is the checkpoint's; drop --config");
+    for (const auto& s : settings)
+      if (s.key != "duration" && s.key != "threads" && s.key.compare(0, 7, "output.") != 0)
+        scene_fail("--resume " + *resume + ": --" + s.key +
+                   " would change the run; only --duration, --threads and --output.* may be given");
+    std::ifstream file;
+    CheckpointScene c = read_checkpoint_scene(*resume, file);
+    c.settings.insert(c.settings.end(), settings.begin(), settings.end());
+    sc = build_scene(c.ini, c.source, c.settings);
+    sc.resume = *resume;
+  } else {
+    sc = config ? build_scene(read_scene_file(*config), *config, settings)
+                : build_scene(kDefaultSceneIni, "", settings);
+  }
   sc.output.quiet = quiet;
   if (lammps) sc.export_lammps = *lammps;
   return sc;

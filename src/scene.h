@@ -79,7 +79,11 @@ struct OutputDef {
   double average_last{};
   std::string png_color;
   int png_size{};
-  bool quiet = false;  // -q: no progress display
+  std::string checkpoint;     // path; empty = none
+  double checkpoint_every{};  // s; 0 = only when interrupted
+  bool overlaps{};            // contact overlaps as time-series columns
+  bool report{};              // print the report at the end
+  bool quiet = false;         // -q: no progress display
 };
 
 // A rod given explicitly (placement = file, or set by a program): species
@@ -87,6 +91,12 @@ struct OutputDef {
 struct InitialRod {
   int species = 0;
   double x = 0.0, y = 0.0, angle = 0.0;
+};
+
+// One key given a value, as on the command line (key without the dashes:
+// "trap.theta", "A.tau").
+struct KeySetting {
+  std::string key, value;
 };
 
 struct Scene {
@@ -110,6 +120,11 @@ struct Scene {
   TrapDef trap;
   ContactDef contact;
   OutputDef output;
+  // Where the scene came from, so that a checkpoint can rebuild it: the INI
+  // text and the settings over it. resume: continue from this checkpoint.
+  std::string ini_text;
+  std::vector<KeySetting> settings;
+  std::string resume;
 };
 
 // Box2D caps contact stiffness at 0.125 x substeps / dt (Hz).
@@ -117,12 +132,6 @@ double contact_hertz_cap(const Scene& scene);
 
 // The scene in models/ that runs when no --config is given.
 extern const char* const kDefaultSceneIni;
-
-// One key given a value, as on the command line (key without the dashes:
-// "trap.theta", "A.tau").
-struct KeySetting {
-  std::string key, value;
-};
 
 // The scene of an INI text (`source` names it in messages; "" = the
 // built-in default scene) with settings that override it, read through the

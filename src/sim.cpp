@@ -2,11 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <sstream>
 #include <thread>
 
+#include "checkpoint_io.h"
 #include "effect.h"
 #include "keys/catalog.h"
+#include "observables/checkpoint.h"
+#include "observables/observer.h"
 #include "placement.h"
 #include "spatial_order.h"
 #include "units.h"
@@ -56,17 +60,83 @@ Sim::Sim(const Scene& scene)
   effects_ = make_effects(scene_);
   for (auto& e : effects_) e->setup(*this);
   build_species();
-  engine_ = std::make_unique<Engine>(engine_def());
-  for (const auto& s : statics_) engine_->add_static(s);
-  place_rods(*this);
-  // Memory locality for Box2D (spatial_order.cpp); rod ids do not change.
-  order_rods_spatially(*this);
-  engine_->read(rods_);
-  for (auto& e : effects_) e->rods_created(*this);
-  recorder_.start(*this);
+  observers_ = make_observers(scene_);
+  for (auto& o : observers_)
+    if (auto* r = dynamic_cast<Recorder*>(o.get())) recorder_ = r;
+  std::ifstream resume;
+  if (!scene_.resume.empty()) {
+    read_checkpoint_scene(scene_.resume, resume);  // the scene was read from it already
+    CheckpointIn in(resume, scene_.resume);
+    load_state(in);  // rods, then the effects' and observers' state
+  } else {
+    engine_ = std::make_unique<Engine>(engine_def());
+    for (const auto& s : statics_) engine_->add_static(s);
+    place_rods(*this);
+    // Memory locality for Box2D (spatial_order.cpp); rod ids do not change.
+    order_rods_spatially(*this);
+    engine_->read(rods_);
+    for (auto& e : effects_) e->rods_created(*this);
+    for (auto& o : observers_) o->start(*this);
+  }
   for (auto& e : effects_) {
     if (e->acts_before_step()) before_.push_back(e.get());
     if (e->acts_after_step()) after_.push_back(e.get());
+  }
+}
+
+void Sim::rebuild_engine() {
+  const Rods saved = rods_;
+  engine_ = std::make_unique<Engine>(engine_def());
+  for (const auto& s : statics_) engine_->add_static(s);
+  for (size_t i = 0; i < saved.size(); ++i) {
+    engine_->add_rod(shape_of(int(i)), saved.position[i], saved.angle[i]);
+    engine_->restore(int(i), {}, 0.0, saved.image[i]);
+  }
+  order_rods_spatially(*this);
+  for (size_t i = 0; i < saved.size(); ++i)
+    engine_->restore(int(i), saved.velocity[i], saved.omega[i], saved.image[i]);
+  engine_->read(rods_);
+}
+
+void Sim::save_state(CheckpointOut& out) const {
+  out.put(int64_t(steps_));
+  out.put(rods_.species);
+  out.put(rods_.position);
+  out.put(rods_.angle);
+  out.put(rods_.velocity);
+  out.put(rods_.omega);
+  out.put(rods_.image);
+  for (const auto& e : effects_) e->save(out);
+  for (const auto& o : observers_) o->save(out);
+}
+
+void Sim::load_state(CheckpointIn& in) {
+  steps_ = long(in.get<int64_t>());
+  first_step_ = steps_;
+  time_ = double(steps_) * scene_.dt;
+  in.get(rods_.species);
+  in.get(rods_.position);
+  in.get(rods_.angle);
+  in.get(rods_.velocity);
+  in.get(rods_.omega);
+  in.get(rods_.image);
+  size_t expected = 0;
+  for (const auto& s : species_) expected += size_t(s.count);
+  const size_t n = rods_.species.size();
+  if (n != expected || rods_.position.size() != n || rods_.angle.size() != n ||
+      rods_.velocity.size() != n || rods_.omega.size() != n || rods_.image.size() != n)
+    in.fail("its rods do not match the scene's");
+  for (int s : rods_.species)
+    if (s < 0 || s >= int(species_.size())) in.fail("a rod of an unknown species");
+  rods_.push.assign(n, RodPush{});
+  rebuild_engine();
+  for (auto& e : effects_) {
+    e->rods_created(*this);
+    e->load(in);
+  }
+  for (auto& o : observers_) {
+    o->start(*this);
+    o->load(in);
   }
 }
 
@@ -184,12 +254,21 @@ void Sim::step() {
   ++steps_;
   time_ = double(steps_) * scene_.dt;
   for (Effect* e : after_) e->after_step(*this);
-  if (recorder_.due(steps_)) recorder_.sample(*this);
+  bool restart = false;
+  for (auto& o : observers_)
+    if (o->due(steps_)) {
+      o->observe(*this);
+      restart |= o->restarts_engine();
+    }
+  if (restart) rebuild_engine();
 }
 
 void Sim::finish() {
-  for (auto& e : effects_) e->finish(*this);
-  if (!scene_.output.timeseries.empty()) recorder_.write_csv(scene_.output.timeseries);
+  for (auto& o : observers_) o->finish(*this);
+}
+
+void Sim::interrupt() {
+  for (auto& o : observers_) o->interrupted(*this);
 }
 
 void Sim::run_for(double seconds) {
@@ -197,21 +276,15 @@ void Sim::run_for(double seconds) {
   for (long k = 0; k < n; ++k) step();
 }
 
-std::vector<double> Sim::overlap_depths() const {
-  std::vector<double> d;
-  for (const ContactPoint& c : engine_->contacts()) d.push_back(c.depth);
-  std::sort(d.begin(), d.end());
-  return d;
-}
-
-double Sim::max_overlap() const {
-  const auto d = overlap_depths();
-  return d.empty() ? 0.0 : d.back();
-}
-
 std::vector<std::string> Sim::effect_names() const {
   std::vector<std::string> out;
   for (const auto& e : effects_) out.emplace_back(e->name());
+  return out;
+}
+
+std::vector<std::string> Sim::observer_names() const {
+  std::vector<std::string> out;
+  for (const auto& o : observers_) out.emplace_back(o->name());
   return out;
 }
 

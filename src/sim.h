@@ -26,6 +26,9 @@
 namespace abrods {
 
 class Effect;
+class Observer;
+class CheckpointOut;
+class CheckpointIn;
 
 struct Species {
   SpeciesDef def;
@@ -58,13 +61,17 @@ class Sim {
 
   void step();
   void run_for(double seconds);
-  // End of run: effects commit their files, the time series is written.
+  // End of run: the observers write and commit their files.
   void finish();
-  const Recorder& recorder() const { return recorder_; }
+  // Stopped by a signal: observers write what they still may (a checkpoint).
+  void interrupt();
+  // The time series (always kept; observables/registry.cpp).
+  const Recorder& recorder() const { return *recorder_; }
 
   const Scene& scene() const { return scene_; }
   double time() const { return time_; }
   long steps() const { return steps_; }
+  long steps_run() const { return steps_ - first_step_; }  // by this process (after a resume)
   double dt() const { return scene_.dt; }
 
   Rods& rods() { return rods_; }
@@ -91,21 +98,26 @@ class Sim {
     return KeyedRng::stream_key(scene_.seed, name);
   }
 
-  // Every touching contact point at the exact current poses.
+  // Every touching contact point at the exact current poses
+  // (observables/contact_overlap.h measures them).
   std::vector<ContactPoint> contacts() const { return engine_->contacts(); }
-  // Their overlap depths, sorted (internal units).
-  std::vector<double> overlap_depths() const;
-  double max_overlap() const;
 
   const Engine& engine() const { return *engine_; }
   Engine& engine_for_setup() { return *engine_; }  // placement only: before the first step
 
   const std::vector<std::unique_ptr<Effect>>& effects() const { return effects_; }
   std::vector<std::string> effect_names() const;
+  std::vector<std::string> observer_names() const;
+
+  // The state a checkpoint holds (observables/checkpoint.cpp).
+  void save_state(CheckpointOut& out) const;
 
  private:
   void build_species();
   EngineDef engine_def() const;
+  void load_state(CheckpointIn& in);
+  // A new engine made from the rods' state alone (after a checkpoint).
+  void rebuild_engine();
 
   Scene scene_;
   std::unique_ptr<Engine> engine_;
@@ -118,9 +130,11 @@ class Sim {
   std::vector<std::unique_ptr<Effect>> effects_;
   std::vector<Effect*> before_;
   std::vector<Effect*> after_;
-  Recorder recorder_;
+  std::vector<std::unique_ptr<Observer>> observers_;
+  Recorder* recorder_ = nullptr;
   double time_ = 0.0;
   long steps_ = 0;
+  long first_step_ = 0;
 };
 
 }  // namespace abrods

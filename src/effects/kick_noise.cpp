@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "checkpoint_io.h"
 #include "effects/noise_effect.h"
 #include "effects/registry.h"
 #include "keys/catalog.h"
@@ -72,10 +73,17 @@ class KickNoise : public NoiseEffect {
     }
   }
 
+  void save(CheckpointOut& out) const override { out.put(rods_); }
+  void load(CheckpointIn& in) override {
+    const size_t n = rods_.size();
+    in.get(rods_);
+    if (rods_.size() != n) in.fail("its rods do not match the scene's");
+  }
+
  private:
   struct State {
     double epsilon = 0.0, period = 0.0, v0 = 0.0;
-    bool phase = false;
+    int64_t phase = 0;     // a flag, 8 bytes wide: no padding, so a checkpoint holds only values
     double omega = 0.0;    // rad/s, until the next impact
     double to_next = 0.0;  // s to the next impact
   };

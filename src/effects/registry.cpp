@@ -16,9 +16,6 @@ std::vector<std::unique_ptr<Effect>> make_effects(const Scene& scene) {
       make_kick_noise,
       make_shuffling,
       make_run_and_tumble,
-      make_snapshots,
-      make_gsd_trajectory,
-      make_png_frames,
   };
   std::vector<std::unique_ptr<Effect>> out;
   for (Factory f : kFactories)

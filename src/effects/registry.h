@@ -15,7 +15,4 @@ std::unique_ptr<Effect> make_translational_diffusion(const Scene&);
 std::unique_ptr<Effect> make_kick_noise(const Scene&);
 std::unique_ptr<Effect> make_shuffling(const Scene&);
 std::unique_ptr<Effect> make_run_and_tumble(const Scene&);
-std::unique_ptr<Effect> make_snapshots(const Scene&);
-std::unique_ptr<Effect> make_gsd_trajectory(const Scene&);
-std::unique_ptr<Effect> make_png_frames(const Scene&);
 }  // namespace abrods

@@ -17,6 +17,7 @@
 // against the damping (inertial).
 #include <cmath>
 
+#include "checkpoint_io.h"
 #include "effects/noise_effect.h"
 #include "effects/registry.h"
 #include "keys/catalog.h"
@@ -67,7 +68,7 @@ class RunAndTumble : public NoiseEffect {
         }
         left -= st.left;
         if (st.tumbling) {
-          st.tumbling = false;
+          st.tumbling = 0;
           st.left = exponential(st.run, rng);
         } else {
           start_tumble(st, rods.angle[i] + da, rng);
@@ -83,12 +84,19 @@ class RunAndTumble : public NoiseEffect {
     }
   }
 
+  void save(CheckpointOut& out) const override { out.put(rods_); }
+  void load(CheckpointIn& in) override {
+    const size_t n = rods_.size();
+    in.get(rods_);
+    if (rods_.size() != n) in.fail("its rods do not match the scene's");
+  }
+
  private:
   struct State {
     double run = INFINITY, tumble = 0.0, slowdown = 0.0;
-    bool tumbling = false;
-    double left = 0.0;  // s left in the current run or tumble
-    double rate = 0.0;  // rad/s, the current tumble's turning rate
+    int64_t tumbling = 0;  // a flag, 8 bytes wide: no padding, so a checkpoint holds only values
+    double left = 0.0;     // s left in the current run or tumble
+    double rate = 0.0;     // rad/s, the current tumble's turning rate
   };
 
   static double exponential(double mean, KeyedRng& rng) {
@@ -96,7 +104,7 @@ class RunAndTumble : public NoiseEffect {
   }
 
   static void start_tumble(State& st, double angle, KeyedRng& rng) {
-    st.tumbling = true;
+    st.tumbling = 1;
     st.left = exponential(st.tumble, rng);
     const double target = units::kPi * (2.0 * rng.uniform() - 1.0);
     st.rate = std::remainder(target - angle, 2.0 * units::kPi) / st.left;

@@ -9,6 +9,7 @@
 // force m u e / tau_m, as the propulsion's, so u is a speed at times >> tau_m.
 #include <cmath>
 
+#include "checkpoint_io.h"
 #include "effects/noise_effect.h"
 #include "effects/registry.h"
 #include "keys/catalog.h"
@@ -43,6 +44,13 @@ class Shuffling : public NoiseEffect {
       push[i].axial += st.u;
       st.u = st.q * st.u + st.kick * draws(sim, i).normal();
     }
+  }
+
+  void save(CheckpointOut& out) const override { out.put(rods_); }
+  void load(CheckpointIn& in) override {
+    const size_t n = rods_.size();
+    in.get(rods_);
+    if (rods_.size() != n) in.fail("its rods do not match the scene's");
   }
 
  private:

@@ -199,6 +199,13 @@ void Engine::recreate_rods(const std::vector<int>& order) {
   }
 }
 
+void Engine::restore(int rod, Vec2d v, double omega, std::array<int, 2> image) {
+  Impl& e = *impl_;
+  e.image[size_t(rod)] = image;
+  b2Body_SetLinearVelocity(e.body[size_t(rod)], {float(v.x), float(v.y)});
+  b2Body_SetAngularVelocity(e.body[size_t(rod)], float(omega));
+}
+
 void Engine::read(Rods& rods) const {
   const Impl& e = *impl_;
   const size_t n = e.body.size();

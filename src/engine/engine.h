@@ -60,6 +60,9 @@ class Engine {
   // Recreates every rod's body in the given order, so that bodies close in
   // space are close in the engine's memory; rod ids stay as they are.
   void recreate_rods(const std::vector<int>& order);
+  // A rod's velocities and image counters as they were (rebuilding a world
+  // from a checkpoint), before any step.
+  void restore(int rod, Vec2d velocity, double omega, std::array<int, 2> image);
   // Reads the state of every rod into `rods` (also sizes it).
   void read(Rods& rods) const;
 

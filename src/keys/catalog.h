@@ -38,6 +38,9 @@ KeyGroup timeseries_keys();      // recorder.cpp
 KeyGroup snapshot_keys();        // observables/snapshot_xyz.cpp
 KeyGroup gsd_keys();             // observables/trajectory_gsd.cpp
 KeyGroup png_keys();             // observables/png_frames.cpp
+KeyGroup checkpoint_keys();      // observables/checkpoint.cpp
+KeyGroup overlap_keys();         // observables/contact_overlap.cpp
+KeyGroup report_keys();          // observables/report.cpp
 KeyGroup amount_keys();          // placement.cpp
 KeyGroup propulsion_keys();      // effects/propulsion.cpp
 KeyGroup rotational_keys();      // effects/rotational_diffusion.cpp

@@ -16,6 +16,8 @@ class BulkOrder : public Observable {
     return {"polar_order[1]", "nematic_order[1]", "mean_speed[cm/s]"};
   }
   void start(const Sim& sim) override { track_.remember(sim); }
+  void save(CheckpointOut& out) const override { track_.save(out); }
+  void load(CheckpointIn& in) override { track_.load(in); }
   void sample(const Sim& sim, double interval, std::vector<double>& out) override {
     const auto& rods = sim.rods();
     double px = 0, py = 0, qx = 0, qy = 0, speed = 0;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "checkpoint_io.h"
 #include "sim.h"
 
 namespace abrods {
@@ -20,6 +21,8 @@ class DisplacementTracker {
     const Vec2d p = sim.unwrapped_position(int(i));
     return std::hypot(p.x - last_[i].x, p.y - last_[i].y) / interval;
   }
+  void save(CheckpointOut& out) const { out.put(last_); }
+  void load(CheckpointIn& in) { in.get(last_); }
 
  private:
   std::vector<Vec2d> last_;

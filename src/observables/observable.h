@@ -9,6 +9,8 @@
 namespace abrods {
 
 class Sim;
+class CheckpointOut;
+class CheckpointIn;
 
 class Observable {
  public:
@@ -18,6 +20,9 @@ class Observable {
   virtual void start(const Sim&) {}
   // Appends one value per column.
   virtual void sample(const Sim&, double interval, std::vector<double>& out) = 0;
+  // What it remembers between samples (checkpoints).
+  virtual void save(CheckpointOut&) const {}
+  virtual void load(CheckpointIn&) {}
 };
 
 // Every observable the scene calls for (observables/registry.cpp).

@@ -10,17 +10,16 @@
 #include <cstdio>
 #include <vector>
 
-#include "effect.h"
-#include "effects/registry.h"
 #include "keys/catalog.h"
 #include "observables/frame_schedule.h"
+#include "observables/observer.h"
 #include "render/png_render.h"
 #include "sim.h"
 
 namespace abrods {
 namespace {
 
-class PngFrames : public Effect {
+class PngFrames : public Observer {
  public:
   explicit PngFrames(const OutputDef& o) : def_(o) {
     style_.width = o.png_size;
@@ -31,17 +30,14 @@ class PngFrames : public Effect {
       for (const auto& p : written_) std::remove(p.c_str());
   }
   const char* name() const override { return "png-frames"; }
-  int stage() const override { return kObserve; }
-  bool acts_after_step() const override { return schedule_.periodic(); }
+  bool due(long step) const override { return schedule_.due(step); }
 
-  void rods_created(Sim& sim) override {
+  void start(const Sim& sim) override {
     schedule_.start(def_.png_every, sim.dt());
     if (schedule_.periodic()) write_frame(sim);
   }
-  void after_step(Sim& sim) override {
-    if (schedule_.due(sim.steps())) write_frame(sim);
-  }
-  void finish(Sim& sim) override {
+  void observe(const Sim& sim) override { write_frame(sim); }
+  void finish(const Sim& sim) override {
     if (!schedule_.wrote_at(sim.steps())) write_frame(sim);
     finished_ = true;
   }
@@ -108,7 +104,7 @@ KeyGroup png_keys() {
   return g;
 }
 
-std::unique_ptr<Effect> make_png_frames(const Scene& sc) {
+std::unique_ptr<Observer> make_png_frames(const Scene& sc) {
   if (sc.output.png.empty()) return nullptr;
   return std::make_unique<PngFrames>(sc.output);
 }

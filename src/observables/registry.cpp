@@ -1,17 +1,42 @@
+#include "observables/contact_overlap.h"
 #include "observables/observable.h"
+#include "observables/observer.h"
 #include "observables/trap_efficiency.h"
 #include "observables/trap_order.h"
+#include "recorder.h"
 #include "sim.h"
 
 namespace abrods {
 
 std::unique_ptr<Observable> make_bulk_order();
+std::unique_ptr<Observer> make_snapshots(const Scene&);
+std::unique_ptr<Observer> make_gsd_trajectory(const Scene&);
+std::unique_ptr<Observer> make_png_frames(const Scene&);
+std::unique_ptr<Observer> make_checkpoint(const Scene&);
+std::unique_ptr<Observer> make_report(const Scene&);
 
+// The columns of the time series.
 std::vector<std::unique_ptr<Observable>> make_observables(const Sim& sim) {
   std::vector<std::unique_ptr<Observable>> out;
   if (sim.trap()) out.push_back(make_trap_efficiency());
   if (sim.trap()) out.push_back(make_trap_order());
   out.push_back(make_bulk_order());
+  if (sim.scene().output.overlaps) out.push_back(make_contact_overlap());
+  return out;
+}
+
+// The outputs. The time series is always kept (the report and the Python
+// module read it; it costs a row per sample) and observes first, so that a
+// checkpoint taken at a sample time holds that sample.
+std::vector<std::unique_ptr<Observer>> make_observers(const Scene& scene) {
+  using Factory = std::unique_ptr<Observer> (*)(const Scene&);
+  static const Factory kFactories[] = {
+      make_snapshots, make_gsd_trajectory, make_png_frames, make_checkpoint, make_report,
+  };
+  std::vector<std::unique_ptr<Observer>> out;
+  out.push_back(std::make_unique<Recorder>());
+  for (Factory f : kFactories)
+    if (auto o = f(scene)) out.push_back(std::move(o));
   return out;
 }
 

@@ -10,32 +10,28 @@
 #include <cmath>
 
 #include "atomic_file.h"
-#include "effect.h"
-#include "effects/registry.h"
 #include "keys/catalog.h"
 #include "observables/frame_schedule.h"
+#include "observables/observer.h"
 #include "sim.h"
 #include "units.h"
 
 namespace abrods {
 namespace {
 
-class Snapshots : public Effect {
+class Snapshots : public Observer {
  public:
   explicit Snapshots(const OutputDef& o) : def_(o) {}
   const char* name() const override { return "snapshots"; }
-  int stage() const override { return kObserve; }
-  bool acts_after_step() const override { return schedule_.periodic(); }
+  bool due(long step) const override { return schedule_.due(step); }
 
-  void rods_created(Sim& sim) override {
+  void start(const Sim& sim) override {
     file_ = std::make_unique<AtomicFile>(def_.snapshot);
     schedule_.start(def_.snapshot_every, sim.dt());
     if (schedule_.periodic()) write_frame(sim);
   }
-  void after_step(Sim& sim) override {
-    if (schedule_.due(sim.steps())) write_frame(sim);
-  }
-  void finish(Sim& sim) override {
+  void observe(const Sim& sim) override { write_frame(sim); }
+  void finish(const Sim& sim) override {
     if (!schedule_.wrote_at(sim.steps())) write_frame(sim);
     file_->commit();
   }
@@ -84,7 +80,7 @@ KeyGroup snapshot_keys() {
   return g;
 }
 
-std::unique_ptr<Effect> make_snapshots(const Scene& sc) {
+std::unique_ptr<Observer> make_snapshots(const Scene& sc) {
   if (sc.output.snapshot.empty()) return nullptr;
   return std::make_unique<Snapshots>(sc.output);
 }

@@ -20,10 +20,9 @@
 #include <string>
 #include <vector>
 
-#include "effect.h"
-#include "effects/registry.h"
 #include "keys/catalog.h"
 #include "observables/frame_schedule.h"
+#include "observables/observer.h"
 #include "sim.h"
 #include "units.h"
 
@@ -90,7 +89,7 @@ std::vector<int8_t> string_table(const std::vector<std::string>& s, uint32_t* wi
   return t;
 }
 
-class GsdTrajectory : public Effect {
+class GsdTrajectory : public Observer {
  public:
   explicit GsdTrajectory(const OutputDef& o) : def_(o) {}
   ~GsdTrajectory() override {
@@ -98,10 +97,9 @@ class GsdTrajectory : public Effect {
     if (!committed_ && !tmp_.empty()) std::remove(tmp_.c_str());
   }
   const char* name() const override { return "gsd-trajectory"; }
-  int stage() const override { return kObserve; }
-  bool acts_after_step() const override { return schedule_.periodic(); }
+  bool due(long step) const override { return schedule_.due(step); }
 
-  void rods_created(Sim& sim) override {
+  void start(const Sim& sim) override {
     tmp_ = def_.gsd + ".partial-" + std::to_string(getpid());
     const int rc = gsd_create_and_open(&handle_, tmp_.c_str(), "abrods", "hoomd",
                                        gsd_make_version(1, 4), GSD_OPEN_APPEND, 0);
@@ -112,10 +110,8 @@ class GsdTrajectory : public Effect {
     schedule_.start(def_.gsd_every, sim.dt());
     if (schedule_.periodic()) write_frame(sim);
   }
-  void after_step(Sim& sim) override {
-    if (schedule_.due(sim.steps())) write_frame(sim);
-  }
-  void finish(Sim& sim) override {
+  void observe(const Sim& sim) override { write_frame(sim); }
+  void finish(const Sim& sim) override {
     if (!schedule_.wrote_at(sim.steps())) write_frame(sim);
     check(gsd_close(&handle_), "close");
     open_ = false;
@@ -214,7 +210,7 @@ KeyGroup gsd_keys() {
   return g;
 }
 
-std::unique_ptr<Effect> make_gsd_trajectory(const Scene& sc) {
+std::unique_ptr<Observer> make_gsd_trajectory(const Scene& sc) {
   if (sc.output.gsd.empty()) return nullptr;
   return std::make_unique<GsdTrajectory>(sc.output);
 }

@@ -18,6 +18,8 @@ class TrapEfficiency : public Observable {
   }
 
   void start(const Sim& sim) override { track_.remember(sim); }
+  void save(CheckpointOut& out) const override { track_.save(out); }
+  void load(CheckpointIn& in) override { track_.load(in); }
 
   void sample(const Sim& sim, double interval, std::vector<double>& out) override {
     const TrapGeometry& trap = *sim.trap();

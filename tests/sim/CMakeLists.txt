@@ -1,6 +1,7 @@
 add_executable(sim_tests
   test_abp.cpp
   test_bad_input.cpp
+  test_checkpoint.cpp
   test_hard_cases.cpp
   test_kick_noise.cpp
   test_observables.cpp

@@ -14,8 +14,7 @@ struct RunResult {
   std::string out;  // stdout and stderr together
 };
 
-inline RunResult run_abrods(const std::string& args) {
-  const std::string cmd = std::string(ABRODS_BIN) + " " + args + " 2>&1";
+inline RunResult run_shell(const std::string& cmd) {
   RunResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -25,6 +24,17 @@ inline RunResult run_abrods(const std::string& args) {
   const int status = pclose(p);
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return r;
+}
+
+inline RunResult run_abrods(const std::string& args) {
+  return run_shell(std::string(ABRODS_BIN) + " " + args + " 2>&1");
+}
+
+// Starts abrods with `args`, sends SIGINT after `seconds`, and prints its
+// exit code as "rc=N" after whatever `then` (a shell command) prints.
+inline RunResult interrupt_abrods(const std::string& args, int seconds, const std::string& then) {
+  return run_shell(std::string(ABRODS_BIN) + " " + args + " & pid=$!; sleep " +
+                   std::to_string(seconds) + "; kill -INT $pid; wait $pid; echo rc=$?; " + then);
 }
 
 }  // namespace abrods::testing

@@ -96,17 +96,13 @@ TEST(Output, InterruptedRunLeavesNoFiles) {
   const std::string csv = "interrupted.csv", xyz = "interrupted.xyz";
   std::remove(csv.c_str());
   std::remove(xyz.c_str());
-  const std::string cmd =
-      std::string(ABRODS_BIN) + " --duration 100000 -q --output.timeseries " + csv +
-      " --output.snapshot " + xyz + " --output.gsd interrupted.gsd --output.gsd-every 1" +
-      " --output.snapshot-every 1 & pid=$!; sleep 2; kill -INT $pid; wait $pid; "
-      "echo rc=$?; ls interrupted.* 2>/dev/null | wc -l";
-  FILE* p = popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
-  char buf[4096];
-  std::string out;
-  while (fgets(buf, sizeof buf, p)) out += buf;
-  pclose(p);
+  const std::string out =
+      abrods::testing::interrupt_abrods("--duration 100000 -q --output.timeseries " + csv +
+                                            " --output.snapshot " + xyz +
+                                            " --output.gsd interrupted.gsd --output.gsd-every 1"
+                                            " --output.snapshot-every 1",
+                                        2, "ls interrupted.* 2>/dev/null | wc -l")
+          .out;
   EXPECT_NE(out.find("rc=130"), std::string::npos) << out;
   EXPECT_NE(out.find("\n0\n"), std::string::npos) << "files left behind: " << out;
 }

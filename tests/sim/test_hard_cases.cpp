@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "observables/contact_overlap.h"
 #include "scene_args.h"
 #include "sim.h"
 #include "units.h"
@@ -100,7 +101,7 @@ void run_stable(abrods::Scene sc, double seconds, double max_overlap_mm = 0.2,
   }
   for (const auto& row : sim.recorder().rows())
     for (double x : row) ASSERT_TRUE(std::isfinite(x));
-  const auto d = sim.overlap_depths();
+  const auto d = abrods::measure_overlaps(sim).depths;
   if (!d.empty()) {
     EXPECT_LT(d.back(), max_overlap_mm) << "deepest overlap (mm)";
     EXPECT_LT(d[d.size() * 9 / 10], p90_overlap_mm) << "90th percentile overlap (mm)";

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 
+#include "observables/contact_overlap.h"
 #include "scene_args.h"
 #include "sim.h"
 #include "units.h"
@@ -147,7 +148,7 @@ TEST(Periodic, DenseRunKeepsEveryRodAndSeamsOverlapLikeTheInterior) {
   auto sim = dense_run("periodic");
   // docs/model.md states the measured depths (p90 0.005 mm inside, 0.014 mm
   // across seams, deepest 0.33 mm among rods turning 0.14 rad per step).
-  const auto depth = sim->overlap_depths();
+  const auto depth = abrods::measure_overlaps(*sim).depths;
   ASSERT_GT(depth.size(), 100u);
   EXPECT_LT(quantile(depth, 0.9), 0.035) << "90th percentile overlap (mm)";
   EXPECT_LT(depth.back(), 0.5) << "deepest overlap (mm)";

@@ -1,0 +1,84 @@
+// The byte layout of a checkpoint: plain values in the machine's own
+// representation (a checkpoint resumes on the machine and build that wrote
+// it; doubles are kept bit for bit, which text would not guarantee), strings
+// and vectors with their length first. Reading past the end, or a file that
+// is not a checkpoint, throws SceneError naming the file.
+#pragma once
+
+#include <cstdint>
+#include <istream>
+#include <ostream>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+#include "keys/key.h"
+
+namespace abrods {
+
+class CheckpointOut {
+ public:
+  explicit CheckpointOut(std::ostream& out) : out_(out) {}
+  template <class T>
+  void put(const T& v) {
+    static_assert(std::is_trivially_copyable_v<T>, "a checkpoint holds plain values");
+    out_.write(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  void put(const std::string& s) {
+    put(uint64_t(s.size()));
+    out_.write(s.data(), std::streamsize(s.size()));
+  }
+  // Structs are written as their bytes: give them no padding (flags as
+  // 8-byte integers beside doubles), so that equal states give equal files.
+  template <class T>
+  void put(const std::vector<T>& v) {
+    put(uint64_t(v.size()));
+    for (const T& x : v) put(x);
+  }
+
+ private:
+  std::ostream& out_;
+};
+
+class CheckpointIn {
+ public:
+  CheckpointIn(std::istream& in, std::string path) : in_(in), path_(std::move(path)) {}
+  template <class T>
+  void get(T& v) {
+    static_assert(std::is_trivially_copyable_v<T>, "a checkpoint holds plain values");
+    in_.read(reinterpret_cast<char*>(&v), sizeof v);
+    if (!in_) fail("it ends too early");
+  }
+  void get(std::string& s) {
+    s.resize(size(1 << 30));
+    in_.read(s.data(), std::streamsize(s.size()));
+    if (!in_) fail("it ends too early");
+  }
+  template <class T>
+  void get(std::vector<T>& v) {
+    v.resize(size(uint64_t(1) << 32));
+    for (T& x : v) get(x);
+  }
+  template <class T>
+  T get() {
+    T v;
+    get(v);
+    return v;
+  }
+  // A count, refused beyond `limit` (a damaged file must not allocate wildly).
+  uint64_t size(uint64_t limit) {
+    const auto n = get<uint64_t>();
+    if (n > limit) fail("a length in it is implausible");
+    return n;
+  }
+  [[noreturn]] void fail(const std::string& why) const {
+    scene_fail("--resume " + path_ + ": not a usable abrods checkpoint (" + why + ")");
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::istream& in_;
+  std::string path_;
+};
+
+}  // namespace abrods

@@ -1,0 +1,25 @@
+// Checkpoints (output.checkpoint, --resume): see checkpoint.cpp.
+#pragma once
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "scene.h"
+
+namespace abrods {
+
+class Sim;
+
+// Writes the whole state of `sim` to `path` atomically.
+void write_checkpoint(const Sim& sim, const std::string& path);
+
+// The scene a checkpoint was made with; leaves `file` at the saved state,
+// for Sim::load_state.
+struct CheckpointScene {
+  std::string source, ini;
+  std::vector<KeySetting> settings;
+};
+CheckpointScene read_checkpoint_scene(const std::string& path, std::ifstream& file);
+
+}  // namespace abrods

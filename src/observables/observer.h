@@ -1,0 +1,42 @@
+// An observer reads the state on a trigger (every N seconds of simulated
+// time, rounded to whole steps) and at the end of the run, and never changes
+// it. Every output is one: the time series and its summary, XYZ snapshots,
+// GSD frames, PNG frames, checkpoints, the report printed at the end. The
+// scene switches each on (observables/registry.cpp); the step loop calls
+// due() and observe() and knows none by name.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+namespace abrods {
+
+class Sim;
+struct Scene;
+class CheckpointOut;
+class CheckpointIn;
+
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  virtual const char* name() const = 0;
+  // After the rods are placed, or restored from a checkpoint.
+  virtual void start(const Sim&) {}
+  virtual bool due(long step) const = 0;
+  virtual void observe(const Sim&) = 0;
+  // End of run: write and commit files.
+  virtual void finish(const Sim&) {}
+  // The run is stopped by a signal: what may still be written (a checkpoint).
+  virtual void interrupted(const Sim&) {}
+  // After this observer has observed, the engine is rebuilt from the rods'
+  // state alone (a checkpoint: the run continues from exactly what it wrote).
+  virtual bool restarts_engine() const { return false; }
+  // What the observer has gathered so far, for checkpoints (the time series).
+  virtual void save(CheckpointOut&) const {}
+  virtual void load(CheckpointIn&) {}
+};
+
+// Every observer the scene calls for, in the order they observe.
+std::vector<std::unique_ptr<Observer>> make_observers(const Scene& scene);
+
+}  // namespace abrods

@@ -1,0 +1,119 @@
+// Checkpoints: a run of T s with a checkpoint at T/2 and a run stopped at T/2
+// and resumed for T/2 reach bit-identical states and time series, with every
+// kind of per-rod state an effect carries (kicks, tumbles, speed
+// fluctuations) and the observables' memory between samples; SIGINT writes a
+// checkpoint that resumes; bad resumes are refused.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "run_binary.h"
+
+using abrods::testing::run_abrods;
+
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// A checkpoint's saved state: what follows the scene it records (magic line,
+// source, INI text, settings), which differs between the two runs.
+std::string saved_state(const std::string& path) {
+  const std::string f = slurp(path);
+  size_t at = f.find('\n') + 1;
+  auto skip_string = [&] {
+    uint64_t n = 0;
+    std::memcpy(&n, f.data() + at, sizeof n);
+    at += sizeof n + n;
+  };
+  skip_string();
+  skip_string();
+  uint64_t settings = 0;
+  std::memcpy(&settings, f.data() + at, sizeof settings);
+  at += sizeof settings;
+  for (uint64_t k = 0; k < 2 * settings; ++k) skip_string();
+  return f.substr(at);
+}
+
+// A mixture with every effect that carries state from step to step, a trap,
+// and a checkpoint interval that is not a multiple of the sample interval.
+const std::string kScene =
+    "-q --dt 0.01 --trap.theta 100 --species A,B --A.count 120 --B.count 120 --tau 20 --A.epsilon "
+    "0.3 "
+    "--B.run-time 2 --B.tumble-time 0.3 --B.shuffle 0.05 --output.sample-every 0.7 "
+    "--output.checkpoint-every 6.3";
+
+TEST(Checkpoint, ResumedRunIsBitIdentical) {
+  const std::string whole = "ck_whole", part = "ck_part";
+  auto r =
+      run_abrods(kScene + " --duration 12.6 --output.checkpoint " + whole +
+                 ".ckpt --output.timeseries " + whole + ".csv --output.snapshot " + whole + ".xyz");
+  ASSERT_EQ(r.code, 0) << r.out;
+  r = run_abrods(kScene + " --duration 6.3 --output.checkpoint " + part + ".ckpt");
+  ASSERT_EQ(r.code, 0) << r.out;
+  r = run_abrods("-q --resume " + part + ".ckpt --duration 12.6 --output.timeseries " + part +
+                 ".csv --output.snapshot " + part + ".xyz");
+  ASSERT_EQ(r.code, 0) << r.out;
+  const std::string a = slurp(whole + ".csv"), b = slurp(part + ".csv");
+  EXPECT_GT(std::count(a.begin(), a.end(), '\n'), 15);
+  EXPECT_EQ(a, b) << "time series differ";
+  EXPECT_EQ(slurp(whole + ".xyz"), slurp(part + ".xyz")) << "final states differ";
+  // Bit for bit: the final states (rods, effects' and observers' state, the
+  // whole time series in binary) as the end-of-run checkpoints hold them.
+  const std::string sa = saved_state(whole + ".ckpt"), sb = saved_state(part + ".ckpt");
+  EXPECT_GT(sa.size(), 240u * 7 * 8);
+  EXPECT_TRUE(sa == sb) << "final states differ";
+}
+
+TEST(Checkpoint, InterruptWritesOneThatResumes) {
+  std::remove("ck_sig.ckpt");
+  const std::string out =
+      abrods::testing::interrupt_abrods("-q --duration 60 --output.checkpoint ck_sig.ckpt", 2, "")
+          .out;
+  ASSERT_NE(out.find("rc=130"), std::string::npos) << out;
+  ASSERT_FALSE(slurp("ck_sig.ckpt").empty());
+  const auto r = run_abrods("-q --resume ck_sig.ckpt --duration 60");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("eta = "), std::string::npos) << r.out;
+}
+
+TEST(Checkpoint, BadResumesAreRefused) {
+  auto r = run_abrods("--resume /nonexistent.ckpt");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("/nonexistent.ckpt"), std::string::npos) << r.out;
+  {
+    std::ofstream f("ck_not.ckpt");
+    f << "dt = 0.02\n";
+  }
+  r = run_abrods("--resume ck_not.ckpt");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("not a usable abrods checkpoint"), std::string::npos) << r.out;
+  r = run_abrods("-q --duration 1 --output.checkpoint ck_ok.ckpt");
+  ASSERT_EQ(r.code, 0) << r.out;
+  r = run_abrods("--resume ck_ok.ckpt --tau 3");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("--tau would change the run"), std::string::npos) << r.out;
+  r = run_abrods("--resume ck_ok.ckpt --duration 0.5");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("give a longer duration"), std::string::npos) << r.out;
+  // A truncated checkpoint.
+  const std::string whole = slurp("ck_ok.ckpt");
+  {
+    std::ofstream f("ck_cut.ckpt", std::ios::binary);
+    f << whole.substr(0, whole.size() / 2);
+  }
+  r = run_abrods("--resume ck_cut.ckpt --duration 2");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("ends too early"), std::string::npos) << r.out;
+}
+
+}  // namespace
