@@ -95,6 +95,33 @@ class ShardsMerge(unittest.TestCase):
             self.assertEqual(sorted(os.listdir(work)),
                              ["trap.theta=40,seed=1.csv", "trap.theta=40,seed=1.ts.csv.gz"])
 
+    def test_an_interrupted_run_resumes_from_its_checkpoint(self):
+        with tempfile.TemporaryDirectory() as d:
+            extra = ["--", "--duration", "4", "--dt", "0.02", "--output.average-last", "1"]
+            common = ["--grid", "trap.theta=60", "--binary", BINARY, "--quiet",
+                      "--checkpoint-every", "1"]
+            straight = os.path.join(d, "straight.csv")
+            p = run(SWEEP, *common, "--workdir", os.path.join(d, "w1"), "--out", straight, *extra)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            # The same run stopped at 2 s, as a killed sweep leaves it: its
+            # checkpoint where the sweep keeps it, and no summary.
+            work = os.path.join(d, "w2")
+            os.makedirs(work)
+            ckpt = os.path.join(work, "trap.theta=60,seed=1.ckpt")
+            half = subprocess.run([BINARY, "--quiet", "--seed", "1", "--duration", "2", "--dt", "0.02",
+                                   "--output.average-last", "1", "--trap.theta", "60",
+                                   "--output.checkpoint", ckpt, "--output.checkpoint-every", "1"],
+                                  capture_output=True, text=True)
+            self.assertEqual(half.returncode, 0, half.stderr)
+            resumed = os.path.join(d, "resumed.csv")
+            p = run(SWEEP, *common, "--workdir", work, "--out", resumed, *extra)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            a, b = rows(straight)[0], rows(resumed)[0]
+            for row in (a, b):
+                row.pop("wall_s")
+            self.assertEqual(a, b)
+            self.assertEqual(os.listdir(work), ["trap.theta=60,seed=1.csv"])  # checkpoint removed
+
     def test_bad_shard_is_refused(self):
         p = run(SWEEP, "--grid", "trap.theta=40", "--shard", "3/2", "--out", "/tmp/x.csv")
         self.assertEqual(p.returncode, 2)
