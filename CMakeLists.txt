@@ -10,6 +10,13 @@ endif()
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 option(ABRODS_BUILD_TESTS "Build the test suite" ON)
+option(ABRODS_BUILD_PYTHON "Build the Python module (pybind11) when pybind11 is found" ON)
+# The Python module links the simulator's static libraries into a shared object.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+# Debian's pybind11 and numpy are for Debian's interpreter, not another python3 on PATH.
+if(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(PYTHON_EXECUTABLE /usr/bin/python3)
+endif()
 option(ABRODS_BUILD_SIM "Build the Box2D simulator (theory builds without it)" ON)
 
 # The theory library stands alone: it needs GSL only, never Box2D.

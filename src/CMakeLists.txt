@@ -65,3 +65,21 @@ set_source_files_properties(engine/box2d_engine.cpp PROPERTIES
 
 add_executable(abrods main.cpp)
 target_link_libraries(abrods PRIVATE abrods_core)
+
+# The Python module `abrods` (docs/python.md), built into the build tree's top
+# directory so that `python3 -c "import abrods"` works there.
+if(ABRODS_BUILD_PYTHON)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND)
+    pybind11_add_module(abrods_python python/module.cpp)
+    set_target_properties(abrods_python PROPERTIES OUTPUT_NAME abrods
+                          LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+    target_link_libraries(abrods_python PRIVATE abrods_core)
+    execute_process(COMMAND ${PYTHON_EXECUTABLE} -c
+                    "import sysconfig; print(sysconfig.get_path('platlib', 'posix_prefix', {'platbase': ''}).lstrip('/'))"
+                    OUTPUT_VARIABLE ABRODS_PYTHON_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
+    install(TARGETS abrods_python LIBRARY DESTINATION ${ABRODS_PYTHON_DIR})
+  else()
+    message(STATUS "pybind11 not found: the Python module is not built (apt install pybind11-dev)")
+  endif()
+endif()

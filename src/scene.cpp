@@ -237,6 +237,21 @@ void print_help() {
 
 }  // namespace
 
+Scene resume_scene(const std::string& checkpoint, const std::vector<KeySetting>& settings) {
+  // Only what leaves the trajectory as it is may be given again: how long,
+  // how many threads, which outputs.
+  for (const auto& s : settings)
+    if (s.key != "duration" && s.key != "threads" && s.key.compare(0, 7, "output.") != 0)
+      scene_fail("--resume " + checkpoint + ": --" + s.key +
+                 " would change the run; only --duration, --threads and --output.* may be given");
+  std::ifstream file;
+  CheckpointScene c = read_checkpoint_scene(checkpoint, file);
+  c.settings.insert(c.settings.end(), settings.begin(), settings.end());
+  Scene sc = build_scene(c.ini, c.source, c.settings);
+  sc.resume = checkpoint;
+  return sc;
+}
+
 std::optional<Scene> parse_scene(int argc, const char* const argv[]) {
   std::vector<KeySetting> settings;
   std::optional<std::string> config, lammps, resume;
@@ -301,15 +316,7 @@ std::optional<Scene> parse_scene(int argc, const char* const argv[]) {
     // is may be given again: how long, how many threads, which outputs.
     if (config)
       scene_fail("--resume " + *resume + ": the scene is the checkpoint's; drop --config");
-    for (const auto& s : settings)
-      if (s.key != "duration" && s.key != "threads" && s.key.compare(0, 7, "output.") != 0)
-        scene_fail("--resume " + *resume + ": --" + s.key +
-                   " would change the run; only --duration, --threads and --output.* may be given");
-    std::ifstream file;
-    CheckpointScene c = read_checkpoint_scene(*resume, file);
-    c.settings.insert(c.settings.end(), settings.begin(), settings.end());
-    sc = build_scene(c.ini, c.source, c.settings);
-    sc.resume = *resume;
+    sc = resume_scene(*resume, settings);
   } else {
     sc = config ? build_scene(read_scene_file(*config), *config, settings)
                 : build_scene(kDefaultSceneIni, "", settings);

@@ -142,6 +142,9 @@ Scene build_scene(const std::string& ini, const std::string& source,
                   const std::string& settings_source = "command line");
 // A species of this name with every key at its default.
 SpeciesDef species_defaults(const std::string& name);
+// The scene of a checkpoint, to resume it; settings may only change the
+// duration, the threads and the outputs.
+Scene resume_scene(const std::string& checkpoint, const std::vector<KeySetting>& settings);
 // The text of a scene file; throws SceneError naming it if it cannot be read.
 std::string read_scene_file(const std::string& path);
 

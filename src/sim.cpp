@@ -98,6 +98,34 @@ void Sim::rebuild_engine() {
   engine_->read(rods_);
 }
 
+void Sim::checkpoint(const std::string& path) {
+  write_checkpoint(*this, path);
+  rebuild_engine();
+}
+
+void Sim::set_poses(const std::vector<Vec2d>& position, const std::vector<double>& angle) {
+  const size_t n = rods_.size();
+  if (position.size() != n || angle.size() != n)
+    throw SceneError("positions and angles must have one row per rod (" + std::to_string(n) + ")");
+  const Box& box = *box_;
+  for (size_t i = 0; i < n; ++i) {
+    Vec2d p = position[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(angle[i]))
+      throw SceneError("rod " + std::to_string(i) + ": positions and angles must be finite");
+    if (!box.contains(p)) throw SceneError("rod " + std::to_string(i) + " is outside the box");
+    if (box.periodic()) {
+      // Fold into the cell; the image counters keep the unwrapped position.
+      const Vec2d l = box.size();
+      const double fx = std::floor(p.x / l.x), fy = std::floor(p.y / l.y);
+      p = {p.x - fx * l.x, p.y - fy * l.y};
+      rods_.image[i] = {rods_.image[i][0] + int(fx), rods_.image[i][1] + int(fy)};
+    }
+    rods_.position[i] = p;
+    rods_.angle[i] = angle[i];
+  }
+  rebuild_engine();
+}
+
 void Sim::save_state(CheckpointOut& out) const {
   out.put(int64_t(steps_));
   out.put(rods_.species);

@@ -111,6 +111,13 @@ class Sim {
 
   // The state a checkpoint holds (observables/checkpoint.cpp).
   void save_state(CheckpointOut& out) const;
+  // Writes a checkpoint now and, as after every checkpoint, rebuilds the
+  // engine from it, so that a run resumed from it continues exactly.
+  void checkpoint(const std::string& path);
+  // Sets every rod's centre (internal units; folded into a periodic box,
+  // refused outside a walled one) and angle, between steps; the engine is
+  // rebuilt from the new poses. Throws SceneError naming what is wrong.
+  void set_poses(const std::vector<Vec2d>& position, const std::vector<double>& angle);
 
  private:
   void build_species();

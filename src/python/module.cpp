@@ -1,0 +1,401 @@
+// The Python module `abrods`: the same simulator as the command line, not a
+// second one. A Scene is read through the same key tables (a key's flag name
+// with dots and dashes as underscores: trap_theta, contact_rod_trap_friction,
+// B_tau for species B's tau) and refuses bad values with the command line's
+// message as a ValueError; a Simulation is a Sim; the state comes back as
+// numpy arrays in cm, s and radians. docs/python.md shows the API.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "keys/catalog.h"
+#include "observables/contact_overlap.h"
+#include "scene.h"
+#include "sim.h"
+#include "units.h"
+
+namespace py = pybind11;
+using namespace abrods;
+
+namespace {
+
+std::string mangled(const std::string& key) {
+  std::string out = key;
+  for (char& c : out)
+    if (c == '.' || c == '-') c = '_';
+  return out;
+}
+
+// Python keyword -> key name, for every key of the tables.
+const std::map<std::string, std::string>& keyword_names(bool species) {
+  static const auto make = [](const std::vector<KeyGroup>& groups) {
+    std::map<std::string, std::string> m;
+    for (const auto& g : groups)
+      for (const auto& k : g.keys) m[mangled(k.name())] = k.name();
+    return m;
+  };
+  static const auto scene = make(scene_key_groups());
+  static const auto each_species = make(species_key_groups());
+  return species ? each_species : scene;
+}
+
+std::string key_of_keyword(const std::string& kw) {
+  for (bool species : {false, true}) {
+    const auto& m = keyword_names(species);
+    if (const auto it = m.find(kw); it != m.end()) return it->second;
+  }
+  // NAME_key: a key of species NAME (build_scene checks that NAME is one).
+  for (size_t cut = kw.find('_'); cut != std::string::npos; cut = kw.find('_', cut + 1)) {
+    const auto& m = keyword_names(true);
+    if (const auto it = m.find(kw.substr(cut + 1)); it != m.end())
+      return kw.substr(0, cut) + "." + it->second;
+  }
+  throw SceneError("abrods.Scene: unknown key '" + kw +
+                   "' (abrods.keys() lists them; a species key is NAME_key)");
+}
+
+std::string value_text(const py::handle& v) {
+  if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
+  if (py::isinstance<py::int_>(v)) return py::str(v);
+  if (py::isinstance<py::float_>(v)) {
+    const double x = v.cast<double>();
+    return std::isinf(x) && x > 0 ? "inf" : number_text(x);
+  }
+  if (py::isinstance<py::str>(v)) return v.cast<std::string>();
+  if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {  // species=["A", "B"]
+    std::string out;
+    for (const auto& x : v) out += (out.empty() ? "" : ",") + value_text(x);
+    return out;
+  }
+  return py::str(v);
+}
+
+struct PyScene {
+  Scene scene;
+  std::vector<KeySetting> settings;
+  std::string path;
+};
+
+// SceneError carries the command line's message; Python sees a ValueError.
+template <class F>
+auto refusing(F f) {
+  try {
+    return f();
+  } catch (const SceneError& e) {
+    throw py::value_error(e.what());
+  }
+}
+
+PyScene make_scene(const std::optional<std::string>& path, const py::kwargs& keys) {
+  return refusing([&] {
+    PyScene s;
+    // A script reports for itself: the end-of-run lines only if asked for.
+    s.settings.push_back({"output.report", "false"});
+    for (const auto& [k, v] : keys)
+      s.settings.push_back({key_of_keyword(py::str(k)), value_text(v)});
+    if (path) {
+      s.path = *path;
+      s.scene = build_scene(read_scene_file(*path), *path, s.settings);
+    } else {
+      s.scene = build_scene(kDefaultSceneIni, "", s.settings);
+    }
+    return s;
+  });
+}
+
+class PySimulation {
+ public:
+  explicit PySimulation(const PyScene& s) : scene_(s.scene) {
+    refusing([&] {
+      sim_ = std::make_unique<Sim>(scene_);
+      return 0;
+    });
+  }
+
+  // Steps for `seconds` with the GIL released; Ctrl-C stops it between steps.
+  void run(double seconds) {
+    if (!(seconds >= 0.0) || !std::isfinite(seconds))
+      throw py::value_error("run: seconds = " + number_text(seconds) + " must be >= 0");
+    const long n = std::lround(seconds / sim_->dt());
+    for (long done = 0; done < n;) {
+      const long chunk = std::min(n - done, 64L);
+      {
+        py::gil_scoped_release free;
+        for (long k = 0; k < chunk; ++k) sim_->step();
+      }
+      done += chunk;
+      if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    }
+  }
+
+  void finish() {
+    if (finished_) return;
+    sim_->finish();
+    finished_ = true;
+  }
+
+  Sim& sim() { return *sim_; }
+  const Sim& sim() const { return *sim_; }
+  const Scene& scene() const { return scene_; }
+
+ private:
+  Scene scene_;
+  std::unique_ptr<Sim> sim_;
+  bool finished_ = false;
+};
+
+// An N x 2 array in cm of a per-rod vector quantity.
+template <class F>
+py::array_t<double> rows2(const Sim& sim, F value) {
+  const size_t n = sim.rods().size();
+  py::array_t<double> a({n, size_t(2)});
+  auto m = a.mutable_unchecked<2>();
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2d v = value(i);
+    m(i, 0) = units::to_cm(v.x);
+    m(i, 1) = units::to_cm(v.y);
+  }
+  return a;
+}
+
+// A read-only view of a vector the simulation owns, kept alive by `owner`.
+template <class T>
+py::array_t<T> view(const std::vector<T>& v, py::handle owner) {
+  py::array_t<T> a({py::ssize_t(v.size())}, {py::ssize_t(sizeof(T))}, v.data(), owner);
+  py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+  return a;
+}
+
+py::array_t<double> column(const PySimulation& s, int c) {
+  const auto& rows = s.sim().recorder().rows();
+  py::array_t<double> a(py::ssize_t(rows.size()));
+  auto m = a.mutable_unchecked<1>();
+  for (size_t k = 0; k < rows.size(); ++k) m(k) = rows[k][size_t(c)];
+  return a;
+}
+
+std::string base_name(const std::string& column) { return column.substr(0, column.find('[')); }
+
+py::list key_list() {
+  py::list out;
+  auto add = [&](const std::vector<KeyGroup>& groups, const char* scope) {
+    for (const auto& g : groups)
+      for (const auto& k : g.keys) {
+        py::dict d;
+        d["keyword"] = mangled(k.name());
+        d["name"] = k.name();
+        d["scope"] = scope;
+        d["group"] = g.title;
+        d["unit"] = k.unit();
+        d["default"] =
+            k.default_text().empty() ? py::object(py::none()) : py::str(k.default_text());
+        d["range"] = k.range_text();
+        d["help"] = k.help();
+        out.append(d);
+      }
+  };
+  add(scene_key_groups(), "scene");
+  add(species_key_groups(), "species");
+  return out;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(abrods, m) {
+  m.doc() =
+      "abrods: self-propelled polar rods and V-shaped traps (cm, s, radians). "
+      "docs/python.md shows the API.";
+  m.def("keys", &key_list, "Every key: keyword, flag name, unit, default, range, help.");
+
+  py::class_<PyScene>(m, "Scene")
+      .def(py::init(&make_scene), py::arg("path") = py::none(),
+           "A scene from an INI file (None = the built-in default, models/periodic-19.3l.ini) "
+           "and keyword keys over it, checked as the command line checks them (ValueError).")
+      .def_property_readonly("rods_per_species",
+                             [](const PyScene& s) {
+                               py::dict d;
+                               for (const auto& sp : s.scene.species)
+                                 d[py::str(sp.name)] = sp.count ? py::cast(*sp.count) : py::none();
+                               return d;
+                             })
+      .def_property_readonly("species",
+                             [](const PyScene& s) {
+                               std::vector<std::string> names;
+                               for (const auto& sp : s.scene.species) names.push_back(sp.name);
+                               return names;
+                             })
+      .def_property_readonly("dt", [](const PyScene& s) { return s.scene.dt; })
+      .def_property_readonly("duration", [](const PyScene& s) { return s.scene.duration; })
+      .def_property_readonly("seed", [](const PyScene& s) { return s.scene.seed; })
+      .def("__repr__", [](const PyScene& s) {
+        std::ostringstream os;
+        os << "abrods.Scene(" << (s.path.empty() ? "None" : "'" + s.path + "'");
+        for (size_t k = 1; k < s.settings.size(); ++k)
+          os << ", " << mangled(s.settings[k].key) << "='" << s.settings[k].value << "'";
+        return os.str() + ")";
+      });
+
+  py::class_<PySimulation>(m, "Simulation")
+      .def(py::init<const PyScene&>(), py::arg("scene"))
+      .def("run", &PySimulation::run, py::arg("seconds"),
+           "Advance by `seconds` (rounded to whole steps); releases the GIL; Ctrl-C stops "
+           "between steps with KeyboardInterrupt.")
+      .def("finish", &PySimulation::finish,
+           "Write and commit the scene's outputs (time series, summary, XYZ, GSD, PNG, "
+           "checkpoint) as the command line does at the end of a run.")
+      .def(
+          "checkpoint",
+          [](PySimulation& s, const std::string& path) {
+            refusing([&] {
+              s.sim().checkpoint(path);
+              return 0;
+            });
+          },
+          py::arg("path"), "Write a checkpoint now; abrods.resume(path) continues from it exactly.")
+      .def("__enter__", [](PySimulation& s) -> PySimulation& { return s; })
+      .def("__exit__",
+           [](PySimulation& s, py::handle type, py::handle, py::handle) {
+             if (type.is_none()) s.finish();
+           })
+      .def_property_readonly("time", [](const PySimulation& s) { return s.sim().time(); })
+      .def_property_readonly("step_count", [](const PySimulation& s) { return s.sim().steps(); })
+      .def_property_readonly("dt", [](const PySimulation& s) { return s.sim().dt(); })
+      .def_property_readonly("rod_count",
+                             [](const PySimulation& s) { return s.sim().rods().size(); })
+      .def_property(
+          "positions",
+          [](const PySimulation& s) {
+            return rows2(s.sim(), [&](size_t i) { return s.sim().rods().position[i]; });
+          },
+          [](PySimulation& s, py::array_t<double, py::array::c_style | py::array::forcecast> a) {
+            refusing([&] {
+              const auto& rods = s.sim().rods();
+              if (a.ndim() != 2 || a.shape(1) != 2 || size_t(a.shape(0)) != rods.size())
+                throw SceneError("positions: give an array of shape (" +
+                                 std::to_string(rods.size()) + ", 2) in cm");
+              std::vector<Vec2d> p(rods.size());
+              for (size_t i = 0; i < p.size(); ++i)
+                p[i] = {units::to_internal(a.at(i, 0)), units::to_internal(a.at(i, 1))};
+              s.sim().set_poses(p, rods.angle);
+              return 0;
+            });
+          },
+          "Centres of mass (N x 2, cm), in the box; settable between runs.")
+      .def_property_readonly(
+          "unwrapped_positions",
+          [](const PySimulation& s) {
+            return rows2(s.sim(), [&](size_t i) { return s.sim().unwrapped_position(int(i)); });
+          },
+          "Centres of mass with the periodic wraps undone (N x 2, cm).")
+      .def_property(
+          "angles",
+          [](py::object self) {
+            return view(self.cast<const PySimulation&>().sim().rods().angle, self);
+          },
+          [](PySimulation& s, py::array_t<double, py::array::c_style | py::array::forcecast> a) {
+            refusing([&] {
+              const auto& rods = s.sim().rods();
+              if (a.ndim() != 1 || size_t(a.shape(0)) != rods.size())
+                throw SceneError("angles: give an array of " + std::to_string(rods.size()) +
+                                 " angles in radians");
+              s.sim().set_poses(rods.position, std::vector<double>(a.data(), a.data() + a.size()));
+              return 0;
+            });
+          },
+          "Orientations (N, radians, continuous: turns add up; 0 = pointed end to +x). A "
+          "read-only view, no copy; settable between runs.")
+      .def_property_readonly(
+          "velocities",
+          [](const PySimulation& s) {
+            return rows2(s.sim(), [&](size_t i) { return s.sim().rods().velocity[i]; });
+          },
+          "Velocities after the last step (N x 2, cm/s).")
+      .def_property_readonly(
+          "species",
+          [](py::object self) {
+            return view(self.cast<const PySimulation&>().sim().rods().species, self);
+          },
+          "Each rod's species index (N, into species_names); a read-only view.")
+      .def_property_readonly("species_names",
+                             [](const PySimulation& s) {
+                               std::vector<std::string> n;
+                               for (const auto& sp : s.sim().species()) n.push_back(sp.def.name);
+                               return n;
+                             })
+      .def_property_readonly(
+          "rod_areas",
+          [](const PySimulation& s) {
+            std::vector<double> a;
+            for (const auto& sp : s.sim().species()) a.push_back(units::area_to_cm2(sp.shape.area));
+            return a;
+          },
+          "Area of one rod of each species (cm^2).")
+      .def_property_readonly(
+          "trap",
+          [](const PySimulation& s) -> py::object {
+            const auto& t = s.sim().trap();
+            if (!t) return py::none();
+            py::dict d;
+            d["apex"] = py::make_tuple(units::to_cm(t->apex.x), units::to_cm(t->apex.y));
+            d["axis"] = py::make_tuple(t->axis.x, t->axis.y);
+            d["half_angle"] = t->half_angle;
+            d["arm"] = units::to_cm(t->arm);
+            d["area"] = units::area_to_cm2(t->area);
+            d["rest_speed"] = units::to_cm(t->rest_speed);
+            return d;
+          },
+          "The trap (cm, radians): apex, axis into the opening, half angle, arm, area A_t, "
+          "rest speed; None without one.")
+      .def_property_readonly(
+          "columns", [](const PySimulation& s) { return s.sim().recorder().columns(); },
+          "The time series' columns, with units: time[s], eta[1], ...")
+      .def_property_readonly(
+          "timeseries",
+          [](const PySimulation& s) {
+            py::dict d;
+            const auto& cols = s.sim().recorder().columns();
+            for (size_t c = 0; c < cols.size(); ++c)
+              d[py::str(base_name(cols[c]))] = column(s, int(c));
+            return d;
+          },
+          "Every time-series column by name (without its unit) as an array over the samples.")
+      .def_property_readonly(
+          "overlap",
+          [](const PySimulation& s) {
+            const OverlapStats o = measure_overlaps(s.sim());
+            py::dict d;
+            d["touching"] = o.depths.size();
+            d["p90_mm"] = 10.0 * units::to_cm(o.quantile(0.9));
+            d["max_mm"] = 10.0 * units::to_cm(o.quantile(1.0));
+            return d;
+          },
+          "Contact overlap at the exact current poses.")
+      .def("__getattr__", [](const PySimulation& s, const std::string& name) {
+        const auto& cols = s.sim().recorder().columns();
+        for (size_t c = 0; c < cols.size(); ++c)
+          if (base_name(cols[c]) == name) return column(s, int(c));
+        throw py::attribute_error("abrods.Simulation has no attribute or time-series column '" +
+                                  name + "'");
+      });
+
+  m.def(
+      "resume",
+      [](const std::string& path, const py::kwargs& keys) {
+        return refusing([&] {
+          std::vector<KeySetting> settings{{"output.report", "false"}};
+          for (const auto& [k, v] : keys)
+            settings.push_back({key_of_keyword(py::str(k)), value_text(v)});
+          PyScene s;
+          s.scene = resume_scene(path, settings);
+          s.settings = settings;
+          return PySimulation(s);
+        });
+      },
+      py::arg("path"),
+      "A Simulation continuing the checkpoint at `path`; keywords may change only duration, "
+      "threads and output_* keys.");
+}
