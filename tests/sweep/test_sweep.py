@@ -170,5 +170,42 @@ class ThetacEstimator(unittest.TestCase):
             self.assertEqual(r["thetac_deg"], "")
 
 
+    def test_no_free_plateau_means_no_threshold(self):
+        # The trap never empties (eta 0.8 -> 0.45): a fall in eta, but no free state.
+        with tempfile.TemporaryDirectory() as d:
+            src = os.path.join(d, "s.csv")
+            self.synthetic(src, {"20": 120.0}, trapped=0.8, free=0.45, noise=0.02)
+            p = run(THETAC, src, "--param", "tau")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            r = list(csv.DictReader(p.stdout.splitlines()))[0]
+            self.assertEqual(r["thetac_deg"], "")
+            self.assertIn("no threshold in range", r["note"])
+            self.assertIn("no threshold in range", p.stderr)
+
+    def test_half_filled_recovers_an_all_or_nothing_step(self):
+        # Each run ends filled (0.8) or empty (0.01), filled with probability
+        # 1 - (theta - 100) / 40 between 100 and 140 degrees: half at 120.
+        rng = random.Random(7)
+        with tempfile.TemporaryDirectory() as d:
+            src = os.path.join(d, "s.csv")
+            with open(src, "w", newline="") as f:
+                w = csv.writer(f)
+                w.writerow(["run", "trap.theta", "seed", "eta_mean"])
+                k = 0
+                for theta in range(90, 155, 5):
+                    p_fill = min(1.0, max(0.0, 1 - (theta - 100) / 40))
+                    for s in range(40):
+                        w.writerow([k, theta, s + 1, 0.8 if rng.random() < p_fill else 0.01])
+                        k += 1
+            p = run(THETAC, src, "--bootstrap", "0")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            r = list(csv.DictReader(p.stdout.splitlines()))[0]
+            half, lo, hi = (float(r[c]) for c in ("thetac_half_deg", "thetac_half_lo_deg",
+                                                  "thetac_half_hi_deg"))
+            self.assertLess(abs(half - 120.0), 5.0, r)
+            self.assertLess(lo, half)
+            self.assertGreater(hi, half)
+            self.assertLess(hi - lo, 25.0, r)
+
 if __name__ == "__main__":
     unittest.main()
