@@ -35,3 +35,6 @@ FetchContent_MakeAvailable(box2d)
 set(CMAKE_VERBOSE_MAKEFILE OFF)
 # Box2D is C; its warnings are upstream's, not ours.
 target_compile_options(box2d PRIVATE -w)
+# Its headers are a dependency's: no warnings of ours (nor clang-tidy's) for them.
+get_target_property(ABRODS_BOX2D_INCLUDES box2d INTERFACE_INCLUDE_DIRECTORIES)
+set_target_properties(box2d PROPERTIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${ABRODS_BOX2D_INCLUDES}")

@@ -30,7 +30,7 @@ std::vector<InitialRod> read_placement_file(const Scene& sc) {
     r.species = -1;
     for (size_t k = 0; k < sc.species.size(); ++k)
       if (sc.species[k].name == name) r.species = int(k);
-    if (r.species < 0) scene_fail(where + "species '" + name + "' is not in --species");
+    if (r.species < 0) scene_fail(where + "species '" + name.append("' is not in --species"));
     try {
       r.x = std::stod(x);
       r.y = std::stod(y);

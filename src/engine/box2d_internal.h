@@ -24,8 +24,11 @@ struct ShapeTag {
   int rod = -1;
 
   void* pack() const {
-    return reinterpret_cast<void*>((static_cast<uintptr_t>(rod + 1) << 3) | (ghost ? 4u : 0u) |
-                                   static_cast<uintptr_t>(material));
+    // Box2D's user data is a pointer: the tag travels in its bits, so the
+    // contact filter reads it without a lookup.
+    return reinterpret_cast<void*>(  // NOLINT(performance-no-int-to-ptr)
+        (static_cast<uintptr_t>(rod + 1) << 3) | (ghost ? 4u : 0u) |
+        static_cast<uintptr_t>(material));
   }
   static ShapeTag unpack(const void* p) {
     const auto u = reinterpret_cast<uintptr_t>(p);

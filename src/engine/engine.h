@@ -70,7 +70,7 @@ class Engine {
   void begin_step();
   // What the integrator sets before a step (for a rod and all its images).
   void set_velocity(int rod, Vec2d v, double omega);
-  void apply_impulse(int rod, Vec2d impulse, double angular_impulse);
+  void apply_impulse(int rod, Vec2d j, double angular);
   void set_angle(int rod, double angle);  // a turn applied directly, not through the solver
   double mass(int rod) const;
   double inertia(int rod) const;

@@ -77,12 +77,12 @@ class PeriodicImages {
     float w0 = 0.0f;
   };
   bool near_edge(b2Vec2 c, double m) const;
-  bool update_ghost_set(int rod, b2Vec2 c);
-  bool touches_through_two(int rod) const;
-  void tie(int rod);    // joints and shared mass for the rod's current copies
-  void untie(int rod);  // no joints, full mass on every copy
-  void merge(int rod);
-  void wrap(int rod, int wx, int wy);
+  bool update_ghost_set(int i, b2Vec2 c);
+  bool touches_through_two(int i) const;
+  void tie(int i);    // joints and shared mass for the rod's current copies
+  void untie(int i);  // no joints, full mass on every copy
+  void merge(int i);
+  void wrap(int i, int wx, int wy);
   void retag(b2BodyId b, bool ghost);
 
   Engine::Impl& e_;

@@ -32,7 +32,7 @@ class TaskPool {
   // items and queues them; returns a handle for finish().
   void* enqueue(Fn* fn, int count, int min_range, void* context);
   // Waits for every range of the task, running queued ranges meanwhile.
-  void finish(void* task);
+  void finish(void* handle);
 
  private:
   struct Task {

@@ -135,7 +135,7 @@ void print_keys_json(std::ostream& out) {
 }
 
 void print_keys_markdown(std::ostream& out) {
-  auto cell = [](std::string s) {
+  auto cell = [](const std::string& s) {
     std::string o;
     for (char c : s) o += c == '|' ? std::string("\\|") : std::string(1, c);
     return o;

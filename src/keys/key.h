@@ -71,7 +71,7 @@ class Key {
   }
   // Words accepted in place of a number: "inf" -> INFINITY, "auto" -> 0, ...
   Key& word(std::string w, double value) {
-    words_.push_back({std::move(w), value});
+    words_.emplace_back(std::move(w), value);
     return *this;
   }
   Key& note(std::string range_note) {  // said after the range, e.g. "0 = off"

@@ -293,7 +293,7 @@ PYBIND11_MODULE(abrods, m) {
           "Centres of mass with the periodic wraps undone (N x 2, cm).")
       .def_property(
           "angles",
-          [](py::object self) {
+          [](const py::object& self) {
             return view(self.cast<const PySimulation&>().sim().rods().angle, self);
           },
           [](PySimulation& s, py::array_t<double, py::array::c_style | py::array::forcecast> a) {
@@ -316,7 +316,7 @@ PYBIND11_MODULE(abrods, m) {
           "Velocities after the last step (N x 2, cm/s).")
       .def_property_readonly(
           "species",
-          [](py::object self) {
+          [](const py::object& self) {
             return view(self.cast<const PySimulation&>().sim().rods().species, self);
           },
           "Each rod's species index (N, into species_names); a read-only view.")
