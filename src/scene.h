@@ -33,12 +33,14 @@ struct SpeciesDef {
   double epsilon{};                     // cm^-1; kick noise, 0 = off
   double drive_frequency{};             // Hz
   double gamma{};
-  std::string kick_speed;  // peak | phase
-  double shuffle{};        // cm/s; 0 = off
-  double shuffle_time{};   // s
-  double run_time{};       // s; inf = no tumbles
-  double tumble_time{};    // s
-  double tumble_speed{};   // cm/s
+  std::string kick_speed;     // peak | phase
+  double kick_persistence{};  // s; 0 = held until the next impact, < 0 = friction
+  double base_friction{}, base_restitution{};
+  double shuffle{};       // cm/s; 0 = off
+  double shuffle_time{};  // s
+  double run_time{};      // s; inf = no tumbles
+  double tumble_time{};   // s
+  double tumble_speed{};  // cm/s
 };
 
 struct BoxDef {

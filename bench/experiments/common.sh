@@ -8,6 +8,8 @@ DATA="$ROOT/docs/data/sweeps"
 FIG="$ROOT/docs/figures"
 PY=/usr/bin/python3   # Debian's, with matplotlib
 JOBS="${JOBS:-$(nproc)}"
+# BINARY=path runs a copy of abrods, so that a rebuild during a long sweep cannot change it.
+BINARY="${BINARY:-$ABRODS}"
 mkdir -p "$DATA" "$FIG"
 [ -x "$ABRODS" ] || bash "$ROOT/scripts/build"
 
@@ -21,7 +23,7 @@ sharded_sweep() {
   shift 2
   local parts=()
   for ((k = 0; k < shards; k++)); do
-    "$SWEEP" --jobs "$JOBS" --workdir "$DATA/$name.d" --shard "$k/$shards" \
+    "$SWEEP" --binary "$BINARY" --jobs "$JOBS" --workdir "$DATA/$name.d" --shard "$k/$shards" \
       --out "$DATA/$name.part$k.csv" "$@"
     parts+=("$DATA/$name.part$k.csv")
   done

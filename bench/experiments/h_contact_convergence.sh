@@ -13,7 +13,6 @@
 # script stops. BINARY=path runs a copy of abrods (so that a rebuild during
 # the sweep cannot change it); SETTINGS="default substeps48" picks settings.
 source "$(dirname "$0")/common.sh"
-BINARY="${BINARY:-$ABRODS}"
 SETTINGS="${SETTINGS:-default substeps48 dt001}"
 SHARDS=8
 declare -A FLAGS=(

@@ -24,8 +24,17 @@ double kick_mean_square_speed(const SpeciesDef& s) {
   return s.kick_speed == "phase" ? 0.5 * v0 * v0 : v0 * v0;
 }
 
+double kick_persistence_time(const SpeciesDef& s) {
+  return s.kick_persistence > 0.0 ? s.kick_persistence : 1.0 / s.drive_frequency;
+}
+
+double kick_friction_epsilon(const SpeciesDef& s) {
+  return 3.0 * s.base_friction * (1.0 + s.base_restitution) / s.shape.length_cm;
+}
+
 double kick_rot_diffusion(const SpeciesDef& s) {
-  return s.epsilon * s.epsilon * kick_mean_square_speed(s) / (2.0 * s.drive_frequency);
+  const double tk = kick_persistence_time(s);
+  return 0.5 * s.drive_frequency * s.epsilon * s.epsilon * kick_mean_square_speed(s) * tk * tk;
 }
 
 namespace {
@@ -44,9 +53,18 @@ class KickNoise : public NoiseEffect {
       st.period = 1.0 / d.drive_frequency;
       st.v0 = kick_plate_speed(d);
       st.phase = d.kick_speed == "phase";
+      st.decay = d.kick_persistence;
+      // Coulomb friction over an impact of normal impulse m v (1 + e) on a
+      // uniform rod (I = m l^2 / 12, lever arm l / 4 on average) changes its
+      // spin by at most 3 mu (1 + e) v / l: per unit v_rel, this.
+      st.friction = st.decay < 0.0 ? kick_friction_epsilon(d) : 0.0;
       if (st.epsilon > 0.0) {
         KeyedRng rng = initial_draws(i);
-        st.omega = draw(st, rng);
+        double v = 0.0;
+        st.omega = draw(st, rng, v);
+        // Decaying kicks start at the stationary variance of their sum,
+        // f <omega_k^2> tau_k / 2, so that the statistics hold from t = 0.
+        if (st.decay > 0.0) st.omega *= std::sqrt(0.5 * st.decay / st.period);
         st.to_next = st.period * rng.uniform();
       }
       rods_.push_back(st);
@@ -62,12 +80,24 @@ class KickNoise : public NoiseEffect {
       KeyedRng rng = draws(sim, i);
       double left = dt, da = 0.0;
       while (st.to_next <= left) {
-        da += st.omega * st.to_next;
+        da += advance(st, st.to_next);
         left -= st.to_next;
-        st.omega = draw(st, rng);
+        // At an impact: base friction stops the old spin (held kicks), or
+        // takes off what Coulomb friction can (friction), or the new kick adds
+        // to what is left of the earlier ones (decaying kicks).
+        double v = 0.0;
+        const double kick = draw(st, rng, v);
+        if (st.decay == 0.0) {
+          st.omega = kick;
+        } else if (st.decay < 0.0) {
+          const double stop = st.friction * v;
+          st.omega = std::copysign(std::max(std::fabs(st.omega) - stop, 0.0), st.omega) + kick;
+        } else {
+          st.omega += kick;
+        }
         st.to_next = st.period;
       }
-      da += st.omega * left;
+      da += advance(st, left);
       st.to_next -= left;
       push[i].turn += da;
     }
@@ -83,15 +113,26 @@ class KickNoise : public NoiseEffect {
  private:
   struct State {
     double epsilon = 0.0, period = 0.0, v0 = 0.0;
-    int64_t phase = 0;     // a flag, 8 bytes wide: no padding, so a checkpoint holds only values
-    double omega = 0.0;    // rad/s, until the next impact
-    double to_next = 0.0;  // s to the next impact
+    int64_t phase = 0;      // a flag, 8 bytes wide: no padding, so a checkpoint holds only values
+    double decay = 0.0;     // s, kick persistence; 0 = held to the next impact; < 0 friction
+    double friction = 0.0;  // cm^-1: the spin an impact's friction removes, per unit v_rel
+    double omega = 0.0;     // rad/s now
+    double to_next = 0.0;   // s to the next impact
   };
 
-  static double draw(const State& st, KeyedRng& rng) {
+  // The exact turn over `span` s without an impact, and omega at its end.
+  static double advance(State& st, double span) {
+    if (st.decay <= 0.0) return st.omega * span;  // airborne between impacts: no friction
+    const double keep = std::exp(-span / st.decay);
+    const double turn = st.omega * st.decay * (1.0 - keep);
+    st.omega *= keep;
+    return turn;
+  }
+
+  // One impact: its kick, and its v_rel in `v`.
+  static double draw(const State& st, KeyedRng& rng, double& v) {
     const double sign = rng.uniform() < 0.5 ? -1.0 : 1.0;
-    const double v =
-        st.phase ? st.v0 * std::fabs(std::sin(2.0 * units::kPi * rng.uniform())) : st.v0;
+    v = st.phase ? st.v0 * std::fabs(std::sin(2.0 * units::kPi * rng.uniform())) : st.v0;
     return sign * st.epsilon * v;
   }
 
@@ -117,6 +158,24 @@ KeyGroup kick_noise_keys() {
       Key::choice("kick-speed", {"peak", "phase"}, "peak",
                   "v_rel = a0 2 pi f (peak) or a0 2 pi f |sin phi|, phi random (phase)")
           .to(&SpeciesDef::kick_speed),
+      Key::number("kick-persistence", "s", "cycle",
+                  "how long a kick's spin lasts: cycle = until the next impact, which stops it; "
+                  "friction = each impact's Coulomb friction takes off at most 3 mu_b (1 + e_b) "
+                  "v_rel / l, so strong kicks add up (docs/noise-models.md); a time tau_k = "
+                  "kicks add up and decay as exp(-t/tau_k)")
+          .above(0.0)
+          .at_most(1e3)
+          .word("cycle", 0.0)
+          .word("friction", -1.0)
+          .to(&SpeciesDef::kick_persistence),
+      Key::number("base-friction", "1", "0.03",
+                  "kick-persistence = friction: rod-base friction coefficient mu_b (the paper's)")
+          .range(0, 10)
+          .to(&SpeciesDef::base_friction),
+      Key::number("base-restitution", "1", "0.1",
+                  "kick-persistence = friction: rod-base restitution e_b (the paper's)")
+          .range(0, 1)
+          .to(&SpeciesDef::base_restitution),
   };
   return g;
 }

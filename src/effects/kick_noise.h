@@ -5,7 +5,10 @@
 // a0 = Gamma g / (2 pi f)^2 ("peak"), or a0 2 pi f |sin phi| at a uniformly
 // random phase phi ("phase"). The turns of successive cycles are independent
 // with variance epsilon^2 <v_rel^2> T^2, so at times >> T the orientation
-// diffuses with D_r = epsilon^2 <v_rel^2> / (2 f). docs/noise-models.md.
+// diffuses with D_r = epsilon^2 <v_rel^2> / (2 f). With kick-persistence
+// tau_k the kicks add up and decay as exp(-t / tau_k) instead (shot noise
+// filtered once): D_r = f epsilon^2 <v_rel^2> tau_k^2 / 2 and
+// <(a(t) - a(0))^2> = 2 D_r (t - tau_k (1 - exp(-t / tau_k))). docs/noise-models.md.
 #pragma once
 
 #include "scene.h"
@@ -18,7 +21,15 @@ inline constexpr double kGravityCmPerS2 = 980.665;
 double kick_plate_speed(const SpeciesDef& s);
 // <v_rel^2> over impacts (cm^2/s^2): the peak speed squared, or half of it.
 double kick_mean_square_speed(const SpeciesDef& s);
-// The effective rotational diffusion coefficient of the kicks (1/s).
+// How long a kick's spin lasts (s): one drive period when held to the next
+// impact, else kick-persistence.
+double kick_persistence_time(const SpeciesDef& s);
+// kick-persistence = friction: the largest spin an impact's friction can take
+// off, per unit v_rel (cm^-1), 3 mu_b (1 + e_b) / l. Kicks with epsilon below
+// it are stopped at the next impact (held kicks); above it they add up.
+double kick_friction_epsilon(const SpeciesDef& s);
+// The effective rotational diffusion coefficient of held or decaying kicks (1/s):
+// D_r = f epsilon^2 <v_rel^2> tau_k^2 / 2 (= epsilon^2 <v_rel^2> / (2 f) when held).
 double kick_rot_diffusion(const SpeciesDef& s);
 
 }  // namespace abrods

@@ -21,17 +21,33 @@ using namespace abrods::testing;
 
 namespace {
 
-void check_kicks(double epsilon, double f, double dt, const std::string& law) {
+// The exact mean-square angle's time offset: T/3 for kicks held one period,
+// tau_k (1 - exp(-t/tau_k)) for kicks decaying in tau_k.
+double lag(double t, double period, double persistence) {
+  return persistence > 0.0 ? persistence * (1.0 - std::exp(-t / persistence)) : period / 3.0;
+}
+
+void check_kicks(double epsilon, double f, double dt, const std::string& law,
+                 double persistence = 0.0,
+                 const std::vector<double>& times = {0.25, 0.5, 1.0, 2.0}) {
   const int n = 2000;
-  Sim sim(free_rods(n, dt,
-                    {"--v", "0", "--epsilon", std::to_string(epsilon), "--drive-frequency",
-                     std::to_string(f), "--kick-speed", law}));
+  std::vector<std::string> keys{"--v",
+                                "0",
+                                "--epsilon",
+                                std::to_string(epsilon),
+                                "--drive-frequency",
+                                std::to_string(f),
+                                "--kick-speed",
+                                law};
+  if (persistence > 0.0)
+    keys.insert(keys.end(), {"--kick-persistence", std::to_string(persistence)});
+  Sim sim(free_rods(n, dt, keys));
   const double d_r = abrods::kick_rot_diffusion(sim.species()[0].def);
   const double period = 1.0 / f;
   std::vector<double> a0;
   for (double a : sim.rods().angle) a0.push_back(a);
   double done = 0.0;
-  for (double t : {0.25, 0.5, 1.0, 2.0}) {
+  for (double t : times) {
     sim.run_for(t - done);
     done = t;
     std::vector<double> sq;
@@ -40,15 +56,16 @@ void check_kicks(double epsilon, double f, double dt, const std::string& law) {
       sq.push_back(da * da);
     }
     const Moments m = moments(sq);
-    const double exact = 2.0 * d_r * (t - period / 3.0);
+    const double eff = t - lag(t, period, persistence);
+    const double exact = 2.0 * d_r * eff;
     EXPECT_NEAR(m.mean, exact, 4.0 * m.se)
         << "t = " << t << " s, epsilon = " << epsilon << ", f = " << f << ", dt = " << dt << ", "
-        << law << ": D_r measured " << m.mean / (2.0 * (t - period / 3.0)) << " +- "
-        << m.se / (2.0 * (t - period / 3.0)) << ", mapping " << d_r;
-    if (t == 2.0)
+        << law << ", persistence " << persistence << ": D_r measured " << m.mean / (2.0 * eff)
+        << " +- " << m.se / (2.0 * eff) << ", mapping " << d_r;
+    if (t == times.back())
       std::cout << "kick " << law << " epsilon " << epsilon << " f " << f << " dt " << dt
-                << ": D_r measured " << m.mean / (2.0 * (t - period / 3.0)) << " +- "
-                << m.se / (2.0 * (t - period / 3.0)) << ", mapping " << d_r << " 1/s\n";
+                << " persistence " << persistence << ": D_r measured " << m.mean / (2.0 * eff)
+                << " +- " << m.se / (2.0 * eff) << ", mapping " << d_r << " 1/s\n";
   }
   ::testing::Test::RecordProperty("D_r_mapping", std::to_string(d_r));
 }
@@ -70,6 +87,57 @@ TEST(KickNoise, PeakSpeedStepsLongerThanPeriod) { check_kicks(5.0, 200.0, 0.01, 
 TEST(KickNoise, PhaseSpeedStepsLongerThanPeriod) { check_kicks(7.0, 200.0, 0.01, "phase"); }
 // At f = 25 Hz, T = 0.04 s spans four steps; v0 is 8 times the 200 Hz value.
 TEST(KickNoise, StepsShorterThanPeriod) { check_kicks(0.3, 25.0, 0.01, "peak"); }
+
+// Kicks that outlast the cycle add up (tau_k = 10 T): the short-time
+// curvature (t < tau_k, where the spin is still correlated) and the diffusive
+// regime, with steps shorter and longer than tau_k.
+TEST(KickNoise, DecayingKicksShortSteps) {
+  check_kicks(0.5, 200.0, 0.01, "peak", 0.05, {0.02, 0.05, 0.1, 0.5, 2.0});
+}
+TEST(KickNoise, DecayingKicksLongSteps) {
+  check_kicks(1.0, 200.0, 0.02, "phase", 0.01, {0.02, 0.1, 0.5, 2.0});
+}
+
+TEST(KickNoise, PersistenceMapping) {
+  // D_r = f epsilon^2 v0^2 tau_k^2 / 2: held kicks are tau_k = T.
+  abrods::SpeciesDef s = abrods::species_defaults("A");
+  s.epsilon = 0.1;
+  const double held = abrods::kick_rot_diffusion(s);
+  s.kick_persistence = 1.0 / 200.0;
+  EXPECT_NEAR(abrods::kick_rot_diffusion(s), held, 1e-15);
+  s.kick_persistence = 0.05;
+  EXPECT_NEAR(abrods::kick_rot_diffusion(s), 100.0 * held, 1e-12);
+}
+
+// Friction at the impacts: kicks weaker than what one impact's friction can
+// stop (epsilon < 3 mu_b (1 + e_b) / l = 0.22 /cm for the type-A rod) are
+// stopped at the next impact, exactly as held kicks; stronger ones add up,
+// and the orientation diffuses much faster than held kicks of that epsilon.
+TEST(KickNoise, FrictionBelowItsThresholdIsHeldKicks) {
+  auto run = [](const char* mode) {
+    Sim sim(free_rods(300, 0.01, {"--v", "0", "--epsilon", "0.2", "--kick-persistence", mode}));
+    sim.run_for(2.0);
+    return sim.rods().angle;
+  };
+  EXPECT_EQ(run("friction"), run("cycle"));
+  abrods::SpeciesDef s = abrods::species_defaults("A");
+  EXPECT_NEAR(abrods::kick_friction_epsilon(s), 3 * 0.03 * 1.1 / 0.45, 1e-12);
+}
+
+TEST(KickNoise, FrictionAboveItsThresholdKicksAddUp) {
+  auto msd = [](const char* mode) {
+    Sim sim(free_rods(2000, 0.01, {"--v", "0", "--epsilon", "0.5", "--kick-persistence", mode}));
+    const std::vector<double> a0 = sim.rods().angle;
+    sim.run_for(4.0);
+    std::vector<double> sq;
+    for (size_t i = 0; i < a0.size(); ++i) sq.push_back(std::pow(sim.rods().angle[i] - a0[i], 2));
+    return moments(sq);
+  };
+  const Moments held = msd("cycle"), friction = msd("friction");
+  std::cout << "kick friction epsilon 0.5: msd(4 s) " << friction.mean << " +- " << friction.se
+            << " against held " << held.mean << " +- " << held.se << "\n";
+  EXPECT_GT(friction.mean - 4.0 * friction.se, 3.0 * (held.mean + 4.0 * held.se));
+}
 
 TEST(KickNoise, OffUnlessEpsilonGiven) {
   Sim off(free_rods(10, 0.01, {}));
