@@ -122,6 +122,20 @@ class ShardsMerge(unittest.TestCase):
             self.assertEqual(a, b)
             self.assertEqual(os.listdir(work), ["trap.theta=60,seed=1.csv"])  # checkpoint removed
 
+    def test_an_unreadable_checkpoint_means_a_fresh_run(self):
+        with tempfile.TemporaryDirectory() as d:
+            work = os.path.join(d, "w")
+            os.makedirs(work)
+            with open(os.path.join(work, "trap.theta=60,seed=1.ckpt"), "w") as f:
+                f.write("not a checkpoint")
+            out = os.path.join(d, "o.csv")
+            p = run(SWEEP, "--grid", "trap.theta=60", "--binary", BINARY, "--quiet",
+                    "--checkpoint-every", "1", "--workdir", work, "--out", out,
+                    "--", "--duration", "2", "--dt", "0.02")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("running it from the start", p.stderr)
+            self.assertEqual(rows(out)[0]["time_s"], "2")
+
     def test_bad_shard_is_refused(self):
         p = run(SWEEP, "--grid", "trap.theta=40", "--shard", "3/2", "--out", "/tmp/x.csv")
         self.assertEqual(p.returncode, 2)
