@@ -232,6 +232,24 @@ void print_help() {
          "                                  --output.* may be given again\n"
          "  --list-keys [--format F]        every key with unit, default, range and help:\n"
          "                                  F = text (this list), json, markdown\n\n";
+  // The built-in scene's own settings, read from it so that they cannot drift.
+  const std::string source = "models/periodic-19.3l.ini";
+  std::vector<Entry> scene;
+  read_ini(kDefaultSceneIni, source, scene);
+  std::string line =
+      "The defaults below are the keys' own; without --config the built-in scene\n"
+      "sets over them:";
+  size_t width = 14;
+  for (const auto& e : scene) {
+    const std::string item = " " + e.key + " = " + e.value + (&e == &scene.back() ? "." : ",");
+    if (width + item.size() > 78) {
+      line += "\n";
+      width = 0;
+    }
+    line += item;
+    width += item.size();
+  }
+  std::cout << line << "\n\n";
   print_key_help(std::cout);
 }
 
