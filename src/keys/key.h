@@ -138,7 +138,7 @@ class Key {
   template <class Root, class T>
   Key& bind(std::function<T&(Root&)> field);
   template <class T>
-  static void assign(T& out, const KeyValue& v, Type type);
+  static void assign(T& out, const KeyValue& v);
 
   std::string name_, unit_, default_, help_, note_, set_;
   Type type_;
@@ -151,7 +151,7 @@ class Key {
 };
 
 template <class T>
-void Key::assign(T& out, const KeyValue& v, Type type) {
+void Key::assign(T& out, const KeyValue& v) {
   if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::optional<double>>) {
     out = v.number;
   } else if constexpr (std::is_same_v<T, bool>) {
@@ -164,13 +164,21 @@ void Key::assign(T& out, const KeyValue& v, Type type) {
     static_assert(std::is_same_v<T, std::string>, "a key's field is a number, flag or text");
     out = v.text;
   }
-  (void)type;
 }
 
 template <class Root, class T>
 Key& Key::bind(std::function<T&(Root&)> field) {
-  const Type type = type_;
-  auto set = [field, type](Root& r, const KeyValue& v) { assign(field(r), v, type); };
+  // A table row whose type does not fit its field is a programming error:
+  // every table is built by --list-keys, so the suite finds it.
+  constexpr bool number = std::is_same_v<T, double> || std::is_same_v<T, std::optional<double>>;
+  constexpr bool whole = std::is_same_v<T, int> || std::is_same_v<T, std::optional<int>> ||
+                         std::is_same_v<T, uint64_t>;
+  const bool fits = number                    ? type_ == Type::kNumber
+                    : whole                   ? type_ == Type::kInteger
+                    : std::is_same_v<T, bool> ? type_ == Type::kFlag
+                                              : (type_ == Type::kText || type_ == Type::kChoice);
+  if (!fits) throw std::logic_error("key " + name_ + ": its type does not fit its field");
+  auto set = [field](Root& r, const KeyValue& v) { assign(field(r), v); };
   if constexpr (std::is_same_v<Root, Scene>)
     set_scene_ = set;
   else
