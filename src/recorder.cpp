@@ -1,6 +1,7 @@
 #include "recorder.h"
 
 #include <cmath>
+#include <sstream>
 
 #include "atomic_file.h"
 #include "checkpoint_io.h"
@@ -39,9 +40,13 @@ void Recorder::start(const Sim& sim) {
   started_ = std::chrono::steady_clock::now();
   observables_ = make_observables(sim);
   columns_ = {"time[s]"};
+  placeholder_ = {std::nullopt};
   for (const auto& o : observables_) {
     auto c = o->columns(sim);
+    auto p = o->placeholders(sim);
+    p.resize(c.size());
     columns_.insert(columns_.end(), c.begin(), c.end());
+    placeholder_.insert(placeholder_.end(), p.begin(), p.end());
     o->start(sim);
   }
   every_ = std::max(1L, std::lround(sim.scene().output.sample_every / sim.dt()));
@@ -94,6 +99,7 @@ ColumnStats Recorder::stats(int c, double from_time) const {
   double sum = 0.0, sum2 = 0.0;
   for (const auto& r : rows_) {
     if (r[0] < from_time - 1e-9) continue;
+    if (placeholder_[size_t(c)] && r[size_t(c)] == *placeholder_[size_t(c)]) continue;
     sum += r[size_t(c)];
     sum2 += r[size_t(c)] * r[size_t(c)];
     ++s.samples;
@@ -121,25 +127,32 @@ void Recorder::write_csv(const std::string& path) const {
 void Recorder::write_summary_csv(const std::string& path, double from_time,
                                  const std::vector<std::pair<std::string, double>>& extra) const {
   AtomicFile f(path);
-  std::vector<double> values;
+  std::vector<std::string> values;
   bool first = true;
   auto head = [&](const std::string& name) {
     f.out() << (first ? "" : ",") << name;
     first = false;
+  };
+  auto number = [&](double x) {
+    std::ostringstream os;
+    os.precision(f.out().precision());
+    os << x;
+    return os.str();
   };
   for (size_t k = 1; k < columns_.size(); ++k) {
     const std::string base = columns_[k].substr(0, columns_[k].find('['));
     const ColumnStats st = stats(int(k), from_time);
     head(base + "_mean");
     head(base + "_std");
-    values.push_back(st.mean);
-    values.push_back(st.std);
+    // A column never measured in the window (only placeholders) has no mean.
+    values.push_back(st.samples > 0 ? number(st.mean) : "");
+    values.push_back(st.samples > 0 ? number(st.std) : "");
   }
   head("samples");
-  values.push_back(double(stats(0, from_time).samples));
+  values.push_back(number(double(stats(0, from_time).samples)));
   for (const auto& [name, value] : extra) {
     head(name);
-    values.push_back(value);
+    values.push_back(number(value));
   }
   f.out() << "\n";
   for (size_t k = 0; k < values.size(); ++k) f.out() << (k ? "," : "") << values[k];

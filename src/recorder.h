@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,7 @@ class Recorder : public Observer {
  private:
   std::vector<std::unique_ptr<Observable>> observables_;
   std::vector<std::string> columns_;
+  std::vector<std::optional<double>> placeholder_;  // per column (observable.h)
   std::vector<std::vector<double>> rows_;
   long every_ = 0;
   double interval_ = 0.0;

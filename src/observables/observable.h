@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,10 @@ class Observable {
   // Column names with their unit in brackets, e.g. "eta[1]", "n_trap_A[rods]".
   virtual std::vector<std::string> columns(const Sim&) const = 0;
   virtual void start(const Sim&) {}
+  // Per column, the value that means "not measured in this sample" (the
+  // tilt of a trap half without rods), which means and spreads leave out;
+  // empty: every value counts.
+  virtual std::vector<std::optional<double>> placeholders(const Sim&) const { return {}; }
   // Appends one value per column.
   virtual void sample(const Sim&, double interval, std::vector<double>& out) = 0;
   // What it remembers between samples (checkpoints).

@@ -39,6 +39,9 @@ class TrapOrderSeries : public Observable {
   std::vector<std::string> columns(const Sim&) const override {
     return {"trap_nematic[1]", "trap_smectic[1]", "trap_tilt[deg]"};
   }
+  std::vector<std::optional<double>> placeholders(const Sim&) const override {
+    return {std::nullopt, std::nullopt, -1.0};  // the tilt: a half holds too few rods
+  }
   void sample(const Sim& sim, double, std::vector<double>& out) override {
     const TrapOrder o = measure_trap_order(sim);
     out.push_back(o.nematic);

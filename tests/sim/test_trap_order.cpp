@@ -115,6 +115,34 @@ TEST(TrapOrder, EmptyTrapGivesPlaceholdersInTheTimeSeries) {
     for (double x : row) EXPECT_TRUE(std::isfinite(x));
 }
 
+TEST(TrapOrder, PlaceholdersAreLeftOutOfMeans) {
+  // The trap starts empty: the first samples' tilt is the placeholder -1,
+  // later ones are angles; the mean is over the measured samples only.
+  Sim sim(scene_from({"--duration", "30", "--output.sample-every", "1"}));
+  sim.run_for(30.0);
+  const auto& rec = sim.recorder();
+  const int tilt = rec.column("trap_tilt");
+  double sum = 0.0;
+  int measured = 0, placeholders = 0;
+  for (const auto& row : rec.rows()) {
+    if (row[size_t(tilt)] == -1.0) {
+      ++placeholders;
+    } else {
+      sum += row[size_t(tilt)];
+      ++measured;
+    }
+  }
+  ASSERT_GT(placeholders, 0);
+  ASSERT_GT(measured, 0);
+  const auto st = rec.stats(tilt, 0.0);
+  EXPECT_EQ(st.samples, measured);
+  EXPECT_NEAR(st.mean, sum / measured, 1e-12);
+  // Only placeholders in the window: no mean at all, not -1.
+  Sim empty(scene_from({"--trap.theta", "60", "--count", "30", "--output.sample-every", "0.5"}));
+  empty.run_for(1.0);
+  EXPECT_EQ(empty.recorder().stats(empty.recorder().column("trap_tilt"), 0.0).samples, 0);
+}
+
 TEST(TrapOrder, NoColumnsWithoutATrap) {
   Sim sim(scene_from({"--trap.enabled", "false", "--count", "10"}));
   EXPECT_LT(sim.recorder().column("trap_smectic"), 0);
