@@ -78,7 +78,7 @@ if(ABRODS_BUILD_PYTHON)
     execute_process(COMMAND ${PYTHON_EXECUTABLE} -c
                     "import sysconfig; print(sysconfig.get_path('platlib', 'posix_prefix', {'platbase': ''}).lstrip('/'))"
                     OUTPUT_VARIABLE ABRODS_PYTHON_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
-    install(TARGETS abrods_python LIBRARY DESTINATION ${ABRODS_PYTHON_DIR})
+    install(TARGETS abrods_python LIBRARY DESTINATION ${ABRODS_PYTHON_DIR} COMPONENT python)
   else()
     message(STATUS "pybind11 not found: the Python module is not built (apt install pybind11-dev)")
   endif()
