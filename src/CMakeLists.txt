@@ -75,8 +75,10 @@ if(ABRODS_BUILD_PYTHON)
     set_target_properties(abrods_python PROPERTIES OUTPUT_NAME abrods
                           LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
     target_link_libraries(abrods_python PRIVATE abrods_core)
+    # Relative to the install prefix: Debian's python3 reads lib/python3.X/dist-packages
+    # under /usr/local (not site-packages); elsewhere the interpreter's own layout.
     execute_process(COMMAND ${PYTHON_EXECUTABLE} -c
-                    "import sysconfig; print(sysconfig.get_path('platlib', 'posix_prefix', {'platbase': ''}).lstrip('/'))"
+                    "import sysconfig as s; v = s.get_python_version(); print(f'lib/python{v}/dist-packages' if 'dist-packages' in s.get_path('platlib') else s.get_path('platlib', 'posix_prefix', {'platbase': ''}).lstrip('/'))"
                     OUTPUT_VARIABLE ABRODS_PYTHON_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
     install(TARGETS abrods_python LIBRARY DESTINATION ${ABRODS_PYTHON_DIR} COMPONENT python)
   else()
