@@ -1,0 +1,57 @@
+#!/usr/bin/python3
+"""Experiment (h): eta over the last third of each run (the summary's
+eta_mean; the sweep's --output.average-last is 1/3), per accuracy setting and
+angle, mean and standard error over seeds, and whether each finer setting
+agrees with the default within its errors (|difference| < 2 combined SE).
+
+  bench/experiments/summarize_convergence.py [docs/data/sweeps]
+"""
+import csv
+import glob
+import math
+import os
+import sys
+from collections import defaultdict
+
+SETTINGS = ["default", "substeps48", "dt001"]
+
+
+def main():
+    data = sys.argv[1] if len(sys.argv) > 1 else os.path.join("docs", "data", "sweeps")
+    eta = defaultdict(lambda: defaultdict(list))  # setting -> theta -> [eta per seed]
+    for s in SETTINGS:
+        for path in glob.glob(os.path.join(data, f"conv_{s}.d", "*.csv")):
+            with open(path) as f:
+                row = next(csv.DictReader(f))
+            eta[s][float(row["trap.theta"])].append(float(row["eta_mean"]))
+    thetas = sorted({t for s in eta for t in eta[s]})
+    if not thetas:
+        print(f"summarize_convergence: no runs under {data}/conv_*.d", file=sys.stderr)
+        return 2
+
+    def stat(xs):
+        m = sum(xs) / len(xs)
+        se = math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1) / len(xs)) if len(xs) > 1 else float("nan")
+        return m, se
+
+    print("| θ | " + " | ".join(f"{s}: η (seeds)" for s in SETTINGS) + " | agree with default |")
+    print("| --- |" + " --- |" * (len(SETTINGS) + 1))
+    for t in thetas:
+        cells, agree = [], []
+        base = stat(eta["default"][t]) if eta["default"][t] else None
+        for s in SETTINGS:
+            xs = eta[s][t]
+            if not xs:
+                cells.append("–")
+                continue
+            m, se = stat(xs)
+            cells.append(f"{m:.3f} ± {se:.3f} ({len(xs)})" if len(xs) > 1 else f"{m:.3f} (1)")
+            if s != "default" and base and len(xs) > 1 and len(eta["default"][t]) > 1:
+                z = abs(m - base[0]) / math.hypot(se, base[1]) if math.hypot(se, base[1]) > 0 else 0.0
+                agree.append(f"{s} {'yes' if z < 2 else 'no'} (z {z:.1f})")
+        print(f"| {t:g}° | " + " | ".join(cells) + " | " + ("; ".join(agree) or "too few seeds") + " |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
