@@ -19,12 +19,15 @@ KeyGroup rod_shape_keys() {
                   "rod outline: tapered (linear taper); bullet (full width, then a nose); "
                   "stepped; rounded (the paper's simulated rod: shrinking discs, as their "
                   "rounded hull); rt (the R&T rod: 3.5 mm, stepped)")
-          .to_species([](SpeciesDef& s, const KeyValue& v) {
-            if (v.text == "rt")
-              s.shape = rt_rod_shape();
-            else
-              s.shape.kind = v.text;
-          }),
+          .to_species(
+              [](SpeciesDef& s, const KeyValue& v) {
+                if (v.text == "rt")
+                  s.shape = rt_rod_shape();
+                else
+                  s.shape.kind = v.text;
+              },
+              // rt is a preset: it reads back as its outline and sizes.
+              [](const SpeciesDef& s) { return s.shape.kind; }),
       Key::number("length", "cm", "", "rod length (unset: the shape's own, 0.45; rt 0.35)")
           .range(0.01, 10)
           .to(&SpeciesDef::shape, &RodShapeDef::length_cm),

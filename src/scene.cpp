@@ -127,6 +127,40 @@ void check_species_name(const std::string& n) {
 
 }  // namespace
 
+std::string scene_ini(const Scene& sc) {
+  // Top-level keys first, then one section per key group prefix, then one
+  // per species: the layout of models/*.ini.
+  std::ostringstream top;
+  std::map<std::string, std::ostringstream> sections;
+  std::vector<std::string> order;
+  for (const auto& g : scene_key_groups())
+    for (const auto& k : g.keys) {
+      const std::string v = k.text_of(sc);
+      if (v.empty()) continue;
+      const auto dot = k.name().find('.');
+      if (dot == std::string::npos) {
+        top << k.name() << " = " << v << "\n";
+        continue;
+      }
+      const std::string sec = k.name().substr(0, dot);
+      if (!sections.count(sec)) order.push_back(sec);
+      sections[sec] << k.name().substr(dot + 1) << " = " << v << "\n";
+    }
+  std::ostringstream out;
+  out << "# The resolved scene (abrods --print-scene): every key's value, defaults included.\n"
+      << top.str();
+  for (const auto& sec : order) out << "\n[" << sec << "]\n" << sections[sec].str();
+  for (const auto& s : sc.species) {
+    out << "\n[" << s.name << "]\n";
+    for (const auto& g : species_key_groups())
+      for (const auto& k : g.keys) {
+        const std::string v = k.text_of(s);
+        if (!v.empty()) out << k.name() << " = " << v << "\n";
+      }
+  }
+  return out.str();
+}
+
 SpeciesDef species_defaults(const std::string& name) {
   SpeciesDef s;
   apply_level(s, species_key_groups(), nullptr, true);
@@ -230,6 +264,8 @@ void print_help() {
          "  --resume FILE                   continue the run saved in a checkpoint\n"
          "                                  (output.checkpoint); --duration, --threads and\n"
          "                                  --output.* may be given again\n"
+         "  --print-scene                   print the resolved scene as an INI file (every\n"
+         "                                  key, defaults included) and exit\n"
          "  --list-keys [--format F]        every key with unit, default, range and help:\n"
          "                                  F = text (this list), json, markdown\n\n";
   // The built-in scene's own settings, read from it so that they cannot drift.
@@ -273,7 +309,7 @@ Scene resume_scene(const std::string& checkpoint, const std::vector<KeySetting>&
 std::optional<Scene> parse_scene(int argc, const char* const argv[]) {
   std::vector<KeySetting> settings;
   std::optional<std::string> config, lammps, resume;
-  bool quiet = false, list = false;
+  bool quiet = false, list = false, print = false;
   std::string format = "text";
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -291,6 +327,10 @@ std::optional<Scene> parse_scene(int argc, const char* const argv[]) {
     }
     if (a == "--list-keys") {
       list = true;
+      continue;
+    }
+    if (a == "--print-scene") {
+      print = true;
       continue;
     }
     if (a == "-c") a = "--config";
@@ -341,6 +381,10 @@ std::optional<Scene> parse_scene(int argc, const char* const argv[]) {
   }
   sc.output.quiet = quiet;
   if (lammps) sc.export_lammps = *lammps;
+  if (print) {
+    std::cout << scene_ini(sc);
+    return std::nullopt;
+  }
   return sc;
 }
 

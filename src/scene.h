@@ -142,6 +142,8 @@ extern const char* const kDefaultSceneIni;
 Scene build_scene(const std::string& ini, const std::string& source,
                   const std::vector<KeySetting>& settings,
                   const std::string& settings_source = "command line");
+// The scene as an INI text that reads back to it: every key's value.
+std::string scene_ini(const Scene& scene);
 // A species of this name with every key at its default.
 SpeciesDef species_defaults(const std::string& name);
 // The scene of a checkpoint, to resume it; settings may only change the

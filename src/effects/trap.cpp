@@ -78,6 +78,7 @@ KeyGroup trap_keys() {
       Key::number("trap.theta", "degrees", "", "V-trap opening angle; no trap unless given")
           .above(0.0)
           .below(180.0)
+          .unset_at(0.0)
           .to(&Scene::trap, &TrapDef::theta_deg),
       Key::flag("trap.enabled", "true", "false: drop the scene's trap")
           .to(&Scene::trap, &TrapDef::enabled),

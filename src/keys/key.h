@@ -26,6 +26,10 @@ struct SceneError : std::runtime_error {
 };
 [[noreturn]] void scene_fail(const std::string& message);
 
+// The shortest decimal text that reads back as exactly v (8.685, not
+// 8.6850000000000005), for messages and defaults.
+std::string number_text(double v);
+
 // A value as read: what kind is filled depends on the key's type.
 struct KeyValue {
   double number = 0.0;
@@ -99,8 +103,15 @@ class Key {
 
   // Where the value goes when storing it is more than an assignment (a
   // preset that resets other fields).
-  Key& to_species(std::function<void(SpeciesDef&, const KeyValue&)> set) {
+  Key& to_species(std::function<void(SpeciesDef&, const KeyValue&)> set,
+                  std::function<std::string(const SpeciesDef&)> get) {
     set_species_ = std::move(set);
+    get_species_ = std::move(get);
+    return *this;
+  }
+  // A field value that means "not given" (trap.theta's 0): read back as unset.
+  Key& unset_at(double v) {
+    unset_ = v;
     return *this;
   }
 
@@ -126,6 +137,13 @@ class Key {
   KeyValue parse(const std::string& flag, const std::string& text) const;
   void apply(Scene& scene, const KeyValue& v) const;
   void apply(SpeciesDef& species, const KeyValue& v) const;
+  // The value a scene holds, as text that reads back to it ("" = unset);
+  // keys set through a custom setter (a preset) have no text.
+  std::string text_of(const Scene& scene) const {
+    const std::string t = get_scene_ ? get_scene_(scene) : "";
+    return unset_ && t == number_text(*unset_) ? "" : t;
+  }
+  std::string text_of(const SpeciesDef& s) const { return get_species_ ? get_species_(s) : ""; }
 
  private:
   Key(std::string name, Type type, std::string unit, std::string def, std::string help)
@@ -142,12 +160,17 @@ class Key {
 
   std::string name_, unit_, default_, help_, note_, set_;
   Type type_;
-  std::optional<double> lo_, hi_;
+  std::optional<double> lo_, hi_, unset_;
   bool lo_open_ = false, hi_open_ = false;
   std::vector<std::pair<std::string, double>> words_;
   std::vector<std::string> choices_;
   std::function<void(Scene&, const KeyValue&)> set_scene_;
   std::function<void(SpeciesDef&, const KeyValue&)> set_species_;
+  std::function<std::string(const Scene&)> get_scene_;
+  std::function<std::string(const SpeciesDef&)> get_species_;
+
+  template <class T>
+  static std::string shown(const T& v, const std::vector<std::pair<std::string, double>>& words);
 };
 
 template <class T>
@@ -179,11 +202,35 @@ Key& Key::bind(std::function<T&(Root&)> field) {
                                               : (type_ == Type::kText || type_ == Type::kChoice);
   if (!fits) throw std::logic_error("key " + name_ + ": its type does not fit its field");
   auto set = [field](Root& r, const KeyValue& v) { assign(field(r), v); };
-  if constexpr (std::is_same_v<Root, Scene>)
+  // Reading back goes through the same accessor, which only reads here.
+  auto get = [words = words_, field](const Root& r) {
+    return shown(field(const_cast<Root&>(r)), words);
+  };
+  if constexpr (std::is_same_v<Root, Scene>) {
     set_scene_ = set;
-  else
+    get_scene_ = get;
+  } else {
     set_species_ = set;
+    get_species_ = get;
+  }
   return *this;
+}
+
+template <class T>
+std::string Key::shown(const T& v, const std::vector<std::pair<std::string, double>>& words) {
+  if constexpr (std::is_same_v<T, std::optional<double>> || std::is_same_v<T, std::optional<int>>) {
+    return v ? shown(*v, words) : std::string();
+  } else if constexpr (std::is_same_v<T, double>) {
+    for (const auto& w : words)
+      if (w.second == v || (std::isinf(w.second) && std::isinf(v))) return w.first;
+    return number_text(v);
+  } else if constexpr (std::is_same_v<T, bool>) {
+    return v ? "true" : "false";
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    return v;
+  } else {
+    return std::to_string(v);
+  }
 }
 
 // The keys of one thing (an effect, the box, an output), with the checks
@@ -200,9 +247,5 @@ struct KeyGroup {
   // What follows from the keys once all are read (run before the checks).
   std::function<void(Scene&)> finish;
 };
-
-// The shortest decimal text that reads back as exactly v (8.685, not
-// 8.6850000000000005), for messages and defaults.
-std::string number_text(double v);
 
 }  // namespace abrods

@@ -228,6 +228,10 @@ PYBIND11_MODULE(abrods, m) {
                                for (const auto& sp : s.scene.species) names.push_back(sp.name);
                                return names;
                              })
+      .def_property_readonly(
+          "ini", [](const PyScene& s) { return scene_ini(s.scene); },
+          "The resolved scene as an INI text (every key, defaults included), as "
+          "abrods --print-scene writes it.")
       .def_property_readonly("dt", [](const PyScene& s) { return s.scene.dt; })
       .def_property_readonly("duration", [](const PyScene& s) { return s.scene.duration; })
       .def_property_readonly("seed", [](const PyScene& s) { return s.scene.seed; })

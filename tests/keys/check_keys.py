@@ -81,5 +81,27 @@ class KeyTables(unittest.TestCase):
         self.assertIn("--species", out)
 
 
+    def test_the_printed_scene_reads_back_to_the_same_run(self):
+        import tempfile
+        keys = ["--species", "A,RT", "--RT.count", "40", "--A.epsilon", "0.3",
+                "--A.kick-persistence", "friction", "--RT.run-time", "2", "--trap.theta", "75",
+                "--box.type", "square", "--contact.hertz", "100", "--seed", "7"]
+        first = subprocess.run([BINARY, "--print-scene", *keys], capture_output=True, text=True)
+        self.assertEqual(first.returncode, 0, first.stderr)
+        with tempfile.TemporaryDirectory() as d:
+            ini = os.path.join(d, "s.ini")
+            with open(ini, "w") as f:
+                f.write(first.stdout)
+            again = subprocess.run([BINARY, "--print-scene", "--config", ini], capture_output=True,
+                                   text=True)
+            self.assertEqual(again.returncode, 0, again.stderr)
+            self.assertEqual(again.stdout, first.stdout)
+            a, b = os.path.join(d, "a.csv"), os.path.join(d, "b.csv")
+            self.assertEqual(abrods("--duration", "3", *keys, "--output.timeseries", a)[0], 0)
+            self.assertEqual(abrods("--config", ini, "--duration", "3", "--output.timeseries", b)[0],
+                             0)
+            with open(a) as fa, open(b) as fb:
+                self.assertEqual(fa.read(), fb.read())
+
 if __name__ == "__main__":
     unittest.main()
