@@ -59,6 +59,14 @@ class CheckpointIn {
     v.resize(size(uint64_t(1) << 32));
     for (T& x : v) get(x);
   }
+  // Per-rod state: refused unless it has as many entries as `v` has now
+  // (the rods of the scene being resumed).
+  template <class T>
+  void get_same_size(std::vector<T>& v) {
+    const size_t n = v.size();
+    get(v);
+    if (v.size() != n) fail("its rods do not match the scene's");
+  }
   template <class T>
   T get() {
     T v;

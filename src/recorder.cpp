@@ -74,17 +74,14 @@ void Recorder::finish(const Sim& sim) {
 
 void Recorder::save(CheckpointOut& out) const {
   for (const auto& o : observables_) o->save(out);
-  out.put(uint64_t(rows_.size()));
-  for (const auto& r : rows_) out.put(r);
+  out.put(rows_);
 }
 
 void Recorder::load(CheckpointIn& in) {
   for (const auto& o : observables_) o->load(in);
-  rows_.resize(in.size(uint64_t(1) << 32));
-  for (auto& r : rows_) {
-    in.get(r);
+  in.get(rows_);
+  for (const auto& r : rows_)
     if (r.size() != columns_.size()) in.fail("its time series has other columns than this scene's");
-  }
 }
 
 int Recorder::column(const std::string& name) const {

@@ -69,8 +69,7 @@ Sim::Sim(const Scene& scene)
     CheckpointIn in(resume, scene_.resume);
     load_state(in);  // rods, then the effects' and observers' state
   } else {
-    engine_ = std::make_unique<Engine>(engine_def());
-    for (const auto& s : statics_) engine_->add_static(s);
+    new_engine();
     place_rods(*this);
     // Memory locality for Box2D (spatial_order.cpp); rod ids do not change.
     order_rods_spatially(*this);
@@ -84,10 +83,14 @@ Sim::Sim(const Scene& scene)
   }
 }
 
-void Sim::rebuild_engine() {
-  const Rods saved = rods_;
+void Sim::new_engine() {
   engine_ = std::make_unique<Engine>(engine_def());
   for (const auto& s : statics_) engine_->add_static(s);
+}
+
+void Sim::rebuild_engine() {
+  const Rods saved = rods_;
+  new_engine();
   for (size_t i = 0; i < saved.size(); ++i) {
     engine_->add_rod(shape_of(int(i)), saved.position[i], saved.angle[i]);
     engine_->restore(int(i), {}, 0.0, saved.image[i]);

@@ -123,6 +123,8 @@ class Sim {
   void build_species();
   EngineDef engine_def() const;
   void load_state(CheckpointIn& in);
+  // An engine with the static geometry and no rods.
+  void new_engine();
   // A new engine made from the rods' state alone (after a checkpoint).
   void rebuild_engine();
 

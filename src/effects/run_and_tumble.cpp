@@ -85,11 +85,7 @@ class RunAndTumble : public NoiseEffect {
   }
 
   void save(CheckpointOut& out) const override { out.put(rods_); }
-  void load(CheckpointIn& in) override {
-    const size_t n = rods_.size();
-    in.get(rods_);
-    if (rods_.size() != n) in.fail("its rods do not match the scene's");
-  }
+  void load(CheckpointIn& in) override { in.get_same_size(rods_); }
 
  private:
   struct State {

@@ -106,7 +106,7 @@ class Key {
   Key& to_species(std::function<void(SpeciesDef&, const KeyValue&)> set,
                   std::function<std::string(const SpeciesDef&)> get) {
     set_species_ = std::move(set);
-    get_species_ = std::move(get);
+    get_species_ = [get = std::move(get)](const SpeciesDef& s, const auto&) { return get(s); };
     return *this;
   }
   // A field value that means "not given" (trap.theta's 0): read back as unset.
@@ -140,10 +140,11 @@ class Key {
   // The value a scene holds, as text that reads back to it ("" = unset);
   // keys set through a custom setter (a preset) have no text.
   std::string text_of(const Scene& scene) const {
-    const std::string t = get_scene_ ? get_scene_(scene) : "";
-    return unset_ && t == number_text(*unset_) ? "" : t;
+    return unless_unset(get_scene_ ? get_scene_(scene, words_) : "");
   }
-  std::string text_of(const SpeciesDef& s) const { return get_species_ ? get_species_(s) : ""; }
+  std::string text_of(const SpeciesDef& s) const {
+    return unless_unset(get_species_ ? get_species_(s, words_) : "");
+  }
 
  private:
   Key(std::string name, Type type, std::string unit, std::string def, std::string help)
@@ -166,11 +167,16 @@ class Key {
   std::vector<std::string> choices_;
   std::function<void(Scene&, const KeyValue&)> set_scene_;
   std::function<void(SpeciesDef&, const KeyValue&)> set_species_;
-  std::function<std::string(const Scene&)> get_scene_;
-  std::function<std::string(const SpeciesDef&)> get_species_;
+  // Given the key's words at the time of reading (a row may add them after .to()).
+  using Words = std::vector<std::pair<std::string, double>>;
+  std::function<std::string(const Scene&, const Words&)> get_scene_;
+  std::function<std::string(const SpeciesDef&, const Words&)> get_species_;
 
   template <class T>
-  static std::string shown(const T& v, const std::vector<std::pair<std::string, double>>& words);
+  static std::string shown(const T& v, const Words& words);
+  std::string unless_unset(std::string t) const {
+    return unset_ && t == number_text(*unset_) ? "" : t;
+  }
 };
 
 template <class T>
@@ -203,7 +209,7 @@ Key& Key::bind(std::function<T&(Root&)> field) {
   if (!fits) throw std::logic_error("key " + name_ + ": its type does not fit its field");
   auto set = [field](Root& r, const KeyValue& v) { assign(field(r), v); };
   // Reading back goes through the same accessor, which only reads here.
-  auto get = [words = words_, field](const Root& r) {
+  auto get = [field](const Root& r, const Words& words) {
     return shown(field(const_cast<Root&>(r)), words);
   };
   if constexpr (std::is_same_v<Root, Scene>) {
@@ -217,7 +223,7 @@ Key& Key::bind(std::function<T&(Root&)> field) {
 }
 
 template <class T>
-std::string Key::shown(const T& v, const std::vector<std::pair<std::string, double>>& words) {
+std::string Key::shown(const T& v, const Words& words) {
   if constexpr (std::is_same_v<T, std::optional<double>> || std::is_same_v<T, std::optional<int>>) {
     return v ? shown(*v, words) : std::string();
   } else if constexpr (std::is_same_v<T, double>) {

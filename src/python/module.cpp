@@ -90,13 +90,18 @@ auto refusing(F f) {
   }
 }
 
+// The keywords as settings. A script reports for itself: the end-of-run
+// lines only if asked for (output_report=True).
+std::vector<KeySetting> settings_of(const py::kwargs& keys) {
+  std::vector<KeySetting> settings{{"output.report", "false"}};
+  for (const auto& [k, v] : keys) settings.push_back({key_of_keyword(py::str(k)), value_text(v)});
+  return settings;
+}
+
 PyScene make_scene(const std::optional<std::string>& path, const py::kwargs& keys) {
   return refusing([&] {
     PyScene s;
-    // A script reports for itself: the end-of-run lines only if asked for.
-    s.settings.push_back({"output.report", "false"});
-    for (const auto& [k, v] : keys)
-      s.settings.push_back({key_of_keyword(py::str(k)), value_text(v)});
+    s.settings = settings_of(keys);
     if (path) {
       s.path = *path;
       s.scene = build_scene(read_scene_file(*path), *path, s.settings);
@@ -390,12 +395,9 @@ PYBIND11_MODULE(abrods, m) {
       "resume",
       [](const std::string& path, const py::kwargs& keys) {
         return refusing([&] {
-          std::vector<KeySetting> settings{{"output.report", "false"}};
-          for (const auto& [k, v] : keys)
-            settings.push_back({key_of_keyword(py::str(k)), value_text(v)});
           PyScene s;
-          s.scene = resume_scene(path, settings);
-          s.settings = settings;
+          s.settings = settings_of(keys);
+          s.scene = resume_scene(path, s.settings);
           return PySimulation(s);
         });
       },
