@@ -236,6 +236,11 @@ void PeriodicImages::wrap(int i, int wx, int wy) {
     g.sx -= wx;
     g.sy -= wy;
   }
+  // The old body lies -w box lengths from the new one (not w - w = 0: a ghost
+  // with no shift would sit on the rod, double its contacts and never be
+  // dropped).
+  gs[k].sx = -wx;
+  gs[k].sy = -wy;
   // The new real body keeps the rod's damping; the roles (and joints) are
   // set again from scratch.
   if (tied_[size_t(i)]) {
