@@ -225,12 +225,14 @@ def walls(ctx):
     return out
 
 
-# (dt, substeps, contact hertz, length units); v3's defaults are 0.01, 16, auto, 10.
+# (dt, substeps, contact hertz, length units); the defaults are 0.02, 24, auto, 10.
 WP_GRID = ([(0.01, ss, "auto", 10) for ss in (4, 8, 16, 32)] +
-           [(0.02, ss, "auto", 10) for ss in (4, 8, 16, 32)] +
-           [(0.01, 16, "auto", lu) for lu in (1, 4)] + [(0.01, 4, "auto", lu) for lu in (1, 4)] +
+           [(0.02, ss, "auto", 10) for ss in (4, 8, 16, 24, 32)] +
+           # Length units 1 put the speculative distance at 0.02 mm: the step
+           # bound then allows dt <= 0.0029 s at v = 0.34 cm/s.
+           [(0.0025, 16, "auto", 1), (0.01, 16, "auto", 4), (0.0025, 4, "auto", 1), (0.01, 4, "auto", 4)] +
            [(0.01, 16, "60", 10), (0.02, 8, "25", 10)])
-WP_ETA = [(0.01, 16, "auto", 10), (0.02, 8, "auto", 10), (0.02, 4, "auto", 10), (0.01, 4, "auto", 1)]
+WP_ETA = [(0.01, 16, "auto", 10), (0.02, 8, "auto", 10), (0.02, 4, "auto", 10), (0.0025, 4, "auto", 1)]
 
 
 def wp_flags(dt, ss, hz, lu):
@@ -243,7 +245,7 @@ def work_precision(ctx):
     run per setting; the 2.4.1 build at dt 0.01 and 0.02 (8/3 iterations) as
     the reference points. eta over t >= 150 s of a 300 s run (one seed) for
     a few settings and the 2.4.1 default. dt 0.04 is above abrods' bound at
-    v 0.34 cm/s (0.0206 s) and is left out."""
+    v 0.34 cm/s (0.0294 s at length units 10) and is left out."""
     warm, meas = (0.2, 0.2) if ctx.quick else (120, 20)
     grid = WP_GRID[:2] if ctx.quick else WP_GRID
     # Rows are kept in a partial CSV as they come, and a rerun resumes from it
