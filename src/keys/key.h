@@ -174,7 +174,7 @@ class Key {
 
   template <class T>
   static std::string shown(const T& v, const Words& words);
-  std::string unless_unset(std::string t) const {
+  std::string unless_unset(const std::string& t) const {
     return unset_ && t == number_text(*unset_) ? "" : t;
   }
 };

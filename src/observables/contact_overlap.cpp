@@ -8,18 +8,20 @@
 
 namespace abrods {
 
-double OverlapStats::quantile(double q) const {
-  return depths.empty() ? 0.0 : depths[size_t(q * double(depths.size() - 1))];
+double OverlapStats::quantile_of(const std::vector<double>& sorted, double q) {
+  return sorted.empty() ? 0.0 : sorted[size_t(q * double(sorted.size() - 1))];
 }
 
 OverlapStats measure_overlaps(const Sim& sim) {
   OverlapStats s;
   for (const ContactPoint& c : sim.engine().contacts()) {
     s.depths.push_back(c.depth);
+    if (c.through_image) s.seam_depths.push_back(c.depth);
     double& deepest = c.rod_rod ? s.rod_rod_max : s.fixed_max;
     deepest = std::max(deepest, c.depth);
   }
   std::sort(s.depths.begin(), s.depths.end());
+  std::sort(s.seam_depths.begin(), s.seam_depths.end());
   return s;
 }
 

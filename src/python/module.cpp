@@ -380,9 +380,13 @@ PYBIND11_MODULE(abrods, m) {
             d["touching"] = o.depths.size();
             d["p90_mm"] = 10.0 * units::to_cm(o.quantile(0.9));
             d["max_mm"] = 10.0 * units::to_cm(o.quantile(1.0));
+            d["seam_touching"] = o.seam_depths.size();
+            d["seam_p90_mm"] = 10.0 * units::to_cm(o.seam_quantile(0.9));
+            d["seam_max_mm"] = 10.0 * units::to_cm(o.seam_quantile(1.0));
             return d;
           },
-          "Contact overlap at the exact current poses.")
+          "Contact overlap at the exact current poses: all touching points, and those of pairs "
+          "that meet across a periodic seam (seam_*).")
       .def("__getattr__", [](const PySimulation& s, const std::string& name) {
         const auto& cols = s.sim().recorder().columns();
         for (size_t c = 0; c < cols.size(); ++c)

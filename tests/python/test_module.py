@@ -103,6 +103,20 @@ def test_angles_are_a_view_and_poses_can_be_set():
         sim.positions = np.zeros((3, 2))
 
 
+def test_overlap_splits_out_the_seams():
+    # Pairs meet across seams only in a periodic box, and they are some of all
+    # touching points, no deeper than the deepest.
+    def dense(box):
+        sim = abrods.Simulation(abrods.Scene(trap_enabled=False, box_side=4, area_fraction=0.4,
+                                             tau=1, placement="lattice", dt=0.01, box_type=box))
+        sim.run(2)
+        return sim.overlap
+    p, w = dense("periodic"), dense("square")
+    assert 0 < p["seam_touching"] < p["touching"]
+    assert 0 < p["seam_max_mm"] <= p["max_mm"]
+    assert w["touching"] > 0 and w["seam_touching"] == 0 and w["seam_max_mm"] == 0
+
+
 def test_checkpoint_resumes_exactly(tmp_path):
     scene = abrods.Scene(trap_theta=90, seed=4, duration=6)
     whole = abrods.Simulation(scene)
