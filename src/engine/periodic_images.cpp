@@ -1,5 +1,6 @@
 #include "engine/periodic_images.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace abrods {
@@ -26,6 +27,7 @@ void PeriodicImages::clear() {
     for (auto& g : gs) b2DestroyBody(g.body);  // destroys the joint too
     gs.clear();
   }
+  std::fill(tied_.begin(), tied_.end(), 0);  // the rods' bodies are made anew, untied
 }
 
 size_t PeriodicImages::ghost_count() const {
