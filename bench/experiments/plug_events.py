@@ -1,0 +1,134 @@
+#!/usr/bin/python3
+"""Fills and escapes of the trap, run by run: the all-or-nothing reading of
+the time series that abrods-sweep --timeseries keeps (NAME.ts.csv.gz).
+
+A run's trap counts as *filled* at a sample when eta >= --filled-min (0.1 by
+default, as abrods-thetac's), *empty* when eta < --empty-max (0.02). An
+*escape* is a filled stretch followed by an empty one, a *fill* the reverse;
+samples in between change nothing (hysteresis, so that a plug losing a few
+rods is not counted). Per run: eta at the end, filled at the end, fills,
+escapes, the fraction of the last third spent filled, and the last time eta
+changed by more than --rods rods' worth (a frozen plug stops changing). Per
+workdir and parameter point (seeds pooled): runs filled at the end out of
+all, with a 95 % Wilson interval, and the escapes per filled hour.
+
+  bench/experiments/plug_events.py docs/data/sweeps/conv_default.d --out docs/data/sweeps/conv_default_events.csv
+"""
+import argparse
+import csv
+import glob
+import gzip
+import math
+import os
+import sys
+
+
+def params_of(name):
+    base = os.path.basename(name)[:-len(".ts.csv.gz")]
+    return dict(kv.split("=", 1) for kv in base.split(","))
+
+
+def wilson(k, n, z=1.96):
+    if n == 0:
+        return float("nan"), float("nan")
+    p = k / n
+    d = 1 + z * z / n
+    c = (p + z * z / (2 * n)) / d
+    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
+    return max(0.0, c - h), min(1.0, c + h)
+
+
+def events(t, x, filled_min, empty_max):
+    state, fills, escapes, filled_time = None, 0, 0, []
+    for xi in x:
+        if xi >= filled_min:
+            if state == "empty":
+                fills += 1
+            state = "filled"
+        elif xi < empty_max:
+            if state == "filled":
+                escapes += 1
+            state = "empty"
+        filled_time.append(state == "filled")
+    return fills, escapes, filled_time
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("workdir", nargs="+")
+    ap.add_argument("--filled-min", type=float, default=0.1)
+    ap.add_argument("--empty-max", type=float, default=0.02)
+    ap.add_argument("--rods", type=float, default=3.0,
+                    help="a change of eta by this many rods counts as a change")
+    ap.add_argument("--out", help="per-run CSV to write (default: none)")
+    a = ap.parse_args()
+    rows = []
+    for d in a.workdir:
+        files = sorted(glob.glob(os.path.join(d, "*.ts.csv.gz")))
+        if not files:
+            print(f"plug_events: {d}: no *.ts.csv.gz (run abrods-sweep with --timeseries)",
+                  file=sys.stderr)
+            return 2
+        for path in files:
+            with gzip.open(path, "rt") as f:
+                series = list(csv.DictReader(f))
+            t = [float(r["time[s]"]) for r in series]
+            x = [float(r["eta[1]"]) for r in series]
+            n_rest = [float(r["n_rest_A[rods]"]) if "n_rest_A[rods]" in r else float("nan")
+                      for r in series]
+            # eta per rod at rest: the run's own ratio (rod area / trap area).
+            per_rod = next((xi / ni for xi, ni in zip(x, n_rest) if ni > 0), float("nan"))
+            fills, escapes, filled = events(t, x, a.filled_min, a.empty_max)
+            end = t[-1]
+            last = [fi for ti, fi in zip(t, filled) if ti > 2 * end / 3]
+            step = a.rods * per_rod if per_rod == per_rod else 0.01
+            last_change = 0.0
+            for k in range(1, len(x)):
+                if abs(x[k] - x[k - 1]) > step:
+                    last_change = t[k]
+            p = params_of(path)
+            row = {"workdir": os.path.basename(os.path.normpath(d)), **p,
+                   "duration_s": f"{end:g}", "eta_end": f"{x[-1]:.4g}",
+                   "filled_end": str(x[-1] >= a.filled_min).lower(), "fills": fills,
+                   "escapes": escapes, "filled_fraction_last_third": f"{sum(last) / len(last):.3g}",
+                   "filled_s": f"{sum(filled) * (t[1] - t[0]):g}" if len(t) > 1 else "0",
+                   "last_change_s": f"{last_change:g}"}
+            rows.append(row)
+    if a.out:
+        fields = []
+        for r in rows:
+            fields += [k for k in r if k not in fields]
+        with open(a.out + ".tmp", "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=fields)
+            w.writeheader()
+            w.writerows(rows)
+        os.replace(a.out + ".tmp", a.out)
+    # Per point, seeds pooled.
+    groups = {}
+    for r in rows:
+        key = (r["workdir"],) + tuple((k, v) for k, v in r.items()
+                                       if k not in ("workdir", "seed", "duration_s", "eta_end",
+                                                    "filled_end", "fills", "escapes", "filled_s",
+                                                    "filled_fraction_last_third", "last_change_s"))
+        groups.setdefault(key, []).append(r)
+    print("| workdir | point | runs | filled at end (95 % Wilson) | fills | escapes | "
+          "escapes per filled hour | last change (s, per run) |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for key in sorted(groups, key=lambda k: (k[0], [float(v) if v.replace('.', '').isdigit() else v
+                                                    for _, v in k[1:]])):
+        g = groups[key]
+        k = sum(r["filled_end"] == "true" for r in g)
+        lo, hi = wilson(k, len(g))
+        hours = sum(float(r["filled_s"]) for r in g) / 3600
+        esc = sum(r["escapes"] for r in g)
+        rate = f"{esc / hours:.2g}" if hours > 0 else "-"
+        point = ", ".join(f"{k_}={v}" for k_, v in key[1:])
+        print(f"| {key[0]} | {point} | {len(g)} | {k}/{len(g)} [{lo:.2f}, {hi:.2f}] | "
+              f"{sum(r['fills'] for r in g)} | {esc} | {rate} | "
+              f"{', '.join(r['last_change_s'] for r in g)} |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
