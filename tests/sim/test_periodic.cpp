@@ -170,12 +170,13 @@ double quantile(std::vector<double> v, double q) {
 
 TEST(Periodic, DenseRunKeepsEveryRodAndSeamsOverlapLikeTheInterior) {
   auto sim = dense_run("periodic");
-  // docs/model.md states the measured depths (p90 0.005 mm inside, 0.014 mm
-  // across seams, deepest 0.33 mm among rods turning 0.14 rad per step).
+  // docs/model.md states the measured depths at the end of this run (p90
+  // 0.0066 mm, deepest 0.155 mm among rods turning 0.14 rad per step); the
+  // bounds leave about a factor two for other compilers' trajectories.
   const auto depth = abrods::measure_overlaps(*sim).depths;
   ASSERT_GT(depth.size(), 100u);
-  EXPECT_LT(quantile(depth, 0.9), 0.035) << "90th percentile overlap (mm)";
-  EXPECT_LT(depth.back(), 0.5) << "deepest overlap (mm)";
+  EXPECT_LT(quantile(depth, 0.9), 0.015) << "90th percentile overlap (mm)";
+  EXPECT_LT(depth.back(), 0.35) << "deepest overlap (mm)";
   // Pairs that meet across a seam overlap more than pairs inside, but stay
   // far below a rod width: the touching points of twenty snapshots, 0.5 s
   // apart. Measured (docs/model.md): p90 0.046 mm across seams against
