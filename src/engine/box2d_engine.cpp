@@ -265,13 +265,13 @@ double Engine::inertia(int rod) const { return impl_->inertia[size_t(rod)]; }
 void Engine::begin_step() {
   Impl& e = *impl_;
   if (def_.periodic && !e.periodic) {
-    // The margin within which a rod may touch across a seam: its reach, Box2D's
-    // speculative distance and AABB margin, and two steps' motion (measured from
-    // the body's own centre, which may stray kSlack beyond the edge).
+    // Images are made by each rod's bounding box (periodic_images.cpp): the
+    // skin is Box2D's speculative distance and AABB margin and two steps'
+    // motion.
     double reach = 0.0;
     for (const RodShape* s : e.shape) reach = std::max(reach, s->radius);
-    const double skin = (4.0 * 0.005 + 0.05) * def_.length_units;
-    e.periodic = std::make_unique<PeriodicImages>(e, reach + skin + 2.0 * def_.max_speed * def_.dt);
+    const double skin = (4.0 * 0.005 + 0.05) * def_.length_units + 2.0 * def_.max_speed * def_.dt;
+    e.periodic = std::make_unique<PeriodicImages>(e, reach, skin);
     e.periodic->resize(e.body.size());
     b2World_SetCustomFilterCallback(e.world, PeriodicImages::should_collide, nullptr);
   }

@@ -68,7 +68,11 @@ bool Engine::overlaps(const RodShape& shape, Vec2d p, double a, bool rods_too, i
   const Impl& e = *impl_;
   const auto& polys = e.polygons_of(&shape);
   const int images = def_.periodic ? 1 : 0;
-  const double r = shape.radius + 0.05;
+  // An image can touch a rod inside the box while its centre is up to both
+  // reaches beyond an edge (the rod inside may stick out that far).
+  double reach = shape.radius;
+  for (const RodShape* s : e.shape) reach = std::max(reach, s->radius);
+  const double r = shape.radius + reach + 0.05;
   for (int ix = -images; ix <= images; ++ix)
     for (int iy = -images; iy <= images; ++iy) {
       const Vec2d q{p.x + ix * def_.lx, p.y + iy * def_.ly};

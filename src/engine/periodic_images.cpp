@@ -5,8 +5,22 @@
 
 namespace abrods {
 
-PeriodicImages::PeriodicImages(Engine::Impl& e, double margin)
-    : e_(e), lx_(e.def.lx), ly_(e.def.ly), margin_on_(margin), margin_off_(margin + 0.5) {}
+// The filter keeps a pair that meets across a seam only as (rod i, image of
+// rod j) with i < j, so rod j must have its image whenever any rod could touch
+// it across the seam: whenever its centre is within two reaches (its own and
+// the other rod's, which may lie in its own margin, tip first), the skin and
+// kSlack of the edge (the other rod's body may have strayed that far beyond
+// the edge towards it: a body wraps only kSlack past it). A margin of one
+// reach, as once, let rods near a seam pass through each other
+// (test_periodic.cpp, CollisionPastTheRightEdgeMatchesInterior). The margin is
+// of the centre, not of the rod's bounding box: a box turns with the rod, and a
+// fast-turning rod would make and drop its images at every step.
+PeriodicImages::PeriodicImages(Engine::Impl& e, double reach, double skin)
+    : e_(e),
+      lx_(e.def.lx),
+      ly_(e.def.ly),
+      margin_on_(2.0 * reach + skin + kSlack),
+      margin_off_(2.0 * reach + skin + kSlack + 0.5) {}
 
 bool PeriodicImages::should_collide(b2ShapeId sa, b2ShapeId sb, void*) {
   const ShapeTag a = ShapeTag::of(sa), b = ShapeTag::of(sb);

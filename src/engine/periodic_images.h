@@ -41,7 +41,10 @@ class PeriodicImages {
  public:
   static constexpr double kSlack = 1.0;  // internal units a centre may stray beyond an edge
 
-  PeriodicImages(Engine::Impl& e, double margin);
+  // reach: the largest distance from a rod's centre to its outline; skin:
+  // what else a touch across a seam may bridge (Box2D's speculative distance
+  // and AABB margin, two steps' motion).
+  PeriodicImages(Engine::Impl& e, double reach, double skin);
   // Box2D's filter for rod pairs (thread-safe: reads shape tags only).
   static bool should_collide(b2ShapeId a, b2ShapeId b, void* context);
   // Before the integrator: images made or dropped, tied or untied, put onto
@@ -86,7 +89,7 @@ class PeriodicImages {
   void retag(b2BodyId b, bool ghost);
 
   Engine::Impl& e_;
-  double lx_, ly_, margin_on_, margin_off_;
+  double lx_, ly_, margin_on_, margin_off_;  // of a rod's centre from an edge
   std::vector<std::vector<Ghost>> ghosts_;
   std::vector<char> tied_;
 };

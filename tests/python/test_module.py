@@ -84,9 +84,10 @@ def test_arrays_shapes_units_and_eta_from_numpy():
     eta = n0 * sim.rod_areas[0] / t["area"]
     assert sim.eta[-1] == pytest.approx(eta, rel=1e-12)
     assert t["area"] == pytest.approx(0.5 * 4.5 ** 2 * math.sin(math.radians(60)))
-    # Free rods outside the trap move at about v = 0.34 cm/s (cm/s, not mm/s).
+    # Rods outside the trap that run free move at v = 0.34 cm/s (cm/s, not
+    # mm/s); many outside are slowed in clusters, so the fastest quarter.
     free = ~inside
-    assert np.median(np.hypot(*sim.velocities[free].T)) == pytest.approx(0.34, rel=0.2)
+    assert np.quantile(np.hypot(*sim.velocities[free].T), 0.75) == pytest.approx(0.34, rel=0.1)
 
 
 def test_angles_are_a_view_and_poses_can_be_set():

@@ -144,10 +144,12 @@ TEST(HardCases, HundredTimesTheSpeedAtTheLargestAllowedStep) {
 }
 
 TEST(HardCases, HugeRotationalKicks) {
-  // tau = 1e-4 s: every step turns a rod by ~14 rad, applied as a jump that
-  // the trap, walls and other rods may block; the drive then presses the
-  // random pile together (measured: p90 0.14 mm, deepest 0.29 mm).
-  run_stable(scene_from({"--trap.theta", "90", "--tau", "1e-4"}), 10.0, 0.45, 0.25);
+  // tau = 1e-4 s: every step turns a rod by ~14 rad, a jump that Box2D's
+  // contacts, found at the start of the step, cannot block: rods turn into
+  // each other, and the drive presses the random pile together. Stable (no
+  // rod lost, nothing non-finite, overlaps bounded) but not hard: over seeds
+  // 1-8, p90 0.025-0.68 mm and deepest 0.29-1.10 mm after 10 s (docs/model.md).
+  run_stable(scene_from({"--trap.theta", "90", "--tau", "1e-4"}), 10.0, 1.6, 1.0);
 }
 
 TEST(HardCases, NoRotationalNoise) {

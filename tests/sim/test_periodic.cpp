@@ -48,7 +48,7 @@ std::vector<std::vector<Pose>> trajectory(Scene sc, int steps) {
   return out;
 }
 
-void expect_same_motion(double sx, double sy) {
+void expect_same_motion(double sx, double sy, double position_tol = 2e-3) {
   const int steps = 300;  // 3 s: the rods meet at ~0.8 s, then slide apart
   const auto interior = trajectory(two_rods(0.0, 0.0), steps);
   const auto seam = trajectory(two_rods(sx, sy), steps);
@@ -65,13 +65,14 @@ void expect_same_motion(double sx, double sy) {
       // a bias toward shape A, and a ghost, made later, may be B where the
       // rod itself was A. In a mirror-symmetric collision that flips which
       // rod turns; here (one rod tilted by 0.05 rad) it changes each turn by
-      // up to 5 % (bounded at 10 %).
+      // up to 5 % (bounded at 10 %), and by up to 3e-4 rad as a contact
+      // begins (bounded at 5e-4; a contact missed for a step is 1e-3).
       double ex = b.x - a.x - dx, ey = b.y - a.y - dy;
       ex -= 40.0 * std::round(ex / 40.0);
       ey -= 40.0 * std::round(ey / 40.0);
-      ASSERT_NEAR(ex, 0.0, 2e-3) << "step " << k << " rod " << i;
-      ASSERT_NEAR(ey, 0.0, 2e-3) << "step " << k << " rod " << i;
-      ASSERT_NEAR(b.a, a.a, 2e-4 + 0.1 * std::fabs(a.a - a0[size_t(i)]))
+      ASSERT_NEAR(ex, 0.0, position_tol) << "step " << k << " rod " << i;
+      ASSERT_NEAR(ey, 0.0, position_tol) << "step " << k << " rod " << i;
+      ASSERT_NEAR(b.a, a.a, 5e-4 + 0.1 * std::fabs(a.a - a0[size_t(i)]))
           << "step " << k << " rod " << i;
       turned = std::max(turned, std::fabs(a.a - a0[i]));
     }
@@ -87,6 +88,15 @@ TEST(Periodic, CollisionAcrossHorizontalSeamMatchesInterior) {
   expect_same_motion(0.0, 2.0 - 0.015);
 }
 TEST(Periodic, CollisionAtCornerMatchesInterior) { expect_same_motion(2.0, 2.0 - 0.015); }
+// Off-centre: the rods meet past the seam, where rod 0's body has strayed
+// 0.5 mm beyond the right edge (it wraps only kSlack past it) and rod 1 is
+// 3.7 mm inside the left one. The filter keeps that pair only through rod 1's
+// image, which must exist by then: the image margin once left out the slack,
+// and the two overlapped by 0.07 mm before it appeared. Both ways round.
+// (Positions within 5 um: the two rods slide along each other for 2 s after
+// the turn, and the A/B order's small difference in the turn adds up.)
+TEST(Periodic, CollisionPastTheRightEdgeMatchesInterior) { expect_same_motion(2.21, 0.0, 5e-3); }
+TEST(Periodic, CollisionPastTheLeftEdgeMatchesInterior) { expect_same_motion(1.79, 0.0, 5e-3); }
 
 TEST(Periodic, UnwrappedPositionOfAFreeRodIsContinuous) {
   Scene sc = scene_from({"--trap.enabled", "false", "--box.side", "2", "--tau", "inf", "--count",
@@ -118,8 +128,8 @@ TEST(Periodic, ImagesExistOnlyNearASeam) {
   for (int k = 0; k < 3000; ++k) {  // 30 s: five passes through the box in x
     sim.step();
     const abrods::Vec2d c = sim.rods().position[0];
-    // 8 mm from every edge: beyond the reach of a rod (radius < 3 mm) and the
-    // hysteresis and slack of the image margin (< 5 mm).
+    // 8 mm from every edge: beyond the image margin (two reaches of < 2.7 mm,
+    // skin, slack and hysteresis: < 7.7 mm).
     const bool interior = c.x > 8.0 && c.x < 12.0 && c.y > 8.0 && c.y < 12.0;
     if (!interior) continue;
     ++interior_steps;
@@ -171,23 +181,23 @@ double quantile(std::vector<double> v, double q) {
 TEST(Periodic, DenseRunKeepsEveryRodAndSeamsOverlapLikeTheInterior) {
   auto sim = dense_run("periodic");
   // docs/model.md states the measured depths at the end of this run (p90
-  // 0.0066 mm, deepest 0.155 mm among rods turning 0.14 rad per step); the
+  // 0.0070 mm, deepest 0.25 mm among rods turning 0.14 rad per step); the
   // bounds leave about a factor two for other compilers' trajectories.
   const auto depth = abrods::measure_overlaps(*sim).depths;
   ASSERT_GT(depth.size(), 100u);
   EXPECT_LT(quantile(depth, 0.9), 0.015) << "90th percentile overlap (mm)";
   EXPECT_LT(depth.back(), 0.35) << "deepest overlap (mm)";
-  // Pairs that meet across a seam overlap more than pairs inside, but stay
-  // far below a rod width: the touching points of twenty snapshots, 0.5 s
-  // apart. Measured (docs/model.md): p90 0.046 mm across seams against
-  // 0.008 mm inside; a contact that begins within a step is solved image by
-  // image (the rod and its image are tied only from the next step on).
+  // Pairs that meet across a seam overlap a little more than pairs inside:
+  // the touching points of twenty snapshots, 0.5 s apart. Measured
+  // (docs/model.md): p90 0.014 mm across seams against 0.008 mm inside; a
+  // contact that begins within a step is solved image by image (the rod and
+  // its image are tied only from the next step on).
   std::vector<double> seam, inside;
   for (int k = 0; k < 20; ++k) {
     sim->run_for(0.5);
     for (const auto& c : sim->contacts()) (c.through_image ? seam : inside).push_back(c.depth);
   }
   ASSERT_GT(seam.size(), 100u);
-  EXPECT_LT(quantile(seam, 0.9), 0.07) << "90th percentile through images (mm)";
+  EXPECT_LT(quantile(seam, 0.9), 0.03) << "90th percentile through images (mm)";
   EXPECT_LT(quantile(inside, 0.9), 0.015) << "90th percentile inside (mm)";
 }
