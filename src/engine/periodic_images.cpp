@@ -101,7 +101,9 @@ void PeriodicImages::merge(int i) {
   bool any = false;
   for (const auto& g : ghosts_[size_t(i)]) {
     // An untied ghost feels no force and no damping: without contacts Box2D
-    // moves it to exactly c0 + h v0, turned by h w0.
+    // moves it to exactly c0 + h v0, turned by h w0. One with no contact pair
+    // at all after the step (O(1): its capacity) had none during it.
+    if (b2Body_GetContactCapacity(g.body) == 0) continue;
     const b2Transform xf = b2Body_GetTransform(g.body);
     const b2Vec2 ddc = b2Sub(xf.p, b2MulAdd(g.c0, h, g.v0));
     const float dda = float(turn_between(g.q0, xf.q)) - h * g.w0;
