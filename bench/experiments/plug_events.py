@@ -66,10 +66,10 @@ def main():
     rows = []
     for d in a.workdir:
         files = sorted(glob.glob(os.path.join(d, "*.ts.csv.gz")))
-        if not files:
-            print(f"plug_events: {d}: no *.ts.csv.gz (run abrods-sweep with --timeseries)",
+        if not files:  # a sweep not started yet: said, and left out
+            print(f"plug_events: {d}: no *.ts.csv.gz yet (abrods-sweep --timeseries writes them)",
                   file=sys.stderr)
-            return 2
+            continue
         for path in files:
             with gzip.open(path, "rt") as f:
                 series = list(csv.DictReader(f))
@@ -95,6 +95,9 @@ def main():
                    "filled_s": f"{sum(filled) * (t[1] - t[0]):g}" if len(t) > 1 else "0",
                    "last_change_s": f"{last_change:g}"}
             rows.append(row)
+    if not rows:
+        print("plug_events: no runs", file=sys.stderr)
+        return 2
     if a.out:
         fields = []
         for r in rows:
