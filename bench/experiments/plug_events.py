@@ -7,8 +7,9 @@ default, as abrods-thetac's), *empty* when eta < --empty-max (0.02). An
 *escape* is a filled stretch followed by an empty one, a *fill* the reverse;
 samples in between change nothing (hysteresis, so that a plug losing a few
 rods is not counted). Per run: eta at the end, filled at the end, fills,
-escapes, the fraction of the last third spent filled, and the last time eta
-changed by more than --rods rods' worth (a frozen plug stops changing). Per
+escapes, the fraction of the last third spent filled, the rods inside the trap
+(at rest or not) at each escape, and the last time eta changed by more than
+--rods rods' worth (a frozen plug stops changing). Per
 workdir and parameter point (seeds pooled): runs filled at the end out of
 all, with a 95 % Wilson interval, and the escapes per filled hour.
 
@@ -38,9 +39,12 @@ def wilson(k, n, z=1.96):
     return max(0.0, c - h), min(1.0, c + h)
 
 
-def events(t, x, filled_min, empty_max):
-    state, fills, escapes, filled_time = None, 0, 0, []
-    for xi in x:
+def events(x, in_trap, filled_min, empty_max):
+    """Fills, escapes, filled flag per sample, and the rods inside the trap
+    (at rest or not) at each escape: a plug that unjams in place leaves its
+    rods there when eta falls."""
+    state, fills, escapes, filled_time, left = None, 0, 0, [], []
+    for xi, ni in zip(x, in_trap):
         if xi >= filled_min:
             if state == "empty":
                 fills += 1
@@ -48,9 +52,10 @@ def events(t, x, filled_min, empty_max):
         elif xi < empty_max:
             if state == "filled":
                 escapes += 1
+                left.append(ni)
             state = "empty"
         filled_time.append(state == "filled")
-    return fills, escapes, filled_time
+    return fills, escapes, filled_time, left
 
 
 def main():
@@ -77,9 +82,11 @@ def main():
             x = [float(r["eta[1]"]) for r in series]
             n_rest = [float(r["n_rest_A[rods]"]) if "n_rest_A[rods]" in r else float("nan")
                       for r in series]
+            in_trap = [float(r["n_trap_A[rods]"]) if "n_trap_A[rods]" in r else float("nan")
+                       for r in series]
             # eta per rod at rest: the run's own ratio (rod area / trap area).
             per_rod = next((xi / ni for xi, ni in zip(x, n_rest) if ni > 0), float("nan"))
-            fills, escapes, filled = events(t, x, a.filled_min, a.empty_max)
+            fills, escapes, filled, left = events(x, in_trap, a.filled_min, a.empty_max)
             end = t[-1]
             last = [fi for ti, fi in zip(t, filled) if ti > 2 * end / 3]
             step = a.rods * per_rod if per_rod == per_rod else 0.01
@@ -93,7 +100,8 @@ def main():
                    "filled_end": str(x[-1] >= a.filled_min).lower(), "fills": fills,
                    "escapes": escapes, "filled_fraction_last_third": f"{sum(last) / len(last):.3g}",
                    "filled_s": f"{sum(filled) * (t[1] - t[0]):g}" if len(t) > 1 else "0",
-                   "last_change_s": f"{last_change:g}"}
+                   "last_change_s": f"{last_change:g}",
+                   "in_trap_at_escapes": ";".join(f"{n:g}" for n in left)}
             rows.append(row)
     if not rows:
         print("plug_events: no runs", file=sys.stderr)
@@ -113,7 +121,8 @@ def main():
         key = (r["workdir"],) + tuple((k, v) for k, v in r.items()
                                        if k not in ("workdir", "seed", "duration_s", "eta_end",
                                                     "filled_end", "fills", "escapes", "filled_s",
-                                                    "filled_fraction_last_third", "last_change_s"))
+                                                    "filled_fraction_last_third", "last_change_s",
+                                                    "in_trap_at_escapes"))
         groups.setdefault(key, []).append(r)
     print("| workdir | point | runs | filled at end (95 % Wilson) | fills | escapes | "
           "escapes per filled hour | last change (s, per run) |")
