@@ -177,6 +177,7 @@ void Engine::add_rod(const RodShape& shape, Vec2d p, double a) {
   Impl& e = *impl_;
   const int id = int(e.body.size());
   e.shape.push_back(&shape);
+  e.reach = std::max(e.reach, shape.radius);
   e.angle.push_back(a);
   e.image.push_back({0, 0});
   e.body.push_back(e.create_body(shape, p, a, ShapeTag{Material::Rod, false, id}, true));
@@ -265,13 +266,10 @@ double Engine::inertia(int rod) const { return impl_->inertia[size_t(rod)]; }
 void Engine::begin_step() {
   Impl& e = *impl_;
   if (def_.periodic && !e.periodic) {
-    // Images are made by each rod's bounding box (periodic_images.cpp): the
-    // skin is Box2D's speculative distance and AABB margin and two steps'
-    // motion.
-    double reach = 0.0;
-    for (const RodShape* s : e.shape) reach = std::max(reach, s->radius);
+    // The image margin (periodic_images.cpp) from the rods' reach and a skin:
+    // Box2D's speculative distance and AABB margin and two steps' motion.
     const double skin = (4.0 * 0.005 + 0.05) * def_.length_units + 2.0 * def_.max_speed * def_.dt;
-    e.periodic = std::make_unique<PeriodicImages>(e, reach, skin);
+    e.periodic = std::make_unique<PeriodicImages>(e, e.reach, skin);
     e.periodic->resize(e.body.size());
     b2World_SetCustomFilterCallback(e.world, PeriodicImages::should_collide, nullptr);
   }

@@ -64,6 +64,7 @@ struct Engine::Impl {
   std::unique_ptr<TaskPool> pool;
   std::vector<b2BodyId> body;             // per rod id
   std::vector<const RodShape*> shape;     // per rod id; owned by the caller, outlives the engine
+  double reach = 0.0;                     // the largest radius among the rods' shapes
   std::vector<double> angle;              // continuous angle per rod
   std::vector<std::array<int, 2>> image;  // periodic images crossed per rod
   std::vector<double> mass, inertia;      // of the whole rod (its copies share them)

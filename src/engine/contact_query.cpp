@@ -70,9 +70,7 @@ bool Engine::overlaps(const RodShape& shape, Vec2d p, double a, bool rods_too, i
   const int images = def_.periodic ? 1 : 0;
   // An image can touch a rod inside the box while its centre is up to both
   // reaches beyond an edge (the rod inside may stick out that far).
-  double reach = shape.radius;
-  for (const RodShape* s : e.shape) reach = std::max(reach, s->radius);
-  const double r = shape.radius + reach + 0.05;
+  const double r = shape.radius + std::max(shape.radius, e.reach) + 0.05;
   for (int ix = -images; ix <= images; ++ix)
     for (int iy = -images; iy <= images; ++iy) {
       const Vec2d q{p.x + ix * def_.lx, p.y + iy * def_.ly};
