@@ -23,10 +23,7 @@ import math
 import os
 import sys
 
-
-def params_of(name):
-    base = os.path.basename(name)[:-len(".ts.csv.gz")]
-    return dict(kv.split("=", 1) for kv in base.split(","))
+from stationarity import params_of
 
 
 def wilson(k, n, z=1.96):
@@ -68,7 +65,7 @@ def main():
                     help="a change of eta by this many rods counts as a change")
     ap.add_argument("--out", help="per-run CSV to write (default: none)")
     a = ap.parse_args()
-    rows = []
+    rows, points = [], []  # per run: its row, and its parameter point (seeds pooled)
     for d in a.workdir:
         files = sorted(glob.glob(os.path.join(d, "*.ts.csv.gz")))
         if not files:  # a sweep not started yet: said, and left out
@@ -103,6 +100,7 @@ def main():
                    "last_change_s": f"{last_change:g}",
                    "in_trap_at_escapes": ";".join(f"{n:g}" for n in left)}
             rows.append(row)
+            points.append((row["workdir"],) + tuple((k, v) for k, v in p.items() if k != "seed"))
     if not rows:
         print("plug_events: no runs", file=sys.stderr)
         return 2
@@ -117,13 +115,8 @@ def main():
         os.replace(a.out + ".tmp", a.out)
     # Per point, seeds pooled.
     groups = {}
-    for r in rows:
-        key = (r["workdir"],) + tuple((k, v) for k, v in r.items()
-                                       if k not in ("workdir", "seed", "duration_s", "eta_end",
-                                                    "filled_end", "fills", "escapes", "filled_s",
-                                                    "filled_fraction_last_third", "last_change_s",
-                                                    "in_trap_at_escapes"))
-        groups.setdefault(key, []).append(r)
+    for point, r in zip(points, rows):
+        groups.setdefault(point, []).append(r)
     print("| workdir | point | runs | filled at end (95 % Wilson) | fills | escapes | "
           "escapes per filled hour | last change (s, per run) |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")
