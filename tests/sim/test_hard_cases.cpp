@@ -148,7 +148,8 @@ TEST(HardCases, HugeRotationalKicks) {
   // contacts, found at the start of the step, cannot block: rods turn into
   // each other, and the drive presses the random pile together. Stable (no
   // rod lost, nothing non-finite, overlaps bounded) but not hard: over seeds
-  // 1-8, p90 0.025-0.68 mm and deepest 0.29-1.10 mm after 10 s (docs/model.md).
+  // 1-8 after 10 s, p90 0.001-0.053 mm and deepest 0.21-0.72 mm, and up to
+  // 0.68 / 1.10 mm on the build just before fc892ba (docs/model.md).
   run_stable(scene_from({"--trap.theta", "90", "--tau", "1e-4"}), 10.0, 1.6, 1.0);
 }
 

@@ -181,7 +181,7 @@ double quantile(std::vector<double> v, double q) {
 TEST(Periodic, DenseRunKeepsEveryRodAndSeamsOverlapLikeTheInterior) {
   auto sim = dense_run("periodic");
   // docs/model.md states the measured depths at the end of this run (p90
-  // 0.0070 mm, deepest 0.25 mm among rods turning 0.14 rad per step); the
+  // 0.0069 mm, deepest 0.125 mm among rods turning 0.14 rad per step); the
   // bounds leave about a factor two for other compilers' trajectories.
   const auto depth = abrods::measure_overlaps(*sim).depths;
   ASSERT_GT(depth.size(), 100u);
@@ -189,7 +189,7 @@ TEST(Periodic, DenseRunKeepsEveryRodAndSeamsOverlapLikeTheInterior) {
   EXPECT_LT(depth.back(), 0.35) << "deepest overlap (mm)";
   // Pairs that meet across a seam overlap a little more than pairs inside:
   // the touching points of twenty snapshots, 0.5 s apart. Measured
-  // (docs/model.md): p90 0.014 mm across seams against 0.008 mm inside; a
+  // (docs/model.md): p90 0.017 mm across seams against 0.011 mm inside; a
   // contact that begins within a step is solved image by image (the rod and
   // its image are tied only from the next step on).
   std::vector<double> seam, inside;
