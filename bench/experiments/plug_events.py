@@ -7,11 +7,19 @@ default, as abrods-thetac's), *empty* when eta < --empty-max (0.02). An
 *escape* is a filled stretch followed by an empty one, a *fill* the reverse;
 samples in between change nothing (hysteresis, so that a plug losing a few
 rods is not counted). Per run: eta at the end, filled at the end, fills,
-escapes, the fraction of the last third spent filled, the rods inside the trap
+escapes, the fraction of the last third and of the last two thirds (after
+a first third of transient) spent filled, the rods inside the trap
 (at rest or not) at each escape, and the last time eta changed by more than
 --rods rods' worth (a frozen plug stops changing). Per
 workdir and parameter point (seeds pooled): runs filled at the end out of
 all, with a 95 % Wilson interval, and the escapes per filled hour.
+
+The time spent filled is the kinetic reading of all-or-nothing trapping: a
+trap that fills and empties again and again is filled for the fraction of
+time set by its fill and escape rates, which a run's end state samples only
+once. abrods-thetac reads the per-run CSV with
+--eta-column filled_fraction_last_two_thirds: theta_c is then where the trap
+is filled half the time, with a bootstrap over seeds.
 
   bench/experiments/plug_events.py docs/data/sweeps/conv_default.d --out docs/data/sweeps/conv_default_events.csv
 """
@@ -86,6 +94,7 @@ def main():
             fills, escapes, filled, left = events(x, in_trap, a.filled_min, a.empty_max)
             end = t[-1]
             last = [fi for ti, fi in zip(t, filled) if ti > 2 * end / 3]
+            late = [fi for ti, fi in zip(t, filled) if ti > end / 3]
             step = a.rods * per_rod if per_rod == per_rod else 0.01
             last_change = 0.0
             for k in range(1, len(x)):
@@ -96,6 +105,7 @@ def main():
                    "duration_s": f"{end:g}", "eta_end": f"{x[-1]:.4g}",
                    "filled_end": str(x[-1] >= a.filled_min).lower(), "fills": fills,
                    "escapes": escapes, "filled_fraction_last_third": f"{sum(last) / len(last):.3g}",
+                   "filled_fraction_last_two_thirds": f"{sum(late) / len(late):.3g}",
                    "filled_s": f"{sum(filled) * (t[1] - t[0]):g}" if len(t) > 1 else "0",
                    "last_change_s": f"{last_change:g}",
                    "in_trap_at_escapes": ";".join(f"{n:g}" for n in left)}

@@ -7,6 +7,17 @@ do not shrink the error), and z = (last - middle) / sqrt(se_mid^2 + se_last^2).
 A run counts as stationary when |z| < --z-max (2 by default). Writes one row
 per run (its parameters from the file name) and prints the count.
 
+A frozen plug has no spread within a run, so a run's batch errors vanish and
+its z says nothing. --by-point FILE tests the ensemble instead: per parameter
+point (seeds pooled), the paired difference d = last - middle of each run,
+its mean over the runs with the standard error of their spread (independent
+seeds: an honest error), and z = mean(d) / se; printed as a table and written
+to FILE. A point is stationary when |z| < --z-max; with one run, undecided.
+A slow drift shared by every seed (a plug compacting by a rod or two) can give
+a large z from a tiny difference, so the table also says whether |mean(d)| is
+smaller than the standard error over seeds of the last third's mean, the
+error bar the point's result carries ("drift within error").
+
   bench/experiments/stationarity.py docs/data/sweeps/conv_default.d --out docs/data/sweeps/conv_default_stationarity.csv
 """
 import argparse
@@ -29,9 +40,63 @@ def batch_mean_se(xs, batches):
     return sum(xs) / len(xs), math.sqrt(var / batches)
 
 
+# Columns a per-run row adds to its parameters (the rest of a row is its point).
+RESULT_COLUMNS = ("duration_s", "mid_mean", "mid_se", "last_mean", "last_se", "z", "stationary")
+
+# Columns a per-point row adds to its point.
+POINT_COLUMNS = ("runs", "mid_mean", "last_mean", "last_se", "diff_mean", "diff_se", "z",
+                 "stationary", "drift_within_error")
+
+
 def params_of(name):
     base = os.path.basename(name)[:-len(".ts.csv.gz")]
     return dict(kv.split("=", 1) for kv in base.split(","))
+
+
+def by_point(rows, path, z_max):
+    """Seeds pooled: the paired last-minus-middle difference over independent runs."""
+    groups = {}
+    for r in rows:
+        key = tuple((k, v) for k, v in r.items()
+                    if k not in ("seed",) and k not in RESULT_COLUMNS)
+        groups.setdefault(key, []).append(r)
+    out = []
+    for key, g in groups.items():
+        d = [float(r["last_mean"]) - float(r["mid_mean"]) for r in g]
+        n = len(d)
+        mean = sum(d) / n
+        se = math.sqrt(sum((x - mean) ** 2 for x in d) / (n - 1) / n) if n > 1 else float("nan")
+        z = mean / se if se > 0 else (0.0 if mean == 0 else math.inf) if n > 1 else float("nan")
+        verdict = "undecided" if n < 2 else str(abs(z) < z_max).lower()
+        last = [float(r["last_mean"]) for r in g]
+        last_mean = sum(last) / n
+        last_se = (math.sqrt(sum((x - last_mean) ** 2 for x in last) / (n - 1) / n)
+                   if n > 1 else float("nan"))
+        within = "undecided" if n < 2 else str(abs(mean) < last_se).lower()
+        row = dict(key)
+        row.update({"runs": n,
+                    "mid_mean": f"{sum(float(r['mid_mean']) for r in g) / n:.4g}",
+                    "last_mean": f"{last_mean:.4g}", "last_se": f"{last_se:.3g}",
+                    "diff_mean": f"{mean:.3g}", "diff_se": f"{se:.3g}", "z": f"{z:.3g}",
+                    "stationary": verdict, "drift_within_error": within})
+        out.append(row)
+    fields = []
+    for r in out:
+        fields += [k for k in r if k not in fields]
+    with open(path + ".tmp", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields)
+        w.writeheader()
+        w.writerows(out)
+    os.replace(path + ".tmp", path)
+    print("| point | runs | middle third | last third (± SE over seeds) | last - middle | z | "
+          "stationary | drift within error |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for r in out:
+        point = ", ".join(f"{k}={r[k]}" for k in fields
+                          if k not in POINT_COLUMNS)
+        print(f"| {point} | {r['runs']} | {r['mid_mean']} | {r['last_mean']} ± {r['last_se']} | "
+              f"{r['diff_mean']} ± {r['diff_se']} | {r['z']} | {r['stationary']} | "
+              f"{r['drift_within_error']} |")
 
 
 def main():
@@ -42,6 +107,8 @@ def main():
     ap.add_argument("--batches", type=int, default=5)
     ap.add_argument("--z-max", type=float, default=2.0)
     ap.add_argument("--out", help="CSV to write (default: stdout)")
+    ap.add_argument("--by-point", metavar="FILE",
+                    help="also test each parameter point over its seeds; CSV to write")
     a = ap.parse_args()
     rows = []
     for d in a.workdir:
@@ -78,6 +145,8 @@ def main():
     if a.out:
         out.close()
         os.replace(a.out + ".tmp", a.out)
+    if a.by_point:
+        by_point(rows, a.by_point, a.z_max)
     good = sum(r["stationary"] == "true" for r in rows)
     print(f"stationarity: {good} of {len(rows)} runs with |z| < {a.z_max:g} "
           f"(middle third against last third of {a.column})", file=sys.stderr)
