@@ -3,6 +3,8 @@
 eta_mean; the sweep's --output.average-last is 1/3), per accuracy setting and
 angle, mean and standard error over seeds, and whether each finer setting
 agrees with the default within its errors (|difference| < 2 combined SE).
+The settings are the workdirs conv_NAME.d that exist (default first): (h)'s
+substeps48 and dt001, (h2)'s inertial.
 
   bench/experiments/summarize_convergence.py [docs/data/sweeps]
 """
@@ -13,13 +15,16 @@ import os
 import sys
 from collections import defaultdict
 
-SETTINGS = ["default", "substeps48", "dt001"]
+ORDER = ["default", "substeps48", "dt001", "inertial"]
 
 
 def main():
     data = sys.argv[1] if len(sys.argv) > 1 else os.path.join("docs", "data", "sweeps")
+    found = [os.path.basename(d)[len("conv_"):-len(".d")]
+             for d in glob.glob(os.path.join(data, "conv_*.d"))]
+    settings = [s for s in ORDER if s in found] + sorted(s for s in found if s not in ORDER)
     eta = defaultdict(lambda: defaultdict(list))  # setting -> theta -> [eta per seed]
-    for s in SETTINGS:
+    for s in settings:
         for path in glob.glob(os.path.join(data, f"conv_{s}.d", "*.csv")):
             with open(path) as f:
                 row = next(csv.DictReader(f))
@@ -34,12 +39,12 @@ def main():
         se = math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1) / len(xs)) if len(xs) > 1 else float("nan")
         return m, se
 
-    print("| θ | " + " | ".join(f"{s}: η (seeds)" for s in SETTINGS) + " | agree with default |")
-    print("| --- |" + " --- |" * (len(SETTINGS) + 1))
+    print("| θ | " + " | ".join(f"{s}: η (seeds)" for s in settings) + " | agree with default |")
+    print("| --- |" + " --- |" * (len(settings) + 1))
     for t in thetas:
         cells, agree = [], []
         base = stat(eta["default"][t]) if eta["default"][t] else None
-        for s in SETTINGS:
+        for s in settings:
             xs = eta[s][t]
             if not xs:
                 cells.append("–")
