@@ -10,7 +10,8 @@ rods is not counted). Per run: eta at the end, filled at the end, fills,
 escapes, the fraction of the last third and of the last two thirds (after
 a first third of transient) spent filled, the rods inside the trap
 (at rest or not) at each escape, and the last time eta changed by more than
---rods rods' worth (a frozen plug stops changing). Per
+--rods rods' worth (a frozen plug stops changing; a run whose trap is filled
+and has not changed for --frozen seconds at its end counts as frozen). Per
 workdir and parameter point (seeds pooled): runs filled at the end out of
 all, with a 95 % Wilson interval, and the escapes per filled hour.
 
@@ -63,6 +64,51 @@ def events(x, in_trap, filled_min, empty_max):
     return fills, escapes, filled_time, left
 
 
+def frozen_hours(row, frozen):
+    """How long a run's plug was watched after it had been quiet for `frozen`
+    seconds, at the run's end (hours)."""
+    if row["filled_end"] != "true":
+        return 0.0
+    return max(0.0, float(row["duration_s"]) - float(row["last_change_s"]) - frozen) / 3600
+
+
+def late_escapes(row, frozen):
+    """Escapes of a run that came after a quiet stretch of `frozen` seconds."""
+    return sum(float(q) >= frozen for q in row["quiet_before_escapes_s"].split(";") if q)
+
+
+def changed_samples(x, step):
+    """Which samples moved eta by more than `step` from its value at the last
+    change: measured from a reference, so that a plug draining a rod at a time
+    counts as changing, not as quiet."""
+    out, ref = [False] * len(x), x[0] if x else 0.0
+    for k in range(1, len(x)):
+        if abs(x[k] - ref) > step:
+            out[k], ref = True, x[k]
+    return out
+
+
+def quiet_before_escapes(t, x, changes, filled_min, empty_max):
+    """For each escape, the longest stretch of its filled spell in which eta
+    stayed within `step` of itself (changed_samples): a plug that had frozen
+    (hundreds of seconds quiet) and then left was not held for good."""
+    out, state, quiet, since = [], None, 0.0, None
+    for k in range(len(x)):
+        changed = changes[k]
+        if x[k] >= filled_min:
+            if state != "filled":
+                quiet, since = 0.0, t[k]
+            state = "filled"
+        elif x[k] < empty_max and state == "filled":
+            out.append(max(quiet, t[k] - since if not changed else 0.0))
+            state = "empty"
+        if state == "filled":
+            if changed:
+                since = t[k]
+            quiet = max(quiet, t[k] - since)
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -71,6 +117,8 @@ def main():
     ap.add_argument("--empty-max", type=float, default=0.02)
     ap.add_argument("--rods", type=float, default=3.0,
                     help="a change of eta by this many rods counts as a change")
+    ap.add_argument("--frozen", type=float, default=300.0,
+                    help="a filled trap unchanged for this long at the end is frozen [300 s]")
     ap.add_argument("--out", help="per-run CSV to write (default: none)")
     a = ap.parse_args()
     rows, points = [], []  # per run: its row, and its parameter point (seeds pooled)
@@ -96,10 +144,9 @@ def main():
             last = [fi for ti, fi in zip(t, filled) if ti > 2 * end / 3]
             late = [fi for ti, fi in zip(t, filled) if ti > end / 3]
             step = a.rods * per_rod if per_rod == per_rod else 0.01
-            last_change = 0.0
-            for k in range(1, len(x)):
-                if abs(x[k] - x[k - 1]) > step:
-                    last_change = t[k]
+            changes = changed_samples(x, step)
+            last_change = max((t[k] for k in range(len(x)) if changes[k]), default=0.0)
+            quiet = quiet_before_escapes(t, x, changes, a.filled_min, a.empty_max)
             p = params_of(path)
             row = {"workdir": os.path.basename(os.path.normpath(d)), **p,
                    "duration_s": f"{end:g}", "eta_end": f"{x[-1]:.4g}",
@@ -108,12 +155,25 @@ def main():
                    "filled_fraction_last_two_thirds": f"{sum(late) / len(late):.3g}",
                    "filled_s": f"{sum(filled) * (t[1] - t[0]):g}" if len(t) > 1 else "0",
                    "last_change_s": f"{last_change:g}",
-                   "in_trap_at_escapes": ";".join(f"{n:g}" for n in left)}
+                   "frozen_end": str(x[-1] >= a.filled_min and end - last_change >= a.frozen).lower(),
+                   "in_trap_at_escapes": ";".join(f"{n:g}" for n in left),
+                   "quiet_before_escapes_s": ";".join(f"{q:g}" for q in quiet)}
             rows.append(row)
             points.append((row["workdir"],) + tuple((k, v) for k, v in p.items() if k != "seed"))
     if not rows:
         print("plug_events: no runs", file=sys.stderr)
         return 2
+    # Are frozen plugs absorbing? Escapes that came after a quiet stretch of
+    # --frozen or more, against the time plugs spent frozen beyond that at the
+    # end of runs (a lower bound of the exposure: quiet stretches that ended
+    # in a change are not counted); with none, a 95 % upper bound of 3/exposure.
+    quiet = [float(q) for r in rows for q in r["quiet_before_escapes_s"].split(";") if q]
+    late = sum(q >= a.frozen for q in quiet)
+    exposure = sum(frozen_hours(r, a.frozen) for r in rows)
+    bound = f", rate < {3 / exposure:.2g} per hour (95 %)" if late == 0 and exposure > 0 else ""
+    print(f"plug_events: {late} of {len(quiet)} escapes came after a quiet stretch of "
+          f"{a.frozen:g} s or more (longest {max(quiet, default=0):g} s); plugs frozen at the end "
+          f"were watched {exposure:.2g} h beyond {a.frozen:g} s quiet{bound}", file=sys.stderr)
     if a.out:
         fields = []
         for r in rows:
@@ -128,8 +188,9 @@ def main():
     for point, r in zip(points, rows):
         groups.setdefault(point, []).append(r)
     print("| workdir | point | runs | filled at end (95 % Wilson) | fills | escapes | "
-          "escapes per filled hour | last change (s, per run) |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+          "escapes per filled hour | frozen at end | escapes after frozen / frozen hours | "
+          "last change (s, per run) |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for key in sorted(groups, key=lambda k: (k[0], [float(v) if v.replace('.', '').isdigit() else v
                                                     for _, v in k[1:]])):
         g = groups[key]
@@ -141,6 +202,9 @@ def main():
         point = ", ".join(f"{k_}={v}" for k_, v in key[1:])
         print(f"| {key[0]} | {point} | {len(g)} | {k}/{len(g)} [{lo:.2f}, {hi:.2f}] | "
               f"{sum(r['fills'] for r in g)} | {esc} | {rate} | "
+              f"{sum(r['frozen_end'] == 'true' for r in g)}/{len(g)} | "
+              f"{sum(late_escapes(r, a.frozen) for r in g)} / "
+              f"{sum(frozen_hours(r, a.frozen) for r in g):.2g} | "
               f"{', '.join(r['last_change_s'] for r in g)} |")
     return 0
 
