@@ -1,5 +1,6 @@
 #include "integrator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -35,15 +36,34 @@ namespace {
 constexpr double kSolverTurn = 0.25 * units::kPi;
 }
 
-void Integrator::apply(const Sim& sim, const Rods& rods, Engine& engine) const {
+int Integrator::split(const Sim& sim, const Rods& rods) const {
+  const double limit = units::to_internal(sim.scene().turn_sweep);
+  // Without anything to touch there is no contact to miss.
+  if (limit <= 0.0 || (!sim.scene().contact.rods_collide && sim.statics().empty())) return 1;
+  double sweep = 0.0;
+  for (size_t i = 0; i < rods.size(); ++i) {
+    // Overdamped: the solver's turn (a larger one is applied directly).
+    // Inertial: the turn the rod's spin and the angular impulse make this step.
+    double turn = std::fabs(rods.push[i].turn);
+    if (inertial_)
+      turn = std::fabs(rods.omega[i] * dt_) + gamma_ * dt_ * turn;
+    else if (turn > kSolverTurn)
+      continue;
+    sweep = std::max(sweep, turn * sim.shape_of(int(i)).radius);
+  }
+  return std::max(1, int(std::ceil(sweep / limit)));
+}
+
+void Integrator::apply(const Sim& sim, const Rods& rods, Engine& engine, int part,
+                       int split) const {
   for (size_t i = 0; i < rods.size(); ++i) {
     const RodPush& p = rods.push[i];
     const Vec2d v = p.axial * rods.axis(i) + p.velocity;
     const int rod = int(i);
     if (inertial_) {
       if (v.x != 0.0 || v.y != 0.0 || p.turn != 0.0)
-        engine.apply_impulse(rod, (engine.mass(rod) * gamma_ * dt_) * v,
-                             engine.inertia(rod) * gamma_ * p.turn);
+        engine.apply_impulse(rod, (engine.mass(rod) * gamma_ * dt_ / split) * v,
+                             engine.inertia(rod) * gamma_ * p.turn / split);
       continue;
     }
     if (std::fabs(p.turn) <= kSolverTurn) {
@@ -51,6 +71,7 @@ void Integrator::apply(const Sim& sim, const Rods& rods, Engine& engine) const {
       continue;
     }
     engine.set_velocity(rod, v, 0.0);
+    if (part > 0) continue;  // the direct turn is taken once, before the first part
     const double a = rods.angle[i] + p.turn;
     const bool rods_block = sim.scene().contact.rods_collide;
     if (!engine.overlaps(sim.shape_of(rod), rods.position[i], a, rods_block, rod))

@@ -15,6 +15,17 @@
 // angular damping gamma = 1 / tau_m; the request becomes the impulse
 // m gamma dt (u e + w) and the angular impulse I gamma da, so that a free rod
 // relaxes to speed u and a turn da is completed once the damping has acted.
+//
+// Fast-turning rods (`engine.turn-sweep`): Box2D finds a step's contact
+// points at its start, so a rod whose outline sweeps further than the
+// speculative distance by turning can pass into a neighbour it was not yet
+// near. With a sweep limit s, a step whose largest solver turn sweeps
+// |da| r > s (r the rod's reach) is run as k = ceil(|da| r / s) parts of
+// dt/k, each given the same request: the same angular velocity da / dt and
+// the axial speed along the rod's current axis (overdamped), or 1/k of the
+// impulses (inertial). A free rod turns by exactly da either way; the noise is
+// drawn once per step, so the orientation statistics do not change. Rods
+// that touch nothing (rods-collide false, no trap, no walls) are never split.
 #pragma once
 
 #include "rods.h"
@@ -29,8 +40,11 @@ class Integrator {
   Integrator(bool inertial, double momentum_time, double dt)
       : inertial_(inertial), gamma_(inertial ? 1.0 / momentum_time : 0.0), dt_(dt) {}
   bool inertial() const { return inertial_; }
-  // Hands this step's requests to the engine.
-  void apply(const Sim& sim, const Rods& rods, Engine& engine) const;
+  // Into how many parts this step is run (1 unless a turn-sweep limit is set
+  // and exceeded).
+  int split(const Sim& sim, const Rods& rods) const;
+  // Hands this step's requests to the engine, for part `part` of `split`.
+  void apply(const Sim& sim, const Rods& rods, Engine& engine, int part = 0, int split = 1) const;
 
  private:
   bool inertial_;

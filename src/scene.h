@@ -113,6 +113,7 @@ struct Scene {
   int threads{};  // 0 = the machine's cores
   double length_units{};
   bool continuous{};
+  double turn_sweep{};        // cm; 0 = off: one Box2D step per step
   std::string species_names;  // as given: comma-separated
   std::string placement;
   std::string placement_file;

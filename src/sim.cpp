@@ -279,9 +279,14 @@ Vec2d Sim::unwrapped_position(int i) const {
 void Sim::step() {
   std::fill(rods_.push.begin(), rods_.push.end(), RodPush{});
   for (Effect* e : before_) e->before_step(*this);
-  engine_->begin_step();
-  integrator_.apply(*this, rods_, *engine_);
-  engine_->step(rods_);
+  const int split = integrator_.split(*this, rods_);
+  for (int part = 0; part < split; ++part) {
+    engine_->begin_step();
+    integrator_.apply(*this, rods_, *engine_, part, split);
+    engine_->step(rods_, split);
+  }
+  engine_steps_ += split;
+  largest_split_ = std::max(largest_split_, split);
   ++steps_;
   time_ = double(steps_) * scene_.dt;
   for (Effect* e : after_) e->after_step(*this);

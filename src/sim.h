@@ -72,6 +72,10 @@ class Sim {
   double time() const { return time_; }
   long steps() const { return steps_; }
   long steps_run() const { return steps_ - first_step_; }  // by this process (after a resume)
+  // Box2D steps taken by this process: steps_run() unless engine.turn-sweep
+  // split some steps; and the most parts one step was split into.
+  long engine_steps_run() const { return engine_steps_; }
+  int largest_split() const { return largest_split_; }
   double dt() const { return scene_.dt; }
 
   Rods& rods() { return rods_; }
@@ -144,6 +148,8 @@ class Sim {
   double time_ = 0.0;
   long steps_ = 0;
   long first_step_ = 0;
+  long engine_steps_ = 0;
+  int largest_split_ = 1;
 };
 
 }  // namespace abrods

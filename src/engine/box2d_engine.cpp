@@ -276,11 +276,13 @@ void Engine::begin_step() {
   if (e.periodic) e.periodic->before_step();
 }
 
-void Engine::step(Rods& rods) {
+void Engine::step(Rods& rods, int split) {
   Impl& e = *impl_;
   b2SetLengthUnitsPerMeter(float(def_.length_units));
   if (e.periodic) e.periodic->snapshot();
-  b2World_Step(e.world, float(def_.dt), def_.substeps);
+  const int substeps = (def_.substeps + split - 1) / split;
+  e.step_dt = def_.dt / split;
+  b2World_Step(e.world, float(e.step_dt), substeps);
   for (size_t i = 0; i < e.body.size(); ++i)
     e.angle[i] = e.continuous_angle(int(i), b2Body_GetRotation(e.body[i]));
   if (e.periodic) e.periodic->after_step();

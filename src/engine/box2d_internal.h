@@ -62,10 +62,11 @@ struct Engine::Impl {
   EngineDef def;
   b2WorldId world{};
   std::unique_ptr<TaskPool> pool;
-  std::vector<b2BodyId> body;             // per rod id
-  std::vector<const RodShape*> shape;     // per rod id; owned by the caller, outlives the engine
-  double reach = 0.0;                     // the largest radius among the rods' shapes
-  std::vector<double> angle;              // continuous angle per rod
+  std::vector<b2BodyId> body;          // per rod id
+  std::vector<const RodShape*> shape;  // per rod id; owned by the caller, outlives the engine
+  double reach = 0.0;                  // the largest radius among the rods' shapes
+  double step_dt = 0.0;       // the Box2D step being taken: dt, or dt/k when a step is split
+  std::vector<double> angle;  // continuous angle per rod
   std::vector<std::array<int, 2>> image;  // periodic images crossed per rod
   std::vector<double> mass, inertia;      // of the whole rod (its copies share them)
   std::vector<b2BodyId> statics;

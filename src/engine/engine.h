@@ -76,7 +76,10 @@ class Engine {
   double inertia(int rod) const;
 
   // One step of dt: Box2D's soft step, periodic wraps, state into `rods`.
-  void step(Rods& rods);
+  // With split k > 1, a part of one: a Box2D step of dt/k with
+  // ceil(substeps/k) substeps (the same solver work per dt, and a stiffness
+  // cap 0.125 substeps / dt that is never lower).
+  void step(Rods& rods, int split = 1);
 
   // Every touching contact point at the exact current poses.
   std::vector<ContactPoint> contacts() const;

@@ -26,6 +26,14 @@ KeyGroup engine_keys() {
           "speculative distance 0.02 and AABB margin 0.05 (v3.1.1 constants.h) scale with it")
           .range(0.1, 10)
           .to(&Scene::length_units),
+      Key::number("engine.turn-sweep", "cm", "0.07",
+                  "the farthest a rod's outline may sweep by turning in one Box2D step: a step "
+                  "whose largest turn sweeps further is split into k Box2D steps of dt/k with "
+                  "ceil(substeps/k) substeps each, so that contacts are found anew as rods turn "
+                  "(docs/model.md, \"Fast-turning rods\"); off: one Box2D step per step")
+          .range(0.001, 1.0)
+          .word("off", 0.0)
+          .to(&Scene::turn_sweep),
       Key::flag("continuous", "false",
                 "Box2D time of impact against trap and walls; off: dt is bounded instead")
           .to(&Scene::continuous),

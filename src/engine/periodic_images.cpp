@@ -95,7 +95,7 @@ void PeriodicImages::snapshot() {
 
 // Adds the contact response of every ghost of an untied rod to the rod.
 void PeriodicImages::merge(int i) {
-  const float h = float(e_.def.dt);
+  const float h = float(e_.step_dt);
   b2Vec2 dv{0.0f, 0.0f}, dc{0.0f, 0.0f};
   float dw = 0.0f, da = 0.0f;
   bool any = false;

@@ -34,6 +34,10 @@ class Report : public Observer {
     out << "; " << sim.time() << " s simulated in " << wall << " s ("
         << double(sim.steps_run()) * double(sim.rods().size()) / std::max(wall, 1e-9) / 1e6
         << " M rod-steps/s)\n";
+    if (sim.largest_split() > 1)
+      out << "turn-sweep " << sc.turn_sweep
+          << " cm: " << double(sim.engine_steps_run()) / double(std::max(1L, sim.steps_run()))
+          << " Box2D steps per step (this process), at most " << sim.largest_split() << "\n";
     const OverlapStats o = measure_overlaps(sim);
     if (!o.depths.empty())
       out << "contacts: " << o.depths.size() << " touching points, overlap median "

@@ -83,6 +83,28 @@ TEST(ActiveBrownian, FreeRodsTauPaper) { check_free_rods(0.16, 0.0); }
 TEST(ActiveBrownian, FreeRodsTauLong) { check_free_rods(1.6, 0.0); }
 TEST(ActiveBrownian, FreeRodsWithTranslationalDiffusion) { check_free_rods(0.16, 5e-5); }
 
+// engine.turn-sweep splits a step into parts with the same request: a rod
+// that touches nothing turns by the same angle either way, ~2 rad in 1 s
+// here, up to Box2D's float rotations (~1e-7 rad per substep, 50 steps of
+// 24-50 substeps: measured 3.5e-5 rad).
+TEST(ActiveBrownian, SplitStepsTurnAFreeRodByTheSameAngle) {
+  auto run = [](const char* sweep) {
+    auto sc = scene_from({"--trap.enabled", "false", "--box.type", "square", "--box.side", "20",
+                          "--tau", "0.5", "--engine.turn-sweep", sweep, "--seed", "3"});
+    sc.initial_rods = {abrods::InitialRod{0, 5.0, 5.0, 0.3},
+                       abrods::InitialRod{0, 15.0, 15.0, 2.0}};
+    Sim sim(sc);
+    sim.run_for(1.0);
+    return std::make_pair(sim.rods().angle, sim.largest_split());
+  };
+  const auto [whole, one] = run("off");
+  const auto [parts, most] = run("0.001");
+  EXPECT_EQ(one, 1);
+  EXPECT_GT(most, 10) << "the steps were split";
+  ASSERT_EQ(whole.size(), parts.size());
+  for (size_t i = 0; i < whole.size(); ++i) EXPECT_NEAR(whole[i], parts[i], 2e-4);
+}
+
 TEST(Inertial, FreeRodRelaxesToItsSpeedAndDiffusesInAngle) {
   // Momentum relaxation time tau_m = 0.05 s: the angular velocity is an
   // Ornstein-Uhlenbeck process, so <cos da> = exp(-D_r [t - tau_m (1 - e^(-t/tau_m))]).

@@ -144,13 +144,36 @@ TEST(HardCases, HundredTimesTheSpeedAtTheLargestAllowedStep) {
 }
 
 TEST(HardCases, HugeRotationalKicks) {
-  // tau = 1e-4 s: every step turns a rod by ~14 rad, a jump that Box2D's
-  // contacts, found at the start of the step, cannot block: rods turn into
-  // each other, and the drive presses the random pile together. Stable (no
-  // rod lost, nothing non-finite, overlaps bounded) but not hard: over seeds
-  // 1-8 after 10 s, p90 0.001-0.053 mm and deepest 0.21-0.72 mm, and up to
-  // 0.68 / 1.10 mm on the build just before fc892ba (docs/model.md).
-  run_stable(scene_from({"--trap.theta", "90", "--tau", "1e-4"}), 10.0, 1.6, 1.0);
+  // tau = 1e-4 s: every step turns a rod by ~14 rad. Turns over pi/4 are
+  // applied directly, blocked where they would overlap; the few below it
+  // (~3 %) sweep up to 2 mm and were the ones that turned rods into each
+  // other (seeds 1-8 after 10 s: deepest 0.21-0.72 mm) until engine.turn-sweep
+  // split their steps: now p90 0.0006-0.019 mm and deepest 0.003-0.17 mm
+  // (docs/model.md). Bounded at twice the target's deepest.
+  run_stable(scene_from({"--trap.theta", "90", "--tau", "1e-4"}), 10.0, 0.4, 0.05);
+}
+
+// Rods turning ~0.2 rad per step (tau = 1 s at dt 0.02 s) sweep their tips
+// ~0.5 mm, beyond Box2D's speculative distance (0.2 mm): without splitting
+// such steps they turn into neighbours they were not yet near (measured,
+// seeds 1-2: deepest 0.66-1.12 mm at the end). With the default
+// engine.turn-sweep (0.07 cm) each step is run in ~3 parts and the accuracy
+// target holds (deepest 0.04-0.09 mm, p90 0.008-0.024 mm).
+TEST(HardCases, FastTurningRodsInADenseBox) {
+  for (const char* box : {"periodic", "square"})
+    run_stable(scene_from({"--trap.enabled", "false", "--box.type", box, "--box.side", "6",
+                           "--count", "400", "--tau", "1"}),
+               10.0);
+}
+
+// The case above is hard: unsplit, its contacts are not held to the target.
+TEST(HardCases, FastTurningRodsOverlapWithoutTurnSweep) {
+  Sim sim(scene_from({"--trap.enabled", "false", "--box.side", "6", "--count", "400", "--tau", "1",
+                      "--engine.turn-sweep", "off"}));
+  sim.run_for(10.0);
+  const auto d = abrods::measure_overlaps(sim).depths;
+  ASSERT_FALSE(d.empty());
+  EXPECT_GT(d.back(), 0.3) << "deepest overlap (mm) of unsplit fast-turning rods";
 }
 
 TEST(HardCases, NoRotationalNoise) {

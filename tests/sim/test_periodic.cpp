@@ -181,15 +181,18 @@ double quantile(std::vector<double> v, double q) {
 TEST(Periodic, DenseRunKeepsEveryRodAndSeamsOverlapLikeTheInterior) {
   auto sim = dense_run("periodic");
   // docs/model.md states the measured depths at the end of this run (p90
-  // 0.0069 mm, deepest 0.125 mm among rods turning 0.14 rad per step); the
-  // bounds leave about a factor two for other compilers' trajectories.
+  // 0.026 mm, deepest 0.081 mm among rods turning 0.14 rad per step, its
+  // steps split in ~2 by engine.turn-sweep; unsplit, p90 0.0069 mm and
+  // deepest 0.125 mm: a Box2D step of fewer substeps leaves its touching
+  // points a little deeper); the bounds leave about a factor two for other
+  // compilers' trajectories.
   const auto depth = abrods::measure_overlaps(*sim).depths;
   ASSERT_GT(depth.size(), 100u);
-  EXPECT_LT(quantile(depth, 0.9), 0.015) << "90th percentile overlap (mm)";
-  EXPECT_LT(depth.back(), 0.35) << "deepest overlap (mm)";
+  EXPECT_LT(quantile(depth, 0.9), 0.05) << "90th percentile overlap (mm)";
+  EXPECT_LT(depth.back(), 0.2) << "deepest overlap (mm)";
   // Pairs that meet across a seam overlap a little more than pairs inside:
   // the touching points of twenty snapshots, 0.5 s apart. Measured
-  // (docs/model.md): p90 0.017 mm across seams against 0.011 mm inside; a
+  // (docs/model.md): p90 0.032 mm across seams against 0.023 mm inside; a
   // contact that begins within a step is solved image by image (the rod and
   // its image are tied only from the next step on).
   std::vector<double> seam, inside;
@@ -198,6 +201,6 @@ TEST(Periodic, DenseRunKeepsEveryRodAndSeamsOverlapLikeTheInterior) {
     for (const auto& c : sim->contacts()) (c.through_image ? seam : inside).push_back(c.depth);
   }
   ASSERT_GT(seam.size(), 100u);
-  EXPECT_LT(quantile(seam, 0.9), 0.03) << "90th percentile through images (mm)";
-  EXPECT_LT(quantile(inside, 0.9), 0.015) << "90th percentile inside (mm)";
+  EXPECT_LT(quantile(seam, 0.9), 0.06) << "90th percentile through images (mm)";
+  EXPECT_LT(quantile(inside, 0.9), 0.05) << "90th percentile inside (mm)";
 }
