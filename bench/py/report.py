@@ -9,6 +9,7 @@ import subprocess
 from report_util import load, table, spread_note, absent_note, pick
 import report_baseline
 import report_port
+import turn_sweep
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 
@@ -75,6 +76,7 @@ def write(data, out, quick=False):
         if os.path.exists(notes) and not quick:
             L += [open(notes).read(), ""]
     L += P
+    L += turn_sweep.section(data)
     if any((sc, ef, fr, tr, lr, sw, pe, ke, hs, sf)):
         L += ["## Further benchmarks on v3 (bench/run parts)", ""]
 

@@ -20,6 +20,7 @@ import port  # noqa: E402
 import hotspots  # noqa: E402
 import report  # noqa: E402
 import scaling  # noqa: E402
+import turn_sweep  # noqa: E402
 from common import read_csv, say, write_csv  # noqa: E402
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
@@ -34,6 +35,7 @@ PARTS = {
     "sweep": longrun.sweep,
     "sweep_full": longrun.sweep_full,
     **port.PARTS,
+    "turn_sweep": turn_sweep.measure,
 }
 
 
