@@ -171,6 +171,12 @@ def main():
     late = sum(q >= a.frozen for q in quiet)
     exposure = sum(frozen_hours(r, a.frozen) for r in rows)
     bound = f", rate < {3 / exposure:.2g} per hour (95 %)" if late == 0 and exposure > 0 else ""
+    left = sorted(float(n) for r in rows for n in r["in_trap_at_escapes"].split(";") if n)
+    if left:
+        print(f"plug_events: {len(left)} escapes; rods inside the trap (at rest or not) as eta fell "
+              f"below {a.empty_max:g}: fewest {left[0]:g}, median {left[len(left) // 2]:g}, most "
+              f"{left[-1]:g}; {sum(n >= 10 for n in left)} of {len(left)} with 10 or more",
+              file=sys.stderr)
     print(f"plug_events: {late} of {len(quiet)} escapes came after a quiet stretch of "
           f"{a.frozen:g} s or more (longest {max(quiet, default=0):g} s); plugs frozen at the end "
           f"were watched {exposure:.2g} h beyond {a.frozen:g} s quiet{bound}", file=sys.stderr)

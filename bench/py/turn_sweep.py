@@ -1,5 +1,5 @@
 """What holding fast-turning rods to the contact target costs (part
-turn_sweep): engine.turn-sweep off, 0.1, 0.05 (the default) and 0.02 cm on
+turn_sweep): engine.turn-sweep off, 0.1, 0.07 (the default), 0.05 and 0.02 cm on
 three scenes, each a whole abrods run (placement included) with the overlaps
 in its time series:
 
@@ -25,7 +25,7 @@ SCENES = {
               "--epsilon", "0.7"], 150.0),
     "trap": ([], 150.0),
 }
-SWEEPS = ["off", "0.1", "0.05", "0.02"]
+SWEEPS = ["off", "0.1", "0.07", "0.05", "0.02"]
 DT = 0.02  # every scene above runs at the default dt
 
 

@@ -1,0 +1,81 @@
+#!/usr/bin/python3
+"""Refills the generated tables of docs/experiments.md from the committed
+runs: each block between <!-- NAME --> and <!-- /NAME --> is replaced by
+what its command prints (stdout; with "+stderr", the tool's summary lines
+too, as a quoted block after the table). The commands are the ones the
+document shows next to each table; run from the repository's root:
+
+  /usr/bin/python3 bench/experiments/fill_tables.py [--check]
+
+--check changes nothing and exits 1 if a block differs from what its
+command prints now (the committed tables are out of date).
+"""
+import csv
+import os
+import re
+import subprocess
+import sys
+
+PY = "/usr/bin/python3"
+EXP = "bench/experiments"
+SW = "docs/data/sweeps"
+CONV = [f"{SW}/conv_default.d", f"{SW}/conv_substeps48.d", f"{SW}/conv_dt001.d"]
+KICK = [f"{SW}/kick_friction_19l.d"]
+
+BLOCKS = {
+    "HTABLE": ([PY, f"{EXP}/summarize_convergence.py"], False),
+    "ETABLE": ([PY, f"{EXP}/plug_events.py", *CONV, "--out", f"{SW}/conv_events.csv"], True),
+    "HSTABLE": ([PY, f"{EXP}/stationarity.py", *CONV, "--out", f"{SW}/conv_stationarity.csv",
+                 "--by-point", f"{SW}/conv_stationarity_points.csv"], True),
+    "HKTABLE": (["scripts/abrods-thetac", f"{SW}/conv_events.csv", "--param", "workdir",
+                 "--eta-column", "filled_fraction_last_two_thirds"], True),
+    "ITABLE": ([PY, f"{EXP}/plug_events.py", *KICK, "--out", f"{SW}/kick_friction_events.csv"], True),
+    "ISTABLE": ([PY, f"{EXP}/stationarity.py", *KICK, "--out", f"{SW}/kick_friction_stationarity.csv",
+                 "--by-point", f"{SW}/kick_friction_stationarity_points.csv"], True),
+    "IKTABLE": (["scripts/abrods-thetac", f"{SW}/kick_friction_events.csv", "--param", "epsilon",
+                 "--eta-column", "filled_fraction_last_two_thirds"], True),
+}
+# Blocks whose command reads what an earlier block's command writes.
+ORDER = ["HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE"]
+
+
+def render(name):
+    cmd, with_stderr = BLOCKS[name]
+    p = subprocess.run(cmd, capture_output=True, text=True)
+    if p.returncode != 0:
+        sys.exit(f"fill_tables: {name}: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr}")
+    out = p.stdout.rstrip("\n")
+    if out.startswith("param,"):  # abrods-thetac's CSV: shown as a table
+        rows = list(csv.reader(out.splitlines()))
+        out = "\n".join(["| " + " | ".join(rows[0]) + " |", "|" + " --- |" * len(rows[0])] +
+                        ["| " + " | ".join(r) + " |" for r in rows[1:]])
+    if with_stderr and p.stderr.strip():
+        out += "\n\n" + "\n".join("> " + line for line in p.stderr.strip().splitlines())
+    return out
+
+
+def main():
+    check = "--check" in sys.argv[1:]
+    path = "docs/experiments.md"
+    text = open(path).read()
+    new = text
+    for name in ORDER:
+        pat = re.compile(rf"(<!-- {name} -->\n)(.*?)(<!-- /{name} -->)", re.S)
+        if not pat.search(new):
+            continue
+        body = render(name)
+        new = pat.sub(lambda m: m.group(1) + body + "\n" + m.group(3), new)
+    if check:
+        if new != text:
+            print("fill_tables: docs/experiments.md differs from its commands' output", file=sys.stderr)
+            return 1
+        return 0
+    if new != text:
+        with open(path + ".tmp", "w") as f:
+            f.write(new)
+        os.replace(path + ".tmp", path)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
