@@ -15,6 +15,7 @@ after the warm-up (the first third), not only at the end."""
 import csv
 import io
 import os
+import re
 
 from common import median, run, say
 from report_util import load, table
@@ -91,13 +92,22 @@ def section(data):
     xs = [float(r["load1_before"]) for r in rows]
     cmds = open(os.path.join(data, "turn_sweep.commands")).read().splitlines() \
         if os.path.exists(os.path.join(data, "turn_sweep.commands")) else []
+    tmp = re.compile(r"/tmp/abrods-bench-[^/]+/")
     return ["### Fast-turning rods: what engine.turn-sweep costs", "",
-            __doc__.split("\n\n", 1)[1].replace("\n", " ").strip() +
-            f" Medians of the rounds; 1-minute load before the runs {min(xs):.2f}-{max(xs):.2f} "
-            "(other jobs on the 2 cores: the ratios, taken within one session, are the comparison). "
+            "Each scene is one whole `abrods` run per limit (placement included), overlaps in its time "
+            "series: *dense*, 400 rods in a 6 cm periodic box (area fraction ~0.45) at tau = 1 s, 15 s "
+            "(each rod turns ~0.2 rad per step, its tip ~0.5 mm); *kick*, the paper's box with a 100 deg "
+            "trap and kick noise with impact friction at epsilon = 0.7 cm^-1 (persistence ~0.2 s), 150 s; "
+            "*trap*, the default scene (90 deg, tau = 20 s), 150 s. The overlap columns are the worst of "
+            "the samples (1 s apart) after the first third, not only the end. Two rounds, the second in "
+            "reverse order; medians of the rounds; cost = the process's CPU time, relative to the same "
+            f"scene unsplit. 1-minute load before the runs {min(xs):.2f}-{max(xs):.2f} (two sweeps ran "
+            "beside them: the ratios, taken within one session, are the comparison, and a ratio within "
+            "~10 % of 1 where no step was split is that load's noise). "
             "`docs/data/bench/turn_sweep.csv`.", "",
             table(T, ["scene", "sweep", "parts", "cost", "ns", "speed", "p90", "max"],
                   ["scene", "turn-sweep (cm)", "Box2D steps per step", "CPU / off", "CPU ns / rod-step",
                    "rod-s / CPU-s", "p90 overlap (mm, worst sample)", "deepest (mm, worst sample)"]), "",
-            "Commands (`docs/data/bench/turn_sweep.commands`; the second round repeats them in reverse):",
-            "", "```", *dict.fromkeys(c for c in cmds if c), "```", ""]
+            "Commands (`docs/data/bench/turn_sweep.commands`, the temporary directory written $TMP; "
+            "the second round repeats them in reverse):",
+            "", "```", *dict.fromkeys(tmp.sub("$TMP/", c) for c in cmds if c), "```", ""]
