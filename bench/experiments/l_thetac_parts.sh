@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# (l) What sets theta_c in the model (issue 12, step 5): the theory's
+# theta_c = (phi v^2 tau / D_eff)^(1/(1+alpha)), tested part by part, each
+# family an eta(theta) curve at 100..140 deg, 900 s, 4 seeds, time series kept:
+#   phi at fixed rod count: fill 1.2 (the rod count follows the trap), box
+#       19.3, 27.3 and 39 rod lengths (phi falls 4x; the paper's two boxes);
+#   rod count at fixed box: fill 0.6, 1.2, 2.4 in the 19.3-rod-length box;
+#   rod-trap friction mu: 0, 0.03 (default), 0.1, 0.3;
+#   rod speed v: 0.17, 0.34, 0.68 cm/s, all at dt 0.01 s (0.68 cm/s needs
+#       dt <= 0.0147 s: one dt for the family, so that only v changes).
+# NOISE sets the rotational noise of every run: it must put theta_c inside
+# 100..140 deg (choose it from (i)/(i2); the default, tau 20 s, traps up to
+# 140 deg in (h), so it would show no threshold). Fit D_eff and alpha to all
+# families at once with `thetac-predict fit` on the abrods-thetac tables.
+# Resumable; shard k holds seed k+1 of every point.
+source "$(dirname "$0")/common.sh"
+read -r -a noise <<< "${NOISE:---tau 20}"
+common=(--timeseries --checkpoint-every 300 --grid trap.theta=100:140:10 --seeds 4)
+run=(--duration 900 --output.sample-every 2 --output.average-last 0.3333333333 "${noise[@]}")
+sharded_sweep thetac_box_19l 4 "${common[@]}" --grid box.side=8.685,12.285,17.55 -- "${run[@]}"
+sharded_sweep thetac_fill_19l 4 "${common[@]}" --grid fill=0.6,1.2,2.4 -- "${run[@]}"
+sharded_sweep thetac_mu_19l 4 "${common[@]}" --grid contact.rod-trap-friction=0,0.03,0.1,0.3 -- "${run[@]}"
+sharded_sweep thetac_v_19l 4 "${common[@]}" --grid v=0.17,0.34,0.68 -- "${run[@]}" --dt 0.01
+for f in box.side fill contact.rod-trap-friction v; do
+  name=$(case $f in box.side) echo box ;; fill) echo fill ;; v) echo v ;; *) echo mu ;; esac)
+  "$THETAC" "$DATA/thetac_${name}_19l.csv" --param "$f" --out "$DATA/thetac_${name}_19l_table.csv"
+done
