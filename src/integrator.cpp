@@ -34,7 +34,10 @@ KeyGroup dynamics_keys() {
 }
 namespace {
 constexpr double kSolverTurn = 0.25 * units::kPi;
-}
+// More parts than this is a scene no split can save (a turn of metres per
+// step): refused rather than left to run for ever.
+constexpr double kMostParts = 4096.0;
+}  // namespace
 
 int Integrator::split(const Sim& sim, const Rods& rods) const {
   const double limit = units::to_internal(sim.scene().turn_sweep);
@@ -51,7 +54,15 @@ int Integrator::split(const Sim& sim, const Rods& rods) const {
       continue;
     sweep = std::max(sweep, turn * sim.shape_of(int(i)).radius);
   }
-  return std::max(1, int(std::ceil(sweep / limit)));
+  const double parts = std::ceil(sweep / limit);
+  if (!(parts <= kMostParts)) {
+    std::ostringstream os;
+    os << "a rod's turn in one step sweeps " << units::to_cm(sweep) << " cm, more than "
+       << kMostParts << " x --engine.turn-sweep (" << sim.scene().turn_sweep
+       << " cm): raise --engine.turn-sweep (0.001 to 1 cm, or off) or lower --dt";
+    throw SceneError(os.str());
+  }
+  return std::max(1, int(parts));
 }
 
 void Integrator::apply(const Sim& sim, const Rods& rods, Engine& engine, int part,

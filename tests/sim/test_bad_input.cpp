@@ -65,6 +65,10 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"--contact.hertz soft", "--contact.hertz", "not a number"},
         Case{"--contact.push-speed 0", "--contact.push-speed", "0.01 to 1000 cm/s"},
         Case{"--engine.length-units 100", "--engine.length-units", "0.1 to 10"},
+        Case{"--engine.turn-sweep 2", "--engine.turn-sweep", "0.001 to 1 cm, or off"},
+        Case{"--dynamics inertial --momentum-time 1 --tau 1e-6 --duration 1 "
+             "--engine.turn-sweep 0.001",
+             "--engine.turn-sweep", "more than 4096"},
         Case{"--placement file", "--placement-file", "PATH"}));
 
 TEST(BadInput, UnknownKeyInSceneFileNamesTheFile) {
