@@ -21,6 +21,7 @@ EXP = "bench/experiments"
 SW = "docs/data/sweeps"
 CONV = [f"{SW}/conv_default.d", f"{SW}/conv_substeps48.d", f"{SW}/conv_dt001.d"]
 KICK = [f"{SW}/kick_friction_19l.d"]
+LONG = [f"{SW}/long_19l.d"]
 
 BLOCKS = {
     "HTABLE": ([PY, f"{EXP}/summarize_convergence.py"], False),
@@ -32,16 +33,19 @@ BLOCKS = {
     "ITABLE": ([PY, f"{EXP}/plug_events.py", *KICK, "--out", f"{SW}/kick_friction_events.csv"], True),
     "ISTABLE": ([PY, f"{EXP}/stationarity.py", *KICK, "--out", f"{SW}/kick_friction_stationarity.csv",
                  "--by-point", f"{SW}/kick_friction_stationarity_points.csv"], True),
+    "BTABLE": ([PY, f"{EXP}/plug_events.py", *LONG, "--out", f"{SW}/long_events.csv"], True),
     "IKTABLE": (["scripts/abrods-thetac", f"{SW}/kick_friction_events.csv", "--param", "epsilon",
                  "--eta-column", "filled_fraction_last_two_thirds"], True),
 }
 # Blocks whose command reads what an earlier block's command writes.
-ORDER = ["HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE"]
+ORDER = ["HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE"]
 
 
 def render(name):
     cmd, with_stderr = BLOCKS[name]
     p = subprocess.run(cmd, capture_output=True, text=True)
+    if p.returncode != 0 and "plug_events: no runs" in p.stderr:
+        return "_No run of this sweep has finished yet._"
     if p.returncode != 0:
         sys.exit(f"fill_tables: {name}: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr}")
     out = p.stdout.rstrip("\n")
