@@ -2,6 +2,7 @@
 """The sweep driver and the theta_c estimator: shards merge to the unsplit
 sweep; the estimator recovers a known step from synthetic eta(theta)."""
 import csv
+import hashlib
 import os
 import random
 import subprocess
@@ -51,6 +52,10 @@ class ShardsMerge(unittest.TestCase):
                 self.assertEqual(ra, rb)
             # Each run really differs by its parameters and seed.
             self.assertEqual(len({(r["trap.theta"], r["tau"], r["seed"]) for r in a}), 8)
+            # And names the build that made it.
+            with open(os.path.realpath(BINARY), "rb") as f:
+                sha = hashlib.sha256(f.read()).hexdigest()[:16]
+            self.assertEqual({r["binary_sha256"] for r in a}, {sha})
 
     def test_more_seeds_reuse_the_runs_already_made(self):
         with tempfile.TemporaryDirectory() as d:
