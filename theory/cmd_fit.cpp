@@ -1,5 +1,7 @@
 // thetac-predict fit: D_eff (and alpha) from simulated thresholds.
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "closed_form.h"
 #include "command_params.h"
@@ -8,19 +10,38 @@
 
 namespace abrods::theory {
 
+namespace {
+
+std::vector<std::string> split_commas(const std::string& list) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (start <= list.size()) {
+    const size_t comma = list.find(',', start);
+    const size_t end = comma == std::string::npos ? list.size() : comma;
+    if (end > start) out.push_back(list.substr(start, end - start));
+    start = end + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
 Report run_fit(const Args& a) {
-  const std::string path = a.get_str("csv");
-  if (path.empty())
+  const std::string list = a.get_str("csv");
+  const std::vector<std::string> paths = split_commas(list);
+  if (paths.empty())
     throw UsageError(
         "--csv: required; valid: a CSV file with header "
-        "param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg");
-  std::ifstream in(path);
-  if (!in) throw UsageError("--csv: cannot read '" + path + "'; valid: a readable CSV file");
+        "param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg, or several, comma-separated");
   ThresholdData data;
-  try {
-    data = read_thresholds(in);
-  } catch (const std::runtime_error& e) {
-    throw UsageError("--csv: " + path + ": " + e.what());
+  for (const auto& path : paths) {
+    std::ifstream in(path);
+    if (!in) throw UsageError("--csv: cannot read '" + path + "'; valid: a readable CSV file");
+    try {
+      append_thresholds(data, read_thresholds(in));
+    } catch (const std::runtime_error& e) {
+      throw UsageError("--csv: " + path + ": " + e.what());
+    }
   }
   Params p = params_from(a);
   const NoiseModel nm{a.get("noise-coef"), a.get("noise-power")};
@@ -28,7 +49,7 @@ Report run_fit(const Args& a) {
   const FitResult f = fit_thresholds(data, p, fit_alpha, nm);
 
   Report r;
-  r.title = "fit of theta_c = (phi v^2 tau / D_eff)^(1/(1+alpha)) to " + path;
+  r.title = "fit of theta_c = (phi v^2 tau / D_eff)^(1/(1+alpha)) to " + list;
   r.add_text("param", data.param_name);
   r.add("deff", f.deff, "cm^2/s");
   r.add("deff_err", f.deff_err, "cm^2/s (1 sigma)", 3);
@@ -39,10 +60,20 @@ Report run_fit(const Args& a) {
   r.add_text("errors", f.weighted ? "from thetac_lo/hi (half-width = 1 sigma)"
                                   : "no bounds given: scaled by the residual scatter");
   r.add("skipped_rows", data.skipped, "(no measured threshold)");
-  r.columns = {"value", "measured_deg", "sigma_deg", "predicted_deg", "residual_deg"};
+  // A joint fit's rows say which sweep each belongs to: param_index counts
+  // along the param scalar's list (0 = its first name).
+  // (paths_of splits any comma-separated list.)
+  const std::vector<std::string> names = split_commas(data.param_name);
+  auto index_of = [&names](SweepParam p) {
+    for (size_t k = 0; k < names.size(); ++k)
+      if (names[k] == sweep_param_name(p)) return double(k);
+    return -1.0;
+  };
+  r.columns = {"param_index", "value",         "measured_deg",
+               "sigma_deg",   "predicted_deg", "residual_deg"};
   for (size_t i = 0; i < data.points.size(); ++i) {
     const auto& pt = data.points[i];
-    r.rows.push_back({pt.value, pt.thetac_deg, pt.sigma_deg, f.predicted_deg[i],
+    r.rows.push_back({index_of(pt.param), pt.value, pt.thetac_deg, pt.sigma_deg, f.predicted_deg[i],
                       f.predicted_deg[i] - pt.thetac_deg});
   }
   return r;

@@ -35,7 +35,9 @@ bool to_number(const std::string& s, double& x) {
   return *end == '\0' && std::isfinite(x);
 }
 
-const char* param_name(SweepParam p) {
+}  // namespace
+
+const char* sweep_param_name(SweepParam p) {
   switch (p) {
     case SweepParam::kTau:
       return "tau";
@@ -49,6 +51,8 @@ const char* param_name(SweepParam p) {
   return "?";
 }
 
+namespace {
+
 SweepParam param_from(const std::string& s, int line) {
   if (s == "tau") return SweepParam::kTau;
   if (s == "v") return SweepParam::kV;
@@ -58,7 +62,27 @@ SweepParam param_from(const std::string& s, int line) {
                            "' is not one of tau, v, phi, noise");
 }
 
+void add_name(ThresholdData& d, SweepParam p) {
+  const std::string name = sweep_param_name(p);
+  const std::string list = "," + d.param_name + ",";
+  if (list.find("," + name + ",") != std::string::npos) return;
+  d.param_name += (d.param_name.empty() ? "" : ",") + name;
+}
+
 }  // namespace
+
+void append_thresholds(ThresholdData& a, const ThresholdData& b) {
+  const bool weighted = (a.points.empty() || a.points[0].sigma_deg > 0) &&
+                        (b.points.empty() || b.points[0].sigma_deg > 0);
+  if (a.points.empty() && a.param_name.empty()) a.param = b.param;
+  for (const auto& p : b.points) {
+    a.points.push_back(p);
+    add_name(a, p.param);
+  }
+  a.skipped += b.skipped;
+  if (!weighted)
+    for (auto& p : a.points) p.sigma_deg = 0;
+}
 
 ThresholdData read_thresholds(std::istream& in) {
   std::string line;
@@ -82,14 +106,9 @@ ThresholdData read_thresholds(std::istream& in) {
     const auto cells = split(line);
     auto cell = [&cells](int j) { return (j >= 0 && j < (int)cells.size()) ? cells[j] : ""; };
     const SweepParam sp = param_from(cell(c_param), n);
-    if (d.param_name.empty()) {
-      d.param = sp;
-      d.param_name = cell(c_param);
-    } else if (cell(c_param) != d.param_name) {
-      throw std::runtime_error("line " + std::to_string(n) + ": param '" + cell(c_param) +
-                               "' differs from '" + d.param_name + "' (one sweep per file)");
-    }
-    ThresholdPoint pt{0, 0, 0};
+    if (d.param_name.empty()) d.param = sp;
+    add_name(d, sp);
+    ThresholdPoint pt{0, 0, 0, sp};
     if (!to_number(cell(c_value), pt.value))
       throw std::runtime_error("line " + std::to_string(n) + ": value is not a number");
     if (!to_number(cell(c_th), pt.thetac_deg)) {
@@ -150,7 +169,7 @@ int residuals(const gsl_vector* x, void* params, gsl_vector* f) {
   const auto& pts = fd->data->points;
   for (size_t i = 0; i < pts.size(); ++i) {
     const double s = pts[i].sigma_deg > 0 ? pts[i].sigma_deg : 1.0;
-    const double m = model_thetac_deg(q, fd->data->param, pts[i].value, fd->nm);
+    const double m = model_thetac_deg(q, pts[i].param, pts[i].value, fd->nm);
     gsl_vector_set(f, i, (m - pts[i].thetac_deg) / s);
   }
   return GSL_SUCCESS;
@@ -216,8 +235,8 @@ FitResult fit_thresholds(const ThresholdData& data, const Params& p, bool fit_al
   if (fit_alpha && !(r.alpha < kMaxFittedAlpha && std::isfinite(r.alpha_err)))
     throw std::runtime_error(
         "alpha ran off to " + std::to_string(r.alpha) +
-        ": the thresholds do not constrain alpha (theta_c hardly changes with " +
-        param_name(data.param) + "); fix it with --alpha");
+        ": the thresholds do not constrain alpha (theta_c hardly changes with " + data.param_name +
+        "); fix it with --alpha");
   if (!(r.deff > 0.0 && std::isfinite(r.deff) && std::isfinite(r.deff_err)))
     throw std::runtime_error("D_eff ran off to " + std::to_string(r.deff) +
                              ": the thresholds do not constrain it");
@@ -225,7 +244,7 @@ FitResult fit_thresholds(const ThresholdData& data, const Params& p, bool fit_al
   q.deff = r.deff;
   q.alpha = r.alpha;
   for (const auto& pt : data.points)
-    r.predicted_deg.push_back(model_thetac_deg(q, data.param, pt.value, nm));
+    r.predicted_deg.push_back(model_thetac_deg(q, pt.param, pt.value, nm));
   return r;
 }
 

@@ -3,9 +3,11 @@
 //
 // CSV, one header line, columns found by name (extra columns ignored):
 //   param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg
-// param is the swept parameter (tau in s, v in cm/s, phi, or noise); all rows share it.
-// lo/hi bound the threshold (e.g. the last trapping and first non-trapping angle); their
-// half-difference is the standard error. Rows with an empty thetac_deg are skipped.
+// param is the swept parameter of the row (tau in s, v in cm/s, phi, or noise), the others
+// taken from Params: rows of different params make a joint fit of several sweeps (one D_eff
+// and alpha for all of them). lo/hi bound the threshold (e.g. the last trapping and first
+// non-trapping angle); their half-difference is the standard error. Rows with an empty
+// thetac_deg are skipped.
 #pragma once
 
 #include <istream>
@@ -22,17 +24,22 @@ struct ThresholdPoint {
   double value;  // the swept parameter
   double thetac_deg;
   double sigma_deg;  // 0 if the file gave no bounds
+  SweepParam param = SweepParam::kTau;
 };
 
 struct ThresholdData {
-  SweepParam param = SweepParam::kTau;
-  std::string param_name;
+  SweepParam param = SweepParam::kTau;  // the first row's
+  std::string param_name;               // every row's param, once each, comma-separated
   std::vector<ThresholdPoint> points;
   int skipped = 0;  // rows without a measured threshold
 };
 
 // Throws std::runtime_error naming the line on malformed input.
 ThresholdData read_thresholds(std::istream& in);
+// Appends b's points to a (a joint fit of several files): weighted only if both are.
+void append_thresholds(ThresholdData& a, const ThresholdData& b);
+// The name of a sweep parameter as the CSV spells it.
+const char* sweep_param_name(SweepParam p);
 
 // How a noise strength enters: an extra rotational diffusion D_r = coef * value^power (1/s)
 // shortens the persistence time to 1 / (1/tau + D_r).

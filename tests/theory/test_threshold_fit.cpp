@@ -50,8 +50,15 @@ TEST(ThresholdFit, ReadsTheAgreedColumns) {
   ASSERT_EQ(d.points.size(), 2u);
   EXPECT_EQ(d.skipped, 1);
   EXPECT_DOUBLE_EQ(d.points[1].sigma_deg, 2.0);
-  std::istringstream mixed("param,value,thetac_deg\ntau,1,50\nv,1,50\n");
-  EXPECT_THROW(read_thresholds(mixed), std::runtime_error);
+  // Rows of different sweeps make one joint fit: each keeps its own param.
+  std::istringstream mixed("param,value,thetac_deg\ntau,1,50\nv,1,50\ntau,2,60\n");
+  const auto m = read_thresholds(mixed);
+  ASSERT_EQ(m.points.size(), 3u);
+  EXPECT_EQ(m.points[0].param, SweepParam::kTau);
+  EXPECT_EQ(m.points[1].param, SweepParam::kV);
+  EXPECT_EQ(m.param_name, "tau,v");
+  std::istringstream unknown("param,value,thetac_deg\nmu,1,50\n");
+  EXPECT_THROW(read_thresholds(unknown), std::runtime_error);
   std::istringstream bad("value,thetac_deg\n1,50\n");
   EXPECT_THROW(read_thresholds(bad), std::runtime_error);
 }
@@ -73,6 +80,35 @@ TEST(ThresholdFit, RecoversDeffAndAlphaFromATauSweep) {
   }
   // 1-sigma intervals hold about 68% each; both together well over a quarter of the time.
   EXPECT_GE(within, trials / 4);
+}
+
+// The joint fit the science issue asks for: a tau sweep and a v sweep, one
+// D_eff and alpha for both. Neither sweep alone pins both parameters as well.
+TEST(ThresholdFit, JointFitOfTwoSweepsRecoversOneDeffAndAlpha) {
+  const double deff = 1.5e-3, alpha = 2.4, sigma = 0.5;
+  for (unsigned long seed = 1; seed <= 10; ++seed) {
+    std::istringstream tau(synthetic("tau", {0.04, 0.1, 0.3, 1.0}, deff, alpha, sigma, seed));
+    std::istringstream v(synthetic("v", {0.1, 0.2, 0.34, 0.6}, deff, alpha, sigma, 100 + seed));
+    ThresholdData d = read_thresholds(tau);
+    append_thresholds(d, read_thresholds(v));
+    ASSERT_EQ(d.points.size(), 8u);
+    EXPECT_EQ(d.param_name, "tau,v");
+    const auto f = fit_thresholds(d, Params{}, true, {});
+    EXPECT_NEAR(f.deff, deff, 5 * f.deff_err) << seed;
+    EXPECT_NEAR(f.alpha, alpha, 5 * f.alpha_err) << seed;
+    EXPECT_EQ(f.dof, 6);
+    // Each row is predicted with its own sweep's parameter.
+    Params q;
+    q.deff = f.deff;
+    q.alpha = f.alpha;
+    EXPECT_NEAR(f.predicted_deg[5], model_thetac_deg(q, SweepParam::kV, 0.2, {}), 1e-9);
+  }
+  // An unbounded file makes the joint data unweighted.
+  std::istringstream a(synthetic("tau", {0.1, 0.3}, deff, alpha, sigma, 1));
+  std::istringstream b(synthetic("v", {0.2, 0.4}, deff, alpha, sigma, 2, false));
+  ThresholdData d = read_thresholds(a);
+  append_thresholds(d, read_thresholds(b));
+  EXPECT_EQ(d.points[0].sigma_deg, 0.0);
 }
 
 TEST(ThresholdFit, FixedAlphaAndUnweightedData) {
