@@ -2,7 +2,8 @@
 """Refills the generated tables of docs/experiments.md from the committed
 runs: each block between <!-- NAME --> and <!-- /NAME --> is replaced by
 what its command prints (stdout; with "+stderr", the tool's summary lines
-too, as a quoted block after the table). The commands are the ones the
+too, as a quoted block after the table), and the figures of (h) and (i) are
+remade (FIGURES). The commands are the ones the
 document shows next to each table; run from the repository's root:
 
   /usr/bin/python3 bench/experiments/fill_tables.py [--check]
@@ -37,6 +38,14 @@ BLOCKS = {
     "IKTABLE": (["scripts/abrods-thetac", f"{SW}/kick_friction_events.csv", "--param", "epsilon",
                  "--eta-column", "filled_fraction_last_two_thirds"], True),
 }
+# The figures of (h) and (i), remade with the tables.
+FIGURES = [
+    [PY, f"{EXP}/summarize_points.py", *CONV, "--label", "conv_default.d=default (24 substeps, dt 0.02 s)",
+     "--label", "conv_substeps48.d=48 substeps", "--label", "conv_dt001.d=dt 0.01 s",
+     "--plot", "docs/figures/conv_eta_theta.png"],
+    [PY, f"{EXP}/summarize_points.py", *KICK, "--label", "kick_friction_19l.d=kick, friction",
+     "--plot", "docs/figures/kick_friction_eta_theta.png"],
+]
 # Blocks whose command reads what an earlier block's command writes.
 ORDER = ["HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE"]
 
@@ -69,6 +78,11 @@ def main():
             continue
         body = render(name)
         new = pat.sub(lambda m: m.group(1) + body + "\n" + m.group(3), new)
+    if not check:
+        for cmd in FIGURES:
+            p = subprocess.run(cmd, capture_output=True, text=True)
+            if p.returncode != 0:
+                sys.exit(f"fill_tables: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr}")
     if check:
         if new != text:
             print("fill_tables: docs/experiments.md differs from its commands' output", file=sys.stderr)

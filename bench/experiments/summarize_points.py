@@ -1,0 +1,104 @@
+#!/usr/bin/python3
+"""Per parameter point of one or more abrods-sweep workdirs: the mean and
+standard error over seeds of chosen summary columns (each run's NAME.csv in
+the workdir), as a markdown table, and optionally a figure of the first
+column against trap.theta, one curve per workdir and per value of the other
+swept keys, with standard-error bars.
+
+  bench/experiments/summarize_points.py docs/data/sweeps/conv_default.d \\
+      docs/data/sweeps/outline_bullet_19l.d --columns eta_mean,trap_smectic_mean,trap_tilt_mean,rods \\
+      [--plot docs/figures/outline_eta_theta.png] [--label conv_default.d=taper ...]
+
+A point's parameters are the run file's name less its seed (as
+stationarity.py reads them). Runs of one workdir are assumed to come from one
+build (binary_sha256, where the runs have it, is checked: mixed builds are
+refused).
+"""
+import argparse
+import csv
+import glob
+import math
+import os
+import sys
+from collections import defaultdict
+
+
+def params_of(path):
+    base = os.path.basename(path)[:-len(".csv")]
+    return dict(kv.split("=", 1) for kv in base.split(","))
+
+
+def stat(xs):
+    m = sum(xs) / len(xs)
+    if len(xs) < 2:
+        return m, float("nan")
+    return m, math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1) / len(xs))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("workdir", nargs="+")
+    ap.add_argument("--columns", default="eta_mean", help="comma-separated summary columns [eta_mean]")
+    ap.add_argument("--plot", help="PNG: the first column against trap.theta")
+    ap.add_argument("--label", action="append", default=[], help="WORKDIR=LABEL for the table and plot")
+    a = ap.parse_args()
+    cols = [c for c in a.columns.split(",") if c]
+    labels = dict(x.split("=", 1) for x in a.label)
+    data = defaultdict(lambda: defaultdict(list))  # (workdir, other params) -> theta -> [row]
+    for d in a.workdir:
+        name = os.path.basename(os.path.normpath(d))
+        files = [f for f in sorted(glob.glob(os.path.join(d, "*.csv"))) if not f.endswith(".ts.csv")]
+        if not files:
+            print(f"summarize_points: {d}: no finished runs", file=sys.stderr)
+            continue
+        builds = set()
+        for path in files:
+            with open(path) as f:
+                row = next(csv.DictReader(f))
+            for c in cols:
+                if c not in row:
+                    sys.exit(f"summarize_points: {path}: no column '{c}' (has {', '.join(row)})")
+            if row.get("binary_sha256"):
+                builds.add(row["binary_sha256"])
+            p = params_of(path)
+            p.pop("seed", None)
+            theta = float(p.pop("trap.theta", "nan"))
+            key = (labels.get(name, name), tuple(sorted(p.items())))
+            data[key][theta].append(row)
+        if len(builds) > 1:
+            sys.exit(f"summarize_points: {d}: runs from {len(builds)} builds ({', '.join(sorted(builds))})")
+    if not data:
+        return 2
+    print("| workdir | point | θ | seeds | " + " | ".join(cols) + " |")
+    print("| --- | --- | --- | --- |" + " --- |" * len(cols))
+    for (wd, other), by_theta in sorted(data.items()):
+        point = ", ".join(f"{k}={v}" for k, v in other) or "-"
+        for theta in sorted(by_theta):
+            rows = by_theta[theta]
+            cells = []
+            for c in cols:
+                m, se = stat([float(r[c]) for r in rows])
+                cells.append(f"{m:.3g}" + (f" ± {se:.2g}" if se == se else ""))
+            print(f"| {wd} | {point} | {theta:g}° | {len(rows)} | " + " | ".join(cells) + " |")
+    if a.plot:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for (wd, other), by_theta in sorted(data.items()):
+            th = sorted(by_theta)
+            ms = [stat([float(r[cols[0]]) for r in by_theta[t]]) for t in th]
+            lab = wd + ("" if not other else " " + ", ".join(f"{k}={v}" for k, v in other))
+            ax.errorbar(th, [m for m, _ in ms], yerr=[0 if s != s else s for _, s in ms],
+                        marker="o", capsize=3, label=lab)
+        ax.set_xlabel("trap opening θ (deg)")
+        ax.set_ylabel(cols[0])
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(a.plot + ".tmp.png", dpi=120)
+        os.replace(a.plot + ".tmp.png", a.plot)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
