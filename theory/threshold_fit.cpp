@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 #include "closed_form.h"
 
@@ -95,6 +96,7 @@ ThresholdData read_thresholds(std::istream& in) {
   };
   const int c_param = col("param"), c_value = col("value"), c_th = col("thetac_deg");
   const int c_lo = col("thetac_lo_deg"), c_hi = col("thetac_hi_deg");
+  const int c_phi = col("phi"), c_v = col("v"), c_tau = col("tau");
   if (c_param < 0 || c_value < 0 || c_th < 0)
     throw std::runtime_error("header must name the columns param, value and thetac_deg");
   ThresholdData d;
@@ -109,6 +111,16 @@ ThresholdData read_thresholds(std::istream& in) {
     if (d.param_name.empty()) d.param = sp;
     add_name(d, sp);
     ThresholdPoint pt{0, 0, 0, sp};
+    // Optional per-row conditions; a cell that is there must be a positive number.
+    for (auto [j, dst, name] : {std::tuple{c_phi, &pt.phi, "phi"}, std::tuple{c_v, &pt.v, "v"},
+                                std::tuple{c_tau, &pt.tau, "tau"}}) {
+      if (cell(j).empty()) continue;
+      double x;
+      if (!to_number(cell(j), x) || !(x > 0))
+        throw std::runtime_error("line " + std::to_string(n) + ": " + name +
+                                 " is not a positive number");
+      *dst = x;
+    }
     if (!to_number(cell(c_value), pt.value))
       throw std::runtime_error("line " + std::to_string(n) + ": value is not a number");
     if (!to_number(cell(c_th), pt.thetac_deg)) {
@@ -146,6 +158,14 @@ double model_thetac_deg(const Params& p, SweepParam param, double value, const N
   return rad_to_deg(theta_c(q));
 }
 
+double model_thetac_deg(const Params& p, const ThresholdPoint& pt, const NoiseModel& nm) {
+  Params q = p;
+  if (std::isfinite(pt.phi)) q.phi = pt.phi;
+  if (std::isfinite(pt.v)) q.v = pt.v;
+  if (std::isfinite(pt.tau)) q.tau = pt.tau;
+  return model_thetac_deg(q, pt.param, pt.value, nm);
+}
+
 namespace {
 
 // Beyond this the exponent is no longer the theory's (2 with dislocations, 3 without).
@@ -169,7 +189,7 @@ int residuals(const gsl_vector* x, void* params, gsl_vector* f) {
   const auto& pts = fd->data->points;
   for (size_t i = 0; i < pts.size(); ++i) {
     const double s = pts[i].sigma_deg > 0 ? pts[i].sigma_deg : 1.0;
-    const double m = model_thetac_deg(q, pts[i].param, pts[i].value, fd->nm);
+    const double m = model_thetac_deg(q, pts[i], fd->nm);
     gsl_vector_set(f, i, (m - pts[i].thetac_deg) / s);
   }
   return GSL_SUCCESS;
@@ -243,8 +263,7 @@ FitResult fit_thresholds(const ThresholdData& data, const Params& p, bool fit_al
   Params q = p;
   q.deff = r.deff;
   q.alpha = r.alpha;
-  for (const auto& pt : data.points)
-    r.predicted_deg.push_back(model_thetac_deg(q, pt.param, pt.value, nm));
+  for (const auto& pt : data.points) r.predicted_deg.push_back(model_thetac_deg(q, pt, nm));
   return r;
 }
 

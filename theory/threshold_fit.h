@@ -7,10 +7,13 @@
 // taken from Params: rows of different params make a joint fit of several sweeps (one D_eff
 // and alpha for all of them). lo/hi bound the threshold (e.g. the last trapping and first
 // non-trapping angle); their half-difference is the standard error. Rows with an empty
-// thetac_deg are skipped.
+// thetac_deg are skipped. Optional columns phi, v and tau give a row its own values of
+// those parameters (where a row's conditions differ in more than its swept one, e.g. the
+// bulk area fraction at each threshold of a v sweep); an empty cell keeps the flags'.
 #pragma once
 
 #include <istream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -25,6 +28,10 @@ struct ThresholdPoint {
   double thetac_deg;
   double sigma_deg;  // 0 if the file gave no bounds
   SweepParam param = SweepParam::kTau;
+  // The row's own phi, v, tau (NaN: the flags'), applied before the swept value.
+  double phi = std::numeric_limits<double>::quiet_NaN();
+  double v = std::numeric_limits<double>::quiet_NaN();
+  double tau = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct ThresholdData {
@@ -50,6 +57,8 @@ struct NoiseModel {
 
 // theta_c (degrees) at one value of the swept parameter, the others from p.
 double model_thetac_deg(const Params& p, SweepParam param, double value, const NoiseModel& nm);
+// theta_c (degrees) of one row: p with the row's own phi, v, tau, then its swept value.
+double model_thetac_deg(const Params& p, const ThresholdPoint& pt, const NoiseModel& nm);
 
 struct FitResult {
   double deff, deff_err;

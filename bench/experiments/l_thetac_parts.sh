@@ -11,7 +11,8 @@
 # NOISE sets the rotational noise of every run: it must put theta_c inside
 # 100..140 deg (choose it from (i)/(i2); the default, tau 20 s, traps up to
 # 140 deg in (h), so it would show no threshold). Fit D_eff and alpha to all
-# families at once with `thetac-predict fit` on the abrods-thetac tables.
+# families at once: bench/experiments/thetac_fit_rows.py turns the tables into
+# rows with phi at each threshold, then `thetac-predict fit --fit-alpha`.
 # Resumable; shard k holds seed k+1 of every point.
 source "$(dirname "$0")/common.sh"
 read -r -a noise <<< "${NOISE:---tau 20}"

@@ -111,6 +111,31 @@ TEST(ThresholdFit, JointFitOfTwoSweepsRecoversOneDeffAndAlpha) {
   EXPECT_EQ(d.points[0].sigma_deg, 0.0);
 }
 
+// A row's own phi (the bulk area fraction at its threshold) is used for it,
+// the swept value on top; an empty cell keeps the flags'.
+TEST(ThresholdFit, RowsCarryTheirOwnConditions) {
+  std::istringstream in(
+      "param,value,thetac_deg,phi,tau\n"
+      "v,0.34,60,0.05,\n"
+      "v,0.34,60,,\n"
+      "v,0.34,60,0.05,1.0\n");
+  const auto d = read_thresholds(in);
+  ASSERT_EQ(d.points.size(), 3u);
+  Params p;
+  Params q = p;
+  q.phi = 0.05;
+  EXPECT_NEAR(model_thetac_deg(p, d.points[0], {}), model_thetac_deg(q, SweepParam::kV, 0.34, {}),
+              1e-12);
+  EXPECT_NEAR(model_thetac_deg(p, d.points[1], {}), model_thetac_deg(p, SweepParam::kV, 0.34, {}),
+              1e-12);
+  q.tau = 1.0;
+  EXPECT_NEAR(model_thetac_deg(p, d.points[2], {}), model_thetac_deg(q, SweepParam::kV, 0.34, {}),
+              1e-12);
+  EXPECT_LT(model_thetac_deg(p, d.points[0], {}), model_thetac_deg(p, d.points[1], {}));
+  std::istringstream bad("param,value,thetac_deg,phi\nv,0.34,60,-1\n");
+  EXPECT_THROW(read_thresholds(bad), std::runtime_error);
+}
+
 TEST(ThresholdFit, FixedAlphaAndUnweightedData) {
   const double deff = 4e-4;
   std::istringstream in(synthetic("v", {0.1, 0.2, 0.34, 0.5, 0.8}, deff, 3.0, 0.3, 7, false));

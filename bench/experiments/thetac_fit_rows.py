@@ -1,0 +1,85 @@
+#!/usr/bin/python3
+"""The rows `thetac-predict fit` reads, from the abrods-thetac tables of (l)
+(bench/experiments/l_thetac_parts.sh): each simulated threshold with the
+theory's parameters at that threshold, for one joint fit of D_eff and alpha.
+
+The theory's phi is the bulk area fraction. At a threshold the trap is
+(nearly) empty, so phi = N a / A_box with N a = fill x A_t(theta_c), the
+trap's area A_t = L^2 sin(theta_c) / 2: it depends on theta_c itself, so
+phi is computed at each measured threshold (its interval's ends are not
+propagated into phi). Rows by the table's param:
+
+  box.side, fill          param = phi, value = phi at the threshold
+  v                       param = v, value = v, phi column = phi at the threshold
+  other (e.g. friction)   left out, and said: the theory has no such parameter
+
+Every row gets --tau (the persistence time of the runs' noise) in a tau
+column. Rows without a threshold ("no threshold in range") are left out and
+said (there is no phi at a threshold that was not seen).
+
+  bench/experiments/thetac_fit_rows.py docs/data/sweeps/thetac_box_19l_table.csv \\
+      docs/data/sweeps/thetac_fill_19l_table.csv docs/data/sweeps/thetac_v_19l_table.csv \\
+      --tau 20 --out docs/data/sweeps/thetac_fit_rows.csv
+  build/theory/thetac-predict fit --csv docs/data/sweeps/thetac_fit_rows.csv --fit-alpha
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+
+
+def phi_at(theta_deg, fill, side, arm):
+    return fill * arm * arm * math.sin(math.radians(theta_deg)) / 2.0 / (side * side)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("table", nargs="+", help="abrods-thetac tables (param,value,thetac_deg,...)")
+    ap.add_argument("--tau", type=float, required=True, help="persistence time of the runs' noise (s)")
+    ap.add_argument("--box-side", type=float, default=8.685, help="box side where not swept (cm)")
+    ap.add_argument("--fill", type=float, default=1.2, help="phi_r/F where not swept")
+    ap.add_argument("--arm", type=float, default=4.5, help="trap arm L (cm)")
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args()
+    if not (a.tau > 0 and a.box_side > 0 and a.fill > 0 and a.arm > 0):
+        sys.exit("thetac_fit_rows: --tau, --box-side, --fill and --arm must be positive")
+    out = []
+    for path in a.table:
+        with open(path) as f:
+            for r in csv.DictReader(f):
+                p, value = r["param"], r["value"]
+                th = r["thetac_deg"]
+                side, fill = a.box_side, a.fill
+                if p == "box.side":
+                    side = float(value)
+                elif p == "fill":
+                    fill = float(value)
+                elif p != "v":
+                    print(f"thetac_fit_rows: {path}: param {p} left out (not a parameter of the "
+                          "theory)", file=sys.stderr)
+                    continue
+                if not th:
+                    print(f"thetac_fit_rows: {path}: {p}={value}: no threshold in range, left out",
+                          file=sys.stderr)
+                    continue
+                phi = f"{phi_at(float(th), fill, side, a.arm):.6g}"
+                row = {"param": "v" if p == "v" else "phi",
+                       "value": value if p == "v" else phi,
+                       "thetac_deg": th, "thetac_lo_deg": r.get("thetac_lo_deg", ""),
+                       "thetac_hi_deg": r.get("thetac_hi_deg", ""),
+                       "phi": phi if p == "v" else "", "tau": f"{a.tau:g}",
+                       "source": f"{os.path.basename(path)}:{p}={value}"}
+                out.append(row)
+    if not out:
+        sys.exit("thetac_fit_rows: no rows")
+    with open(a.out + ".tmp", "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=list(out[0]))
+        w.writeheader()
+        w.writerows(out)
+    os.replace(a.out + ".tmp", a.out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
