@@ -16,14 +16,13 @@ sqrt(2 t / tau) for a free rod. Writes one row per seed and noise.
   PYTHONPATH=build /usr/bin/python3 bench/experiments/frozen_plug.py --out docs/data/sweeps/frozen_plug.csv
 """
 import argparse
-import csv
 import math
-import os
 import sys
 
 import numpy as np
 
 import abrods
+from csv_out import write_rows
 
 
 def main():
@@ -70,11 +69,7 @@ def main():
                          "rods_held": int(held.sum()), "rms_turn_held_rad": f"{rms:.3g}",
                          "free_rod_rms_turn_rad": f"{math.sqrt(2 * a.watch / tau):.3g}"})
             print(rows[-1], file=sys.stderr)
-    with open(a.out + ".tmp", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    os.replace(a.out + ".tmp", a.out)
+    write_rows(a.out, rows)
     return 0
 
 

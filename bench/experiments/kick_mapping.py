@@ -17,6 +17,7 @@ import os
 import numpy as np
 
 import abrods
+from csv_out import write_rows
 
 EPSILONS = [0.05, 0.1, 0.15, 0.2, 0.22, 0.25, 0.3, 0.4, 0.5, 0.7, 1.0, 1.5, 2.0]
 
@@ -55,12 +56,7 @@ def main():
                          "tau_s": f"{1 / d:.6g}" if d > 0 else "inf"})
             print(f"epsilon {eps:5.2f} /cm  {mode:8s}  D_r = {d:.4g} +- {se:.2g} /s"
                   f"  (held mapping {held:.4g})  tau = {1 / d:.4g} s")
-    tmp = a.out + ".tmp"
-    with open(tmp, "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    os.replace(tmp, a.out)
+    write_rows(a.out, rows)
 
 
 if __name__ == "__main__":

@@ -32,6 +32,7 @@ import math
 import os
 import sys
 
+from csv_out import write_rows
 from stationarity import params_of
 
 
@@ -181,14 +182,7 @@ def main():
           f"{a.frozen:g} s or more (longest {max(quiet, default=0):g} s); plugs frozen at the end "
           f"were watched {exposure:.2g} h beyond {a.frozen:g} s quiet{bound}", file=sys.stderr)
     if a.out:
-        fields = []
-        for r in rows:
-            fields += [k for k in r if k not in fields]
-        with open(a.out + ".tmp", "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=fields)
-            w.writeheader()
-            w.writerows(rows)
-        os.replace(a.out + ".tmp", a.out)
+        write_rows(a.out, rows)
     # Per point, seeds pooled.
     groups = {}
     for point, r in zip(points, rows):

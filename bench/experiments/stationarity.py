@@ -26,8 +26,9 @@ import glob
 import gzip
 import math
 import os
-import re
 import sys
+
+from csv_out import write_rows
 
 
 def batch_mean_se(xs, batches):
@@ -80,14 +81,10 @@ def by_point(rows, path, z_max):
                     "diff_mean": f"{mean:.3g}", "diff_se": f"{se:.3g}", "z": f"{z:.3g}",
                     "stationary": verdict, "drift_within_error": within})
         out.append(row)
+    write_rows(path, out)
     fields = []
     for r in out:
         fields += [k for k in r if k not in fields]
-    with open(path + ".tmp", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=fields)
-        w.writeheader()
-        w.writerows(out)
-    os.replace(path + ".tmp", path)
     print("| point | runs | middle third | last third (± SE over seeds) | last - middle | z | "
           "stationary | drift within error |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")
@@ -135,16 +132,7 @@ def main():
                         "last_mean": f"{m2:.6g}", "last_se": f"{s2:.3g}", "z": f"{z:.3g}",
                         "stationary": str(abs(z) < a.z_max).lower()})
             rows.append(row)
-    fields = []
-    for r in rows:
-        fields += [k for k in r if k not in fields]
-    out = open(a.out + ".tmp", "w", newline="") if a.out else sys.stdout
-    w = csv.DictWriter(out, fieldnames=fields)
-    w.writeheader()
-    w.writerows(rows)
-    if a.out:
-        out.close()
-        os.replace(a.out + ".tmp", a.out)
+    write_rows(a.out, rows)
     if a.by_point:
         by_point(rows, a.by_point, a.z_max)
     good = sum(r["stationary"] == "true" for r in rows)

@@ -28,6 +28,8 @@ import math
 import os
 import sys
 
+from csv_out import write_rows
+
 
 def phi_at(theta_deg, fill, side, arm):
     return fill * arm * arm * math.sin(math.radians(theta_deg)) / 2.0 / (side * side)
@@ -73,11 +75,7 @@ def main():
                 out.append(row)
     if not out:
         sys.exit("thetac_fit_rows: no rows")
-    with open(a.out + ".tmp", "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=list(out[0]))
-        w.writeheader()
-        w.writerows(out)
-    os.replace(a.out + ".tmp", a.out)
+    write_rows(a.out, out)
     return 0
 
 
