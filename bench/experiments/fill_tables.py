@@ -12,6 +12,7 @@ document shows next to each table; run from the repository's root:
 command prints now (the committed tables are out of date).
 """
 import csv
+import glob
 import os
 import re
 import subprocess
@@ -24,7 +25,15 @@ CONV = [f"{SW}/conv_default.d", f"{SW}/conv_substeps48.d", f"{SW}/conv_dt001.d"]
 KICK = [f"{SW}/kick_friction_19l.d"]
 LONG = [f"{SW}/long_19l.d"]
 
+def runs(workdir):
+    """A workdir's per-run summaries (NAME.csv), which abrods-thetac pools."""
+    return sorted(glob.glob(f"{workdir}/*.csv"))
+
+
 BLOCKS = {
+    "HPTABLE": (["scripts/abrods-thetac", *runs(f"{SW}/conv_default.d")], True),
+    "IPTABLE": (["scripts/abrods-thetac", *runs(f"{SW}/kick_friction_19l.d"), "--param", "epsilon"],
+                True),
     "HTABLE": ([PY, f"{EXP}/summarize_convergence.py"], False),
     "ETABLE": ([PY, f"{EXP}/plug_events.py", *CONV, "--out", f"{SW}/conv_events.csv"], True),
     "HSTABLE": ([PY, f"{EXP}/stationarity.py", *CONV, "--out", f"{SW}/conv_stationarity.csv",
@@ -47,7 +56,7 @@ FIGURES = [
      "--plot", "docs/figures/kick_friction_eta_theta.png"],
 ]
 # Blocks whose command reads what an earlier block's command writes.
-ORDER = ["HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE"]
+ORDER = ["HPTABLE", "IPTABLE", "HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE"]
 
 
 def render(name):
