@@ -54,6 +54,11 @@ int Integrator::split(const Sim& sim, const Rods& rods) const {
       continue;
     sweep = std::max(sweep, turn * sim.shape_of(int(i)).radius);
   }
+  if (!std::isfinite(sweep)) {
+    throw SceneError(
+        "a rod's turn or spin became non-finite: the run cannot continue (check --dt, "
+        "--momentum-time and the noise keys for extreme values)");
+  }
   const double parts = std::ceil(sweep / limit);
   if (!(parts <= kMostParts)) {
     std::ostringstream os;

@@ -23,8 +23,9 @@
 // |da| r > s (r the rod's reach) is run as k = ceil(|da| r / s) parts of
 // dt/k, each given the same request: the same angular velocity da / dt and
 // the axial speed along the rod's current axis (overdamped), or 1/k of the
-// impulses (inertial). A free rod turns by exactly da either way; the noise is
-// drawn once per step, so the orientation statistics do not change. Rods
+// impulses (inertial). The noise is drawn once per step: an overdamped rod
+// that touches nothing turns by exactly da either way, and an inertial one
+// receives the same impulse spread over the step. Rods
 // that touch nothing (rods-collide false, no trap, no walls) are never split.
 #pragma once
 

@@ -300,6 +300,13 @@ Scene resume_scene(const std::string& checkpoint, const std::vector<KeySetting>&
                  " would change the run; only --duration, --threads and --output.* may be given");
   std::ifstream file;
   CheckpointScene c = read_checkpoint_scene(checkpoint, file);
+  if (std::none_of(c.settings.begin(), c.settings.end(),
+                   [](const KeySetting& s) { return s.key == kTurnSweepKey; })) {
+    // Made before steps were split: continue it unsplit, as it began.
+    std::cerr << "abrods: --resume " << checkpoint << ": the checkpoint predates --"
+              << kTurnSweepKey << "; resumed with it off, as the run began\n";
+    c.settings.push_back({kTurnSweepKey, "off"});
+  }
   c.settings.insert(c.settings.end(), settings.begin(), settings.end());
   Scene sc = build_scene(c.ini, c.source, c.settings);
   sc.resume = checkpoint;

@@ -8,8 +8,10 @@ document shows next to each table; run from the repository's root:
 
   /usr/bin/python3 bench/experiments/fill_tables.py [--check]
 
---check changes nothing and exits 1 if a block differs from what its
-command prints now (the committed tables are out of date).
+--check changes nothing (the CSVs the commands write go to a scratch
+directory) and exits 1 if a block differs from what its command prints now
+(the committed tables are out of date); a block missing from the document
+is an error either way.
 """
 import csv
 import glob
@@ -17,6 +19,7 @@ import os
 import re
 import subprocess
 import sys
+import tempfile
 
 PY = "/usr/bin/python3"
 EXP = "bench/experiments"
@@ -30,23 +33,31 @@ def runs(workdir):
     return sorted(glob.glob(f"{workdir}/*.csv"))
 
 
-BLOCKS = {
-    "HPTABLE": (["scripts/abrods-thetac", *runs(f"{SW}/conv_default.d")], True),
-    "IPTABLE": (["scripts/abrods-thetac", *runs(f"{SW}/kick_friction_19l.d"), "--param", "epsilon"],
-                True),
-    "HTABLE": ([PY, f"{EXP}/summarize_convergence.py"], False),
-    "ETABLE": ([PY, f"{EXP}/plug_events.py", *CONV, "--out", f"{SW}/conv_events.csv"], True),
-    "HSTABLE": ([PY, f"{EXP}/stationarity.py", *CONV, "--out", f"{SW}/conv_stationarity.csv",
-                 "--by-point", f"{SW}/conv_stationarity_points.csv"], True),
-    "HKTABLE": (["scripts/abrods-thetac", f"{SW}/conv_events.csv", "--param", "workdir",
-                 "--eta-column", "filled_fraction_last_two_thirds"], True),
-    "ITABLE": ([PY, f"{EXP}/plug_events.py", *KICK, "--out", f"{SW}/kick_friction_events.csv"], True),
-    "ISTABLE": ([PY, f"{EXP}/stationarity.py", *KICK, "--out", f"{SW}/kick_friction_stationarity.csv",
-                 "--by-point", f"{SW}/kick_friction_stationarity_points.csv"], True),
-    "BTABLE": ([PY, f"{EXP}/plug_events.py", *LONG, "--out", f"{SW}/long_events.csv"], True),
-    "IKTABLE": (["scripts/abrods-thetac", f"{SW}/kick_friction_events.csv", "--param", "epsilon",
-                 "--eta-column", "filled_fraction_last_two_thirds"], True),
-}
+def blocks(out):
+    """Each block's command and whether its summary lines are shown; the CSVs
+    the commands write (and the ones later blocks read back) go to `out`: the
+    committed docs/data/sweeps, or a scratch directory for --check."""
+    return {
+        "HPTABLE": (["scripts/abrods-thetac", *runs(f"{SW}/conv_default.d")], True),
+        "IPTABLE": (["scripts/abrods-thetac", *runs(f"{SW}/kick_friction_19l.d"), "--param",
+                     "epsilon"], True),
+        "HTABLE": ([PY, f"{EXP}/summarize_convergence.py"], False),
+        "ETABLE": ([PY, f"{EXP}/plug_events.py", *CONV, "--out", f"{out}/conv_events.csv"], True),
+        "HSTABLE": ([PY, f"{EXP}/stationarity.py", *CONV, "--out", f"{out}/conv_stationarity.csv",
+                     "--by-point", f"{out}/conv_stationarity_points.csv"], True),
+        "HKTABLE": (["scripts/abrods-thetac", f"{out}/conv_events.csv", "--param", "workdir",
+                     "--eta-column", "filled_fraction_last_two_thirds"], True),
+        "ITABLE": ([PY, f"{EXP}/plug_events.py", *KICK, "--out", f"{out}/kick_friction_events.csv"],
+                   True),
+        "ISTABLE": ([PY, f"{EXP}/stationarity.py", *KICK, "--out",
+                     f"{out}/kick_friction_stationarity.csv", "--by-point",
+                     f"{out}/kick_friction_stationarity_points.csv"], True),
+        "BTABLE": ([PY, f"{EXP}/plug_events.py", *LONG, "--out", f"{out}/long_events.csv"], True),
+        "IKTABLE": (["scripts/abrods-thetac", f"{out}/kick_friction_events.csv", "--param",
+                     "epsilon", "--eta-column", "filled_fraction_last_two_thirds"], True),
+    }
+
+
 # The figures of (h) and (i), remade with the tables.
 FIGURES = [
     [PY, f"{EXP}/summarize_points.py", *CONV, "--label", "conv_default.d=default (24 substeps, dt 0.02 s)",
@@ -59,8 +70,8 @@ FIGURES = [
 ORDER = ["HPTABLE", "IPTABLE", "HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE"]
 
 
-def render(name):
-    cmd, with_stderr = BLOCKS[name]
+def render(name, table):
+    cmd, with_stderr = table[name]
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0 and "plug_events: no runs" in p.stderr:
         return "_No run of this sweep has finished yet._"
@@ -81,22 +92,24 @@ def main():
     path = "docs/experiments.md"
     text = open(path).read()
     new = text
-    for name in ORDER:
-        pat = re.compile(rf"(<!-- {name} -->\n)(.*?)(<!-- /{name} -->)", re.S)
-        if not pat.search(new):
-            continue
-        body = render(name)
-        new = pat.sub(lambda m: m.group(1) + body + "\n" + m.group(3), new)
-    if not check:
-        for cmd in FIGURES:
-            p = subprocess.run(cmd, capture_output=True, text=True)
-            if p.returncode != 0:
-                sys.exit(f"fill_tables: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr}")
+    with tempfile.TemporaryDirectory() as scratch:
+        table = blocks(scratch if check else SW)
+        for name in ORDER:
+            pat = re.compile(rf"(<!-- {name} -->\n)(.*?)(<!-- /{name} -->)", re.S)
+            if not pat.search(new):
+                sys.exit(f"fill_tables: {path} has no block {name} (<!-- {name} --> ... "
+                         f"<!-- /{name} -->)")
+            body = render(name, table)
+            new = pat.sub(lambda m: m.group(1) + body + "\n" + m.group(3), new)
     if check:
         if new != text:
             print("fill_tables: docs/experiments.md differs from its commands' output", file=sys.stderr)
             return 1
         return 0
+    for cmd in FIGURES:
+        p = subprocess.run(cmd, capture_output=True, text=True)
+        if p.returncode != 0:
+            sys.exit(f"fill_tables: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr}")
     if new != text:
         with open(path + ".tmp", "w") as f:
             f.write(new)

@@ -11,7 +11,10 @@ escapes, the fraction of the last third and of the last two thirds (after
 a first third of transient) spent filled, the rods inside the trap
 (at rest or not) at each escape, and the last time eta changed by more than
 --rods rods' worth (a frozen plug stops changing; a run whose trap is filled
-and has not changed for --frozen seconds at its end counts as frozen). Per
+and has not changed for --frozen seconds at its end counts as frozen; a quiet
+stretch before an escape may include time spent between --empty-max and
+--filled-min, while the frozen exposure counts only runs filled at the end:
+the bound on frozen plugs' escape rate errs on the safe side). Per
 workdir and parameter point (seeds pooled): runs filled at the end out of
 all, with a 95 % Wilson interval, and the escapes per filled hour.
 
@@ -191,8 +194,14 @@ def main():
           "escapes per filled hour | frozen at end | escapes after frozen / frozen hours | "
           "last change (s, per run) |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
-    for key in sorted(groups, key=lambda k: (k[0], [float(v) if v.replace('.', '').isdigit() else v
-                                                    for _, v in k[1:]])):
+    def order(value):
+        # Numbers by value, then words ("inf", "off"): never a float against a string.
+        try:
+            return (0, float(value), "")
+        except ValueError:
+            return (1, 0.0, value)
+
+    for key in sorted(groups, key=lambda k: (k[0], [order(v) for _, v in k[1:]])):
         g = groups[key]
         k = sum(r["filled_end"] == "true" for r in g)
         lo, hi = wilson(k, len(g))

@@ -89,8 +89,9 @@ def by_point(rows, path, z_max):
           "stationary | drift within error |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")
     for r in out:
+        # Workdirs with different grid keys: a point names only its own.
         point = ", ".join(f"{k}={r[k]}" for k in fields
-                          if k not in POINT_COLUMNS)
+                          if k not in POINT_COLUMNS and r.get(k, "") != "")
         print(f"| {point} | {r['runs']} | {r['mid_mean']} | {r['last_mean']} ± {r['last_se']} | "
               f"{r['diff_mean']} ± {r['diff_se']} | {r['z']} | {r['stationary']} | "
               f"{r['drift_within_error']} |")

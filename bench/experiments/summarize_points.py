@@ -11,8 +11,8 @@ swept keys, with standard-error bars.
 
 A point's parameters are the run file's name less its seed (as
 stationarity.py reads them). Runs of one workdir are assumed to come from one
-build (binary_sha256, where the runs have it, is checked: mixed builds are
-refused).
+build: runs naming two builds (binary_sha256) are refused, and runs that
+name none beside runs that name one are counted on stderr.
 """
 import argparse
 import csv
@@ -51,7 +51,7 @@ def main():
         if not files:
             print(f"summarize_points: {d}: no finished runs", file=sys.stderr)
             continue
-        builds = set()
+        builds, unnamed = set(), 0
         for path in files:
             with open(path) as f:
                 row = next(csv.DictReader(f))
@@ -60,6 +60,8 @@ def main():
                     sys.exit(f"summarize_points: {path}: no column '{c}' (has {', '.join(row)})")
             if row.get("binary_sha256"):
                 builds.add(row["binary_sha256"])
+            else:
+                unnamed += 1
             p = params_of(path)
             p.pop("seed", None)
             theta = float(p.pop("trap.theta", "nan"))
@@ -67,6 +69,10 @@ def main():
             data[key][theta].append(row)
         if len(builds) > 1:
             sys.exit(f"summarize_points: {d}: runs from {len(builds)} builds ({', '.join(sorted(builds))})")
+        if builds and unnamed:
+            # Runs made before abrods-sweep recorded builds: not checkable, said.
+            print(f"summarize_points: {d}: {unnamed} runs name no build (made before binary_sha256), "
+                  f"{len(files) - unnamed} name {next(iter(builds))}", file=sys.stderr)
     if not data:
         return 2
     print("| workdir | point | θ | seeds | " + " | ".join(cols) + " |")

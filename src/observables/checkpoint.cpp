@@ -13,6 +13,7 @@
 // without checkpoints follows a (statistically equivalent) other trajectory.
 #include "observables/checkpoint.h"
 
+#include <algorithm>
 #include <fstream>
 
 #include "atomic_file.h"
@@ -53,8 +54,14 @@ void write_checkpoint(const Sim& sim, const std::string& path) {
   const Scene& sc = sim.scene();
   out.put(sc.source);
   out.put(sc.ini_text);
-  out.put(uint64_t(sc.settings.size()));
-  for (const auto& s : sc.settings) {
+  // engine.turn-sweep is written resolved, so that a build with another
+  // default resumes the run as it was made.
+  std::vector<KeySetting> settings = sc.settings;
+  if (std::none_of(settings.begin(), settings.end(),
+                   [](const KeySetting& s) { return s.key == kTurnSweepKey; }))
+    settings.push_back({kTurnSweepKey, sc.turn_sweep > 0.0 ? number_text(sc.turn_sweep) : "off"});
+  out.put(uint64_t(settings.size()));
+  for (const auto& s : settings) {
     out.put(s.key);
     out.put(s.value);
   }

@@ -22,4 +22,8 @@ struct CheckpointScene {
 };
 CheckpointScene read_checkpoint_scene(const std::string& path, std::ifstream& file);
 
+// Written resolved into every checkpoint (its default came after the first
+// checkpoints): a checkpoint without it predates it, and resumes with it off.
+inline constexpr const char* kTurnSweepKey = "engine.turn-sweep";
+
 }  // namespace abrods
