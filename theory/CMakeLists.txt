@@ -10,6 +10,7 @@ add_library(abrods_theory STATIC
   finite_trap.cpp
   wedge_energy.cpp
   threshold_fit.cpp
+  csv_cells.cpp
 )
 target_include_directories(abrods_theory PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(abrods_theory PUBLIC GSL::gsl GSL::gslcblas)

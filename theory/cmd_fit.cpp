@@ -6,35 +6,23 @@
 #include "closed_form.h"
 #include "command_params.h"
 #include "commands.h"
+#include "csv_cells.h"
 #include "threshold_fit.h"
 
 namespace abrods::theory {
 
-namespace {
-
-std::vector<std::string> split_commas(const std::string& list) {
-  std::vector<std::string> out;
-  size_t start = 0;
-  while (start <= list.size()) {
-    const size_t comma = list.find(',', start);
-    const size_t end = comma == std::string::npos ? list.size() : comma;
-    if (end > start) out.push_back(list.substr(start, end - start));
-    start = end + 1;
-  }
-  return out;
-}
-
-}  // namespace
-
 Report run_fit(const Args& a) {
   const std::string list = a.get_str("csv");
-  const std::vector<std::string> paths = split_commas(list);
-  if (paths.empty())
+  const std::vector<std::string> paths = split_csv_cells(list);
+  if (list.empty())
     throw UsageError(
         "--csv: required; valid: a CSV file with header "
         "param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg, or several, comma-separated");
   ThresholdData data;
   for (const auto& path : paths) {
+    if (path.empty())
+      throw UsageError("--csv: empty entry in '" + list +
+                       "'; valid: CSV file names separated by single commas");
     std::ifstream in(path);
     if (!in) throw UsageError("--csv: cannot read '" + path + "'; valid: a readable CSV file");
     try {
@@ -62,8 +50,7 @@ Report run_fit(const Args& a) {
   r.add("skipped_rows", data.skipped, "(no measured threshold)");
   // A joint fit's rows say which sweep each belongs to: param_index counts
   // along the param scalar's list (0 = its first name).
-  // (paths_of splits any comma-separated list.)
-  const std::vector<std::string> names = split_commas(data.param_name);
+  const std::vector<std::string> names = split_csv_cells(data.param_name);
   auto index_of = [&names](SweepParam p) {
     for (size_t k = 0; k < names.size(); ++k)
       if (names[k] == sweep_param_name(p)) return double(k);

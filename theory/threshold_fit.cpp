@@ -11,23 +11,11 @@
 #include <tuple>
 
 #include "closed_form.h"
+#include "csv_cells.h"
 
 namespace abrods::theory {
 
 namespace {
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream ss(line);
-  std::string c;
-  while (std::getline(ss, c, ',')) {
-    while (!c.empty() && (c.back() == '\r' || c.back() == ' ')) c.pop_back();
-    while (!c.empty() && c.front() == ' ') c.erase(c.begin());
-    cells.push_back(c);
-  }
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
 
 bool to_number(const std::string& s, double& x) {
   if (s.empty()) return false;
@@ -88,7 +76,7 @@ void append_thresholds(ThresholdData& a, const ThresholdData& b) {
 ThresholdData read_thresholds(std::istream& in) {
   std::string line;
   if (!std::getline(in, line)) throw std::runtime_error("empty file: no header line");
-  const auto header = split(line);
+  const auto header = split_csv_cells(line);
   auto col = [&header](const std::string& name) {
     for (size_t j = 0; j < header.size(); ++j)
       if (header[j] == name) return static_cast<int>(j);
@@ -105,7 +93,7 @@ ThresholdData read_thresholds(std::istream& in) {
   while (std::getline(in, line)) {
     ++n;
     if (line.find_first_not_of(" \r") == std::string::npos) continue;
-    const auto cells = split(line);
+    const auto cells = split_csv_cells(line);
     auto cell = [&cells](int j) { return (j >= 0 && j < (int)cells.size()) ? cells[j] : ""; };
     const SweepParam sp = param_from(cell(c_param), n);
     if (d.param_name.empty()) d.param = sp;

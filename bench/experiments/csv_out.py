@@ -6,11 +6,17 @@ import os
 import sys
 
 
-def write_rows(path, rows):
-    """Writes rows (dicts) to path, or to stdout when path is None."""
+def columns_of(rows):
+    """Every key any row has, in first-seen order."""
     fields = []
     for r in rows:
         fields += [k for k in r if k not in fields]
+    return fields
+
+
+def write_rows(path, rows):
+    """Writes rows (dicts) to path, or to stdout when path is None."""
+    fields = columns_of(rows)
     if path is None:
         w = csv.DictWriter(sys.stdout, fieldnames=fields, restval="")
         w.writeheader()

@@ -31,6 +31,8 @@ import argparse
 import csv
 import glob
 import gzip
+import importlib.machinery
+import importlib.util
 import math
 import os
 import sys
@@ -39,14 +41,18 @@ from csv_out import write_rows
 from stationarity import params_of
 
 
-def wilson(k, n, z=1.96):
-    if n == 0:
-        return float("nan"), float("nan")
-    p = k / n
-    d = 1 + z * z / n
-    c = (p + z * z / (2 * n)) / d
-    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
-    return max(0.0, c - h), min(1.0, c + h)
+def _load_thetac():
+    """abrods-thetac (no .py suffix) as a module: its Wilson interval is the one used here."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts",
+                        "abrods-thetac")
+    loader = importlib.machinery.SourceFileLoader("abrods_thetac", path)
+    spec = importlib.util.spec_from_loader(loader.name, loader)
+    module = importlib.util.module_from_spec(spec)
+    loader.exec_module(module)
+    return module
+
+
+wilson = _load_thetac().wilson
 
 
 def events(x, in_trap, filled_min, empty_max):
@@ -204,7 +210,7 @@ def main():
     for key in sorted(groups, key=lambda k: (k[0], [order(v) for _, v in k[1:]])):
         g = groups[key]
         k = sum(r["filled_end"] == "true" for r in g)
-        lo, hi = wilson(k, len(g))
+        lo, hi = wilson(k, len(g), 1.96)  # groups are never empty
         hours = sum(float(r["filled_s"]) for r in g) / 3600
         esc = sum(r["escapes"] for r in g)
         rate = f"{esc / hours:.2g}" if hours > 0 else "-"

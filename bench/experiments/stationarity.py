@@ -28,7 +28,7 @@ import math
 import os
 import sys
 
-from csv_out import write_rows
+from csv_out import columns_of, write_rows
 
 
 def batch_mean_se(xs, batches):
@@ -82,9 +82,7 @@ def by_point(rows, path, z_max):
                     "stationary": verdict, "drift_within_error": within})
         out.append(row)
     write_rows(path, out)
-    fields = []
-    for r in out:
-        fields += [k for k in r if k not in fields]
+    fields = columns_of(out)
     print("| point | runs | middle third | last third (± SE over seeds) | last - middle | z | "
           "stationary | drift within error |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")

@@ -39,6 +39,8 @@ check B energy --theta 50 --B -1
 check K energy --theta 50 --K 0
 check csv fit --csv /nonexistent/file.csv
 check csv fit
+check csv fit --csv "a.csv,,b.csv"
+check csv fit --csv "a.csv,"
 check theta energy --theta 1e400
 # Valid edge values are accepted.
 "$bin" ode --theta 180 >/dev/null || { echo "FAIL: --theta 180 rejected"; fail=1; }
