@@ -31,7 +31,15 @@ else()
 endif()
 # A sanitizer build (scripts/sanitize) instruments Box2D too, via CMAKE_C_FLAGS.
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-FetchContent_MakeAvailable(box2d)
+# EXCLUDE_FROM_ALL also drops upstream's install rules: Box2D is linked into
+# the executables statically, so `cmake --install` has no reason to install its
+# library and headers beside abrods (FetchContent_Declare's own
+# EXCLUDE_FROM_ALL needs CMake 3.28; Debian 12 has 3.25).
+FetchContent_GetProperties(box2d)
+if(NOT box2d_POPULATED)
+  FetchContent_Populate(box2d)
+  add_subdirectory(${box2d_SOURCE_DIR} ${box2d_BINARY_DIR} EXCLUDE_FROM_ALL)
+endif()
 set(CMAKE_VERBOSE_MAKEFILE OFF)
 # Box2D is C; its warnings are upstream's, not ours.
 target_compile_options(box2d PRIVATE -w)

@@ -65,6 +65,11 @@ set_source_files_properties(engine/box2d_engine.cpp PROPERTIES
 
 add_executable(abrods main.cpp)
 target_link_libraries(abrods PRIVATE abrods_core)
+# The sweep and threshold tools beside the simulator they drive (abrods-sweep
+# looks for `abrods` in its own directory first).
+install(TARGETS abrods RUNTIME DESTINATION bin COMPONENT tools)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/abrods-sweep ${PROJECT_SOURCE_DIR}/scripts/abrods-thetac
+        DESTINATION bin COMPONENT tools)
 
 # The Python module `abrods` (docs/python.md), built into the build tree's top
 # directory so that `python3 -c "import abrods"` works there.

@@ -31,6 +31,7 @@ target_link_libraries(abrods_theory_cli PUBLIC abrods_theory Boost::program_opti
 
 add_executable(thetac-predict thetac_predict.cpp)
 target_link_libraries(thetac-predict PRIVATE abrods_theory_cli)
+install(TARGETS thetac-predict RUNTIME DESTINATION bin COMPONENT tools)
 
 # The work-precision benchmark (bench/theory); built here so it builds without the simulator.
 add_executable(ode-work-precision ${PROJECT_SOURCE_DIR}/bench/theory/ode_work_precision.cpp)

@@ -48,7 +48,13 @@ class Report : public Observer {
     const Recorder& rec = sim.recorder();
     const double from = sim.time() * (1.0 - sc.output.average_last);
     const int eta = rec.column("eta");
-    if (eta >= 0) {
+    // No sample in the window is no measurement: a mean of 0 would read as an empty trap.
+    const int probe = eta >= 0 ? eta : rec.column("polar_order");
+    if (rec.stats(probe, from).samples == 0) {
+      out << (eta >= 0 ? "eta" : "polar order") << ": no samples over t >= " << from
+          << " s (output.sample-every " << sc.output.sample_every
+          << " s; lengthen --duration or sample more often)\n";
+    } else if (eta >= 0) {
       const auto st = rec.stats(eta, from);
       out << "eta = " << st.mean << " +- " << st.std << " (mean +- std over t >= " << from << " s, "
           << st.samples << " samples); at rest in the trap:";

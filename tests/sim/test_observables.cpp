@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "run_binary.h"
 #include "scene_args.h"
 #include "sim.h"
 #include "units.h"
@@ -140,4 +141,13 @@ TEST(RodShapes, AreasOfTheOutlines) {
     perimeter += std::hypot(w.x - u.x, w.y - u.y);
   }
   EXPECT_NEAR(area("rounded"), a_core + perimeter * r + M_PI * r * r, 1e-9);
+}
+
+TEST(Report, ARunWithoutSamplesInItsWindowSaysSo) {
+  // 0.5 s at one sample per second: the averaging window (the last half) holds
+  // none, and "eta = 0" would read as a measured empty trap.
+  const auto r = abrods::testing::run_abrods("-q --duration 0.5 --output.average-last 0.5");
+  EXPECT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("eta: no samples over t >= 0.25 s"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("eta = "), std::string::npos) << r.out;
 }
