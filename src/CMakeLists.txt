@@ -86,6 +86,16 @@ if(ABRODS_BUILD_PYTHON)
                     "import sysconfig as s; v = s.get_python_version(); print(f'lib/python{v}/dist-packages' if 'dist-packages' in s.get_path('platlib') else s.get_path('platlib', 'posix_prefix', {'platbase': ''}).lstrip('/'))"
                     OUTPUT_VARIABLE ABRODS_PYTHON_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
     install(TARGETS abrods_python LIBRARY DESTINATION ${ABRODS_PYTHON_DIR} COMPONENT python)
+    # The type stub for editors and type checkers, generated from the built
+    # module (its keys and docstrings) so it cannot drift from it.
+    add_custom_command(
+      OUTPUT ${CMAKE_BINARY_DIR}/abrods.pyi
+      COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR} ${PYTHON_EXECUTABLE}
+              ${CMAKE_CURRENT_SOURCE_DIR}/python/make_stub.py ${CMAKE_BINARY_DIR}/abrods.pyi
+      DEPENDS abrods_python ${CMAKE_CURRENT_SOURCE_DIR}/python/make_stub.py
+      COMMENT "Generating abrods.pyi")
+    add_custom_target(abrods_stub ALL DEPENDS ${CMAKE_BINARY_DIR}/abrods.pyi)
+    install(FILES ${CMAKE_BINARY_DIR}/abrods.pyi DESTINATION ${ABRODS_PYTHON_DIR} COMPONENT python)
   else()
     message(STATUS "pybind11 not found: the Python module is not built (apt install pybind11-dev)")
   endif()
