@@ -72,7 +72,7 @@ class ShardsMerge(unittest.TestCase):
             two = os.path.join(d, "two.csv")
             p = run(SWEEP, *common, "--seeds", "2", "--out", two, *extra)
             self.assertEqual(p.returncode, 0, p.stderr)
-            self.assertEqual(len(os.listdir(work)), 4)
+            self.assertEqual(len(os.listdir(work)), 5)  # 4 runs and flags.txt
             old = {r["trap.theta"]: r for r in rows(one)}
             new = rows(two)
             self.assertEqual([(r["trap.theta"], r["seed"]) for r in new],
@@ -98,7 +98,8 @@ class ShardsMerge(unittest.TestCase):
             mean = sum(float(r["polar_order[1]"]) for r in series) / len(series)
             self.assertAlmostEqual(mean, float(summary["polar_order_mean"]), places=6)
             self.assertEqual(sorted(os.listdir(work)),
-                             ["trap.theta=40,seed=1.csv", "trap.theta=40,seed=1.ts.csv.gz"])
+                             ["flags.txt", "trap.theta=40,seed=1.csv",
+                              "trap.theta=40,seed=1.ts.csv.gz"])
 
     def test_an_interrupted_run_resumes_from_its_checkpoint(self):
         with tempfile.TemporaryDirectory() as d:
@@ -125,7 +126,8 @@ class ShardsMerge(unittest.TestCase):
             for row in (a, b):
                 row.pop("wall_s")
             self.assertEqual(a, b)
-            self.assertEqual(os.listdir(work), ["trap.theta=60,seed=1.csv"])  # checkpoint removed
+            # The checkpoint removed once the run is finished.
+            self.assertEqual(sorted(os.listdir(work)), ["flags.txt", "trap.theta=60,seed=1.csv"])
 
     def test_an_unreadable_checkpoint_means_a_fresh_run(self):
         with tempfile.TemporaryDirectory() as d:
@@ -140,6 +142,73 @@ class ShardsMerge(unittest.TestCase):
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("running it from the start", p.stderr)
             self.assertEqual(rows(out)[0]["time_s"], "2")
+
+    def test_a_longer_duration_extends_the_runs_from_their_end_checkpoints(self):
+        import gzip
+        with tempfile.TemporaryDirectory() as d:
+            common = ["--grid", "trap.theta=60,100", "--binary", BINARY, "--quiet", "--jobs", "2",
+                      "--checkpoint-every", "1", "--keep-checkpoints", "--timeseries"]
+            flags = ["--dt", "0.02", "--output.average-last", "0.5"]
+            straight = os.path.join(d, "straight.csv")
+            p = run(SWEEP, *common, "--workdir", os.path.join(d, "w1"), "--out", straight,
+                    "--", "--duration", "4", *flags)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            work = os.path.join(d, "w2")
+            short = os.path.join(d, "short.csv")
+            p = run(SWEEP, *common, "--workdir", work, "--out", short, "--", "--duration", "2",
+                    *flags)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            end = os.path.join(work, "trap.theta=60,seed=1.end.ckpt")
+            self.assertTrue(os.path.exists(end))
+            extended = os.path.join(d, "extended.csv")
+            p = run(SWEEP, *common, "--workdir", work, "--out", extended, "--", "--duration", "4",
+                    *flags)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            # The old end (2 s) is one of the straight run's checkpoints, where it
+            # rebuilt its engine too: the extended runs are the straight ones.
+            for a, b, s in zip(rows(straight), rows(extended), rows(short)):
+                self.assertGreaterEqual(float(b["wall_s"]), float(s["wall_s"]))  # both parts
+                for row in (a, b):
+                    row.pop("wall_s")
+                self.assertEqual(a, b)
+            for name in ("trap.theta=60,seed=1.ts.csv.gz", "trap.theta=100,seed=1.ts.csv.gz"):
+                with gzip.open(os.path.join(d, "w1", name), "rb") as f1, \
+                        gzip.open(os.path.join(work, name), "rb") as f2:
+                    self.assertEqual(f1.read(), f2.read())
+            # Its end checkpoint is now the new end's: a third sweep extends again.
+            p = run(SWEEP, *common, "--workdir", work, "--out", extended, "--", "--duration", "5",
+                    *flags)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertEqual({r["time_s"] for r in rows(extended)}, {"5"})
+
+    def test_runs_that_cannot_be_reused_are_refused(self):
+        with tempfile.TemporaryDirectory() as d:
+            work = os.path.join(d, "w")
+            out = os.path.join(d, "o.csv")
+            base = ["--grid", "trap.theta=60", "--binary", BINARY, "--quiet", "--workdir", work,
+                    "--out", out]
+            p = run(SWEEP, *base, "--", "--duration", "2", "--dt", "0.02")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            # Longer, but no end checkpoint was kept.
+            p = run(SWEEP, *base, "--", "--duration", "3", "--dt", "0.02")
+            self.assertEqual(p.returncode, 1)
+            self.assertIn("needs its end checkpoint", p.stderr)
+            # Shorter than the run.
+            p = run(SWEEP, *base, "--", "--duration", "1", "--dt", "0.02")
+            self.assertEqual(p.returncode, 1)
+            self.assertIn("longer than --duration 1", p.stderr)
+            # Other flags than the workdir's runs were made with.
+            p = run(SWEEP, *base, "--", "--duration", "2", "--dt", "0.01")
+            self.assertEqual(p.returncode, 2)
+            self.assertIn("differ from those the runs", p.stderr)
+            self.assertIn("--dt 0.02", p.stderr)
+            # Reading what is there is always allowed.
+            p = run(SWEEP, *base, "--collect", "--", "--duration", "3", "--dt", "0.01")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            # And keeping checkpoints needs checkpoints.
+            p = run(SWEEP, *base, "--keep-checkpoints", "--", "--duration", "2", "--dt", "0.02")
+            self.assertEqual(p.returncode, 2)
+            self.assertIn("--checkpoint-every", p.stderr)
 
     def test_bad_shard_is_refused(self):
         p = run(SWEEP, "--grid", "trap.theta=40", "--shard", "3/2", "--out", "/tmp/x.csv")
