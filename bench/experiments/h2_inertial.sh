@@ -8,6 +8,6 @@
 # BINARY=path runs a copy of abrods; every run of a workdir must come from one
 # build (compare only with a conv_default.d made by the same build).
 source "$(dirname "$0")/common.sh"
-sharded_sweep conv_inertial 8 --timeseries --checkpoint-every 300 \
+sharded_sweep conv_inertial 8 --timeseries --checkpoint-every 300 --keep-checkpoints \
   --grid trap.theta=100:140:10 --grid tau=20 --seeds 8 \
   -- --duration 900 --output.sample-every 2 --output.average-last 0.3333333333 --dynamics inertial

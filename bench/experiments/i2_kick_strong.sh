@@ -8,9 +8,11 @@
 # "Fast-turning rods"); (i) ran 0.5 and 0.6 on a build without the split, so
 # the two sweeps' shared points say whether the deep contacts it removes
 # (0.39-0.62 mm unsplit at a 100 deg trap) change eta. Resumable; shard k
-# holds seed k+1 of every point.
+# holds seed k+1 of every point. Each run keeps its end checkpoint
+# (--keep-checkpoints), so that points found not stationary at 900 s can be
+# extended by running this script again with a longer duration (DURATION=1800).
 source "$(dirname "$0")/common.sh"
-sharded_sweep kick_friction_strong_19l 8 --timeseries --checkpoint-every 300 \
+sharded_sweep kick_friction_strong_19l 8 --timeseries --checkpoint-every 300 --keep-checkpoints \
   --grid epsilon=0.5,0.6,0.7,0.8 --grid trap.theta=60,80,100,120,140 --seeds 8 \
-  -- --tau inf --kick-persistence friction --duration 900 --output.sample-every 2 \
+  -- --tau inf --kick-persistence friction --duration "${DURATION:-900}" --output.sample-every 2 \
      --output.average-last 0.3333333333 --output.overlaps true
