@@ -53,6 +53,7 @@ def blocks(out):
                      f"{out}/kick_friction_stationarity.csv", "--by-point",
                      f"{out}/kick_friction_stationarity_points.csv"], True),
         "BTABLE": ([PY, f"{EXP}/plug_events.py", *LONG, "--out", f"{out}/long_events.csv"], True),
+        "PKTABLE": ([PY, f"{EXP}/plug_events.py", *CONV, *KICK, *LONG, "--peaks"], False),
         "IKTABLE": (["scripts/abrods-thetac", f"{out}/kick_friction_events.csv", "--param",
                      "epsilon", "--eta-column", "filled_fraction_last_two_thirds"], True),
     }
@@ -67,7 +68,7 @@ FIGURES = [
      "--plot", "docs/figures/kick_friction_eta_theta.png"],
 ]
 # Blocks whose command reads what an earlier block's command writes.
-ORDER = ["HPTABLE", "IPTABLE", "HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE"]
+ORDER = ["HPTABLE", "IPTABLE", "HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE", "PKTABLE"]
 
 
 def render(name, table):

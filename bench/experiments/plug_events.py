@@ -56,22 +56,29 @@ wilson = _load_thetac().wilson
 
 
 def events(x, in_trap, filled_min, empty_max):
-    """Fills, escapes, filled flag per sample, and the rods inside the trap
-    (at rest or not) at each escape: a plug that unjams in place leaves its
-    rods there when eta falls."""
-    state, fills, escapes, filled_time, left = None, 0, 0, [], []
+    """Fills, escapes, filled flag per sample, the rods inside the trap (at
+    rest or not) at each escape (a plug that unjams in place leaves its rods
+    there when eta falls), and the highest eta of each filled spell that
+    ended in an escape: how big a plug grew before it left."""
+    state, fills, escapes, filled_time, left, peaks, peak = None, 0, 0, [], [], [], 0.0
     for xi, ni in zip(x, in_trap):
         if xi >= filled_min:
+            if state != "filled":
+                peak = 0.0
             if state == "empty":
                 fills += 1
             state = "filled"
+            peak = max(peak, xi)
         elif xi < empty_max:
             if state == "filled":
                 escapes += 1
                 left.append(ni)
+                peaks.append(peak)
             state = "empty"
+        if state == "filled":
+            peak = max(peak, xi)
         filled_time.append(state == "filled")
-    return fills, escapes, filled_time, left
+    return fills, escapes, filled_time, left, peaks
 
 
 def frozen_hours(row, frozen):
@@ -119,6 +126,41 @@ def quiet_before_escapes(t, x, changes, filled_min, empty_max):
     return out
 
 
+def order(value):
+    """Numbers by value, then words ("inf", "off"): never a float against a string."""
+    try:
+        return (0, float(value), "")
+    except ValueError:
+        return (1, 0.0, value)
+
+
+def quantiles(values):
+    """min / median / max as text, or '-'."""
+    if not values:
+        return "-"
+    v = sorted(values)
+    return f"{v[0]:.2f} / {v[len(v) // 2]:.2f} / {v[-1]:.2f}"
+
+
+def print_peaks(groups):
+    """How big plugs grew before they left, against the plugs that stayed
+    (frozen at the end): if the plugs that left were all smaller than those
+    that stayed, the trap is emptied while a plug forms, not once it has."""
+    print("| workdir | point | escapes | eta at its peak before each escape (min / median / max) | "
+          "runs frozen at the end | their eta at the end (min / median / max) | "
+          "frozen plugs larger than the largest that left |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    for key in sorted(groups, key=lambda k: (k[0], [order(v) for _, v in k[1:]])):
+        g = groups[key]
+        peaks = [float(q) for r in g for q in r["peak_eta_before_escapes"].split(";") if q]
+        frozen = [float(r["eta_end"]) for r in g if r["frozen_end"] == "true"]
+        above = f"{sum(f > max(peaks, default=0.0) for f in frozen)}/{len(frozen)}" if frozen else "-"
+        point = ", ".join(f"{k_}={v}" for k_, v in key[1:])
+        print(f"| {key[0]} | {point} | {len(peaks)} | {quantiles(peaks)} | {len(frozen)}/{len(g)} | "
+              f"{quantiles(frozen)} | {above} |")
+    return 0
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -130,6 +172,9 @@ def main():
     ap.add_argument("--frozen", type=float, default=300.0,
                     help="a filled trap unchanged for this long at the end is frozen [300 s]")
     ap.add_argument("--out", help="per-run CSV to write (default: none)")
+    ap.add_argument("--peaks", action="store_true",
+                    help="print, per point, how big plugs grew before they left against the "
+                         "plugs frozen at the end, instead of the events table")
     a = ap.parse_args()
     rows, points = [], []  # per run: its row, and its parameter point (seeds pooled)
     for d in a.workdir:
@@ -149,7 +194,7 @@ def main():
                        for r in series]
             # eta per rod at rest: the run's own ratio (rod area / trap area).
             per_rod = next((xi / ni for xi, ni in zip(x, n_rest) if ni > 0), float("nan"))
-            fills, escapes, filled, left = events(x, in_trap, a.filled_min, a.empty_max)
+            fills, escapes, filled, left, peaks = events(x, in_trap, a.filled_min, a.empty_max)
             end = t[-1]
             last = [fi for ti, fi in zip(t, filled) if ti > 2 * end / 3]
             late = [fi for ti, fi in zip(t, filled) if ti > end / 3]
@@ -167,7 +212,9 @@ def main():
                    "last_change_s": f"{last_change:g}",
                    "frozen_end": str(x[-1] >= a.filled_min and end - last_change >= a.frozen).lower(),
                    "in_trap_at_escapes": ";".join(f"{n:g}" for n in left),
-                   "quiet_before_escapes_s": ";".join(f"{q:g}" for q in quiet)}
+                   "quiet_before_escapes_s": ";".join(f"{q:g}" for q in quiet),
+                   "peak_eta_before_escapes": ";".join(f"{q:.3g}" for q in peaks),
+                   "eta_max": f"{max(x):.4g}"}
             rows.append(row)
             points.append((row["workdir"],) + tuple((k, v) for k, v in p.items() if k != "seed"))
     if not rows:
@@ -196,17 +243,12 @@ def main():
     groups = {}
     for point, r in zip(points, rows):
         groups.setdefault(point, []).append(r)
+    if a.peaks:
+        return print_peaks(groups)
     print("| workdir | point | runs | filled at end (95 % Wilson) | fills | escapes | "
           "escapes per filled hour | frozen at end | escapes after frozen / frozen hours | "
           "last change (s, per run) |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
-    def order(value):
-        # Numbers by value, then words ("inf", "off"): never a float against a string.
-        try:
-            return (0, float(value), "")
-        except ValueError:
-            return (1, 0.0, value)
-
     for key in sorted(groups, key=lambda k: (k[0], [order(v) for _, v in k[1:]])):
         g = groups[key]
         k = sum(r["filled_end"] == "true" for r in g)
