@@ -2,3 +2,6 @@
 add_test(NAME sweep_tools COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.py -v)
 set_tests_properties(sweep_tools PROPERTIES LABELS sim
                      ENVIRONMENT "ABRODS_BIN=$<TARGET_FILE:abrods>")
+# The readings of the sweeps' time series that docs/experiments.md quotes.
+add_test(NAME experiment_readings COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_experiments.py -v)
+set_tests_properties(experiment_readings PROPERTIES LABELS sim)

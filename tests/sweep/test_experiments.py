@@ -1,0 +1,122 @@
+#!/usr/bin/python3
+"""The readings of the sweeps' time series that docs/experiments.md quotes
+(bench/experiments/plug_events.py and stationarity.py), on synthetic series
+whose fills, escapes, plug sizes, quiet stretches and drifts are known."""
+import csv
+import gzip
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+EXP = os.path.join(ROOT, "bench", "experiments")
+sys.path.insert(0, EXP)
+
+import plug_events  # noqa: E402
+import stationarity  # noqa: E402
+
+PER_ROD = 0.005  # eta of one rod at rest
+
+
+def write_series(workdir, name, t, eta):
+    """A time series as abrods-sweep --timeseries keeps it (rods = eta / PER_ROD)."""
+    os.makedirs(workdir, exist_ok=True)
+    with gzip.open(os.path.join(workdir, name + ".ts.csv.gz"), "wt", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["time[s]", "eta[1]", "n_trap_A[rods]", "n_rest_A[rods]"])
+        for ti, xi in zip(t, eta):
+            rods = round(xi / PER_ROD)
+            w.writerow([ti, xi, rods + 5, rods])
+
+
+def script(name, *args):
+    return subprocess.run([sys.executable, os.path.join(EXP, name), *args],
+                          capture_output=True, text=True)
+
+
+def read(path):
+    with open(path) as f:
+        return list(csv.DictReader(f))
+
+
+class PlugEvents(unittest.TestCase):
+    def test_fills_escapes_and_peaks_with_hysteresis(self):
+        # Fill to 0.3, drop to 0.05 (between the thresholds: no event), back
+        # to 0.4, escape; fill to 0.6 and stay.
+        x = [0.0, 0.3, 0.05, 0.4, 0.01, 0.0, 0.2, 0.6, 0.6]
+        fills, escapes, filled, left, peaks = plug_events.events(x, [0] * len(x), 0.1, 0.02)
+        self.assertEqual((fills, escapes), (2, 1))
+        self.assertEqual(peaks, [0.4])  # the spell's highest eta, across the dip
+        self.assertEqual(filled, [False, True, True, True, False, False, True, True, True])
+
+    def test_a_slow_drain_is_change_not_quiet(self):
+        # One rod's worth every sample: never 2.5 rods from its neighbour,
+        # but always moving away from where it last changed.
+        x = [0.5 - k * PER_ROD for k in range(40)]
+        changes = plug_events.changed_samples(x, 2.5 * PER_ROD)
+        self.assertEqual([k for k, c in enumerate(changes) if c], list(range(3, 40, 3)))
+
+    def test_per_run_and_per_point_readings(self):
+        with tempfile.TemporaryDirectory() as d:
+            work = os.path.join(d, "w.d")
+            t = list(range(0, 901, 2))
+            # Seed 1: fills at 100 s to 0.25, escapes at 200 s, fills again at
+            # 300 s to 0.5 and freezes there. Seed 2: never fills.
+            one = [0.0 if ti < 100 else 0.25 if ti < 200 else 0.0 if ti < 300 else 0.5 for ti in t]
+            write_series(work, "trap.theta=140,tau=20,seed=1", t, one)
+            write_series(work, "trap.theta=140,tau=20,seed=2", t, [0.0] * len(t))
+            out = os.path.join(d, "events.csv")
+            p = script("plug_events.py", work, "--out", out)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            r1, r2 = read(out)
+            self.assertEqual((r1["fills"], r1["escapes"], r1["filled_end"]), ("2", "1", "true"))
+            self.assertEqual(r1["last_change_s"], "300")
+            self.assertEqual(r1["frozen_end"], "true")  # 600 s unchanged at the end
+            self.assertEqual(r1["peak_eta_before_escapes"], "0.25")
+            self.assertEqual(float(r1["quiet_before_escapes_s"]), 98)  # 102..200 s held still
+            self.assertEqual(r1["in_trap_at_escapes"], "5")  # the 5 non-resting rods of the series
+            # Filled from 300 s on: the whole last third; 600 of the last 600 s.
+            self.assertEqual(float(r1["filled_fraction_last_third"]), 1.0)
+            self.assertEqual(r2["fills"], "0")
+            self.assertEqual(r2["filled_end"], "false")
+            self.assertIn("| w.d | trap.theta=140, tau=20 | 2 | 1/2 ", p.stdout)
+            p = script("plug_events.py", work, "--peaks")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            # One escape from a plug of 0.25; one frozen plug of 0.5, larger.
+            self.assertIn("| w.d | trap.theta=140, tau=20 | 1 | 0.25 / 0.25 / 0.25 | 1/2 | "
+                          "0.50 / 0.50 / 0.50 | 1/1 |", p.stdout)
+
+
+class Stationarity(unittest.TestCase):
+    def test_a_drift_shared_by_the_seeds_is_found_and_flat_runs_pass(self):
+        with tempfile.TemporaryDirectory() as d:
+            work = os.path.join(d, "w.d")
+            t = list(range(0, 901, 2))
+            for seed, level in ((1, 0.50), (2, 0.55), (3, 0.60), (4, 0.65)):
+                # Point A: flat (with a seed-dependent level); point B: rising
+                # by 0.1 per 300 s, the same in every seed.
+                write_series(work, f"trap.theta=100,seed={seed}", t, [level] * len(t))
+                write_series(work, f"trap.theta=120,seed={seed}", t,
+                             [level + 0.1 * ti / 300 + 0.002 * seed * (ti % 4 == 0) for ti in t])
+            points = os.path.join(d, "points.csv")
+            p = script("stationarity.py", work, "--out", os.path.join(d, "runs.csv"),
+                       "--by-point", points)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            rows = {r["trap.theta"]: r for r in read(points)}
+            self.assertEqual(rows["100"]["stationary"], "true")
+            self.assertEqual(float(rows["100"]["diff_mean"]), 0.0)
+            self.assertEqual(rows["120"]["stationary"], "false")
+            # Middle-third and last-third means of a ramp differ by one third of 0.3.
+            self.assertAlmostEqual(float(rows["120"]["diff_mean"]), 0.1, places=2)
+            self.assertEqual(rows["120"]["drift_within_error"], "false")
+
+    def test_batch_means_error_of_a_constant_is_zero(self):
+        m, se = stationarity.batch_mean_se([0.3] * 50, 5)
+        self.assertAlmostEqual(m, 0.3)
+        self.assertEqual(se, 0.0)
+
+
+if __name__ == "__main__":
+    unittest.main()
