@@ -135,7 +135,7 @@ def order(value):
 
 
 def quantiles(values):
-    """min / median / max as text, or '-'."""
+    """min / median (the upper one of an even count) / max as text, or '-'."""
     if not values:
         return "-"
     v = sorted(values)
@@ -154,7 +154,8 @@ def print_peaks(groups):
         g = groups[key]
         peaks = [float(q) for r in g for q in r["peak_eta_before_escapes"].split(";") if q]
         frozen = [float(r["eta_end"]) for r in g if r["frozen_end"] == "true"]
-        above = f"{sum(f > max(peaks, default=0.0) for f in frozen)}/{len(frozen)}" if frozen else "-"
+        # With no escape at a point there is no plug that left to compare with.
+        above = f"{sum(f > max(peaks) for f in frozen)}/{len(frozen)}" if frozen and peaks else "-"
         point = ", ".join(f"{k_}={v}" for k_, v in key[1:])
         print(f"| {key[0]} | {point} | {len(peaks)} | {quantiles(peaks)} | {len(frozen)}/{len(g)} | "
               f"{quantiles(frozen)} | {above} |")

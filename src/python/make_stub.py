@@ -85,6 +85,8 @@ def doc_of(obj):
 
 def quoted(text, indent):
     text = text.replace("\\", "\\\\").replace('"""', "'''")
+    if text.endswith('"'):
+        text += " "  # a closing quote would merge with the docstring's own
     return f'{indent}"""{text}"""\n' if text else ""
 
 

@@ -67,10 +67,12 @@ class PlugEvents(unittest.TestCase):
             one = [0.0 if ti < 100 else 0.25 if ti < 200 else 0.0 if ti < 300 else 0.5 for ti in t]
             write_series(work, "trap.theta=140,tau=20,seed=1", t, one)
             write_series(work, "trap.theta=140,tau=20,seed=2", t, [0.0] * len(t))
+            # At 100 deg a plug that fills and never leaves: nothing left to compare with.
+            write_series(work, "trap.theta=100,tau=20,seed=1", t, [0.0 if ti < 50 else 0.8 for ti in t])
             out = os.path.join(d, "events.csv")
             p = script("plug_events.py", work, "--out", out)
             self.assertEqual(p.returncode, 0, p.stderr)
-            r1, r2 = read(out)
+            r0, r1, r2 = read(out)  # sorted by file name: 100 before 140
             self.assertEqual((r1["fills"], r1["escapes"], r1["filled_end"]), ("2", "1", "true"))
             self.assertEqual(r1["last_change_s"], "300")
             self.assertEqual(r1["frozen_end"], "true")  # 600 s unchanged at the end
@@ -87,6 +89,8 @@ class PlugEvents(unittest.TestCase):
             # One escape from a plug of 0.25; one frozen plug of 0.5, larger.
             self.assertIn("| w.d | trap.theta=140, tau=20 | 1 | 0.25 / 0.25 / 0.25 | 1/2 | "
                           "0.50 / 0.50 / 0.50 | 1/1 |", p.stdout)
+            self.assertIn("| w.d | trap.theta=100, tau=20 | 0 | - | 1/1 | 0.80 / 0.80 / 0.80 | - |",
+                          p.stdout)
 
 
 class Stationarity(unittest.TestCase):

@@ -181,6 +181,57 @@ class ShardsMerge(unittest.TestCase):
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertEqual({r["time_s"] for r in rows(extended)}, {"5"})
 
+    def test_an_interrupted_extension_continues_and_outputs_stay_whole(self):
+        import gzip
+        with tempfile.TemporaryDirectory() as d:
+            flags = ["--dt", "0.02", "--output.average-last", "0.5"]
+            straight = os.path.join(d, "straight.csv")
+            p = run(SWEEP, "--grid", "trap.theta=60", "--binary", BINARY, "--quiet",
+                    "--checkpoint-every", "1", "--timeseries", "--workdir", os.path.join(d, "w1"),
+                    "--out", straight, "--", "--duration", "4", *flags)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            work = os.path.join(d, "w2")
+            # Made to 2 s with its series and end checkpoint ...
+            p = run(SWEEP, "--grid", "trap.theta=60", "--binary", BINARY, "--quiet",
+                    "--checkpoint-every", "1", "--keep-checkpoints", "--timeseries",
+                    "--workdir", work, "--out", os.path.join(d, "a.csv"), "--",
+                    "--duration=2", *flags)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            # ... extended to 4 s, killed at 3 s: what the killed sweep leaves is
+            # the extension's own checkpoint (here made by hand from the end one).
+            name = "trap.theta=60,seed=1"
+            ext = subprocess.run([BINARY, "--quiet", "--resume", os.path.join(work, name + ".end.ckpt"),
+                                  "--duration", "3", "--output.checkpoint",
+                                  os.path.join(work, name + ".ckpt"), "--output.summary", "",
+                                  "--output.timeseries", ""], capture_output=True, text=True)
+            self.assertEqual(ext.returncode, 0, ext.stderr)
+            # The next sweep names neither --timeseries nor --checkpoint-every,
+            # spells --duration apart and adds --threads: the same runs.
+            out = os.path.join(d, "b.csv")
+            p = run(SWEEP, "--grid", "trap.theta=60", "--binary", BINARY, "--quiet",
+                    "--workdir", work, "--out", out, "--", "--threads", "2", "--duration", "4",
+                    *flags)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            a, b = rows(straight)[0], rows(out)[0]
+            for row in (a, b):
+                row.pop("wall_s")
+            self.assertEqual(a, b)
+            with gzip.open(os.path.join(d, "w1", name + ".ts.csv.gz"), "rb") as f1, \
+                    gzip.open(os.path.join(work, name + ".ts.csv.gz"), "rb") as f2:
+                self.assertEqual(f1.read(), f2.read())  # the series kept, and whole
+            self.assertEqual(sorted(os.listdir(work)),
+                             ["flags.txt", name + ".csv", name + ".end.ckpt", name + ".ts.csv.gz"])
+
+    def test_a_duration_that_is_not_a_whole_number_of_steps_is_the_same_run(self):
+        with tempfile.TemporaryDirectory() as d:
+            base = ["--grid", "trap.theta=60", "--binary", BINARY, "--quiet",
+                    "--workdir", os.path.join(d, "w"), "--out", os.path.join(d, "o.csv"),
+                    "--", "--duration", "0.5", "--dt", "0.003"]
+            for _ in range(2):  # 167 steps: time_s 0.501, reused the second time
+                p = run(SWEEP, *base)
+                self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertEqual(rows(os.path.join(d, "o.csv"))[0]["time_s"], "0.501")
+
     def test_runs_that_cannot_be_reused_are_refused(self):
         with tempfile.TemporaryDirectory() as d:
             work = os.path.join(d, "w")
@@ -201,7 +252,7 @@ class ShardsMerge(unittest.TestCase):
             p = run(SWEEP, *base, "--", "--duration", "2", "--dt", "0.01")
             self.assertEqual(p.returncode, 2)
             self.assertIn("differ from those the runs", p.stderr)
-            self.assertIn("--dt 0.02", p.stderr)
+            self.assertIn("dt=0.02", p.stderr)
             # Reading what is there is always allowed.
             p = run(SWEEP, *base, "--collect", "--", "--duration", "3", "--dt", "0.01")
             self.assertEqual(p.returncode, 0, p.stderr)
