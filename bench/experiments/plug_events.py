@@ -247,9 +247,9 @@ def main():
     if a.peaks:
         return print_peaks(groups)
     print("| workdir | point | runs | filled at end (95 % Wilson) | fills | escapes | "
-          "escapes per filled hour | frozen at end | escapes after frozen / frozen hours | "
-          "last change (s, per run) |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+          "escapes per filled hour | time filled, last two thirds (± SE over seeds) | "
+          "frozen at end | escapes after frozen / frozen hours | last change (s, per run) |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for key in sorted(groups, key=lambda k: (k[0], [order(v) for _, v in k[1:]])):
         g = groups[key]
         k = sum(r["filled_end"] == "true" for r in g)
@@ -258,8 +258,12 @@ def main():
         esc = sum(r["escapes"] for r in g)
         rate = f"{esc / hours:.2g}" if hours > 0 else "-"
         point = ", ".join(f"{k_}={v}" for k_, v in key[1:])
+        ff = [float(r["filled_fraction_last_two_thirds"]) for r in g]
+        ff_mean = sum(ff) / len(ff)
+        ff_se = (math.sqrt(sum((f - ff_mean) ** 2 for f in ff) / (len(ff) - 1) / len(ff))
+                 if len(ff) > 1 else float("nan"))
         print(f"| {key[0]} | {point} | {len(g)} | {k}/{len(g)} [{lo:.2f}, {hi:.2f}] | "
-              f"{sum(r['fills'] for r in g)} | {esc} | {rate} | "
+              f"{sum(r['fills'] for r in g)} | {esc} | {rate} | {ff_mean:.3f} ± {ff_se:.3f} | "
               f"{sum(r['frozen_end'] == 'true' for r in g)}/{len(g)} | "
               f"{sum(late_escapes(r, a.frozen) for r in g)} / "
               f"{sum(frozen_hours(r, a.frozen) for r in g):.2g} | "
