@@ -11,6 +11,9 @@ JOBS="${JOBS:-$(nproc)}"
 # BINARY=path runs a copy of abrods, so that a rebuild during a long sweep cannot change it.
 BINARY="${BINARY:-$ABRODS}"
 mkdir -p "$DATA" "$FIG"
+# STATUS=1 bash bench/experiments/X.sh says how far X's sweeps have come and runs nothing
+# (the scripts' thresholds and plots included).
+if [ -n "${STATUS:-}" ]; then THETAC=true; PY=true; fi
 [ -x "$ABRODS" ] || bash "$ROOT/scripts/build"
 
 # sharded_sweep NAME SHARDS SWEEP-ARGS... -- ABRODS-FLAGS...
@@ -21,6 +24,10 @@ mkdir -p "$DATA" "$FIG"
 sharded_sweep() {
   local name=$1 shards=$2
   shift 2
+  if [ -n "${STATUS:-}" ]; then
+    "$SWEEP" --status --workdir "$DATA/$name.d" --out "$DATA/$name.csv" "$@"
+    return
+  fi
   local parts=()
   for ((k = 0; k < shards; k++)); do
     "$SWEEP" --binary "$BINARY" --jobs "$JOBS" --workdir "$DATA/$name.d" --shard "$k/$shards" \

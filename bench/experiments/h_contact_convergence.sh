@@ -20,13 +20,21 @@ declare -A FLAGS=(
   [substeps48]="--substeps 48"
   [dt001]="--dt 0.01"
 )
+COMMON=(--grid trap.theta=100:140:10 --grid tau=20 --seeds $SHARDS
+        -- --duration 900 --output.sample-every 2 --output.average-last 0.3333333333)
+if [ -n "${STATUS:-}" ]; then
+  for s in $SETTINGS; do
+    # shellcheck disable=SC2086
+    "$SWEEP" --status --workdir "$DATA/conv_$s.d" --out "$DATA/conv_$s.csv" "${COMMON[@]}" ${FLAGS[$s]}
+  done
+  exit 0
+fi
 for ((k = 0; k < SHARDS; k++)); do
   for s in $SETTINGS; do
     # shellcheck disable=SC2086
     "$SWEEP" --binary "$BINARY" --jobs "$JOBS" --timeseries --quiet \
       --workdir "$DATA/conv_$s.d" --shard "$k/$SHARDS" --out "$DATA/conv_$s.part$k.csv" \
-      --grid trap.theta=100:140:10 --grid tau=20 --seeds $SHARDS \
-      -- --duration 900 --output.sample-every 2 --output.average-last 0.3333333333 ${FLAGS[$s]}
+      "${COMMON[@]}" ${FLAGS[$s]}
   done
 done
 for s in $SETTINGS; do

@@ -261,6 +261,20 @@ class ShardsMerge(unittest.TestCase):
             self.assertEqual(p.returncode, 2)
             self.assertIn("--checkpoint-every", p.stderr)
 
+    def test_status_counts_what_is_finished_and_left(self):
+        with tempfile.TemporaryDirectory() as d:
+            work = os.path.join(d, "w")
+            base = ["--grid", "trap.theta=40,100", "--binary", BINARY, "--quiet", "--workdir", work,
+                    "--out", os.path.join(d, "o.csv")]
+            extra = ["--", "--duration", "1", "--dt", "0.02"]
+            p = run(SWEEP, *base, "--seeds", "1", *extra)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            p = run(SWEEP, *base, "--seeds", "2", "--status", *extra)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("2 of 4 runs finished, 0 under way", p.stdout)
+            self.assertIn("2 left, ~", p.stdout)
+            self.assertEqual(len([n for n in os.listdir(work) if n.endswith(".csv")]), 2)  # ran nothing
+
     def test_bad_shard_is_refused(self):
         p = run(SWEEP, "--grid", "trap.theta=40", "--shard", "3/2", "--out", "/tmp/x.csv")
         self.assertEqual(p.returncode, 2)
