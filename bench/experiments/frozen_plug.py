@@ -5,7 +5,7 @@ which mechanism empties the trap in the model.)
 For each seed: the paper's box with a trap of each --theta and persistent rods
 (tau 20 s) runs --fill-time seconds; the plug it holds then is taken as it
 is (positions and angles) into fresh runs of --watch seconds that differ
-only in the rotational noise (--taus, and a new noise seed), and each is
+only in the rotational noise (--taus, --epsilons, and a new noise seed), and each is
 followed: eta at the start and end, its smallest value, whether the trap
 emptied (filled at the start, eta >= 0.1, and below 0.02 at some sample;
 samples of the first --settle seconds are skipped, as a fresh run counts no
@@ -31,7 +31,11 @@ def main():
     ap.add_argument("--seeds", type=int, nargs="+", default=[1, 2])
     ap.add_argument("--fill-time", type=float, default=600.0)
     ap.add_argument("--watch", type=float, default=300.0)
-    ap.add_argument("--taus", type=float, nargs="+", default=[20.0, 2.0, 0.5, 0.16])
+    ap.add_argument("--taus", type=float, nargs="*", default=[20.0, 2.0, 0.5, 0.16],
+                    help="white rotational noise of the watched runs: persistence times (s)")
+    ap.add_argument("--epsilons", type=float, nargs="*", default=[],
+                    help="and/or kick noise with impact friction (tau inf, kick-persistence "
+                         "friction): kick strengths (cm^-1)")
     ap.add_argument("--settle", type=float, default=10.0,
                     help="samples before this time of a watched run are skipped [10 s]")
     ap.add_argument("--out", required=True)
@@ -46,9 +50,13 @@ def main():
         last = eta[len(eta) // 2:]
         quiet = bool(np.all(np.abs(last - last[-1]) <= 3 * per_rod))
         pos0, ang0 = fill.positions, np.array(fill.angles)
-        for tau in a.taus:
-            sim = abrods.Simulation(abrods.Scene(trap_theta=theta, tau=tau, seed=1000 + seed,
-                                                 output_sample_every=2, output_report=False))
+        noises = [("tau", tau, {"tau": tau}) for tau in a.taus]
+        noises += [("epsilon", e, {"tau": "inf", "kick_persistence": "friction", "epsilon": e})
+                   for e in a.epsilons]
+        for kind, value, keys in noises:
+            sim = abrods.Simulation(abrods.Scene(trap_theta=theta, seed=1000 + seed,
+                                                 output_sample_every=2, output_report=False,
+                                                 **keys))
             sim.positions = pos0
             sim.angles = ang0
             start = sim.unwrapped_positions
@@ -63,11 +71,14 @@ def main():
             rms = float(np.sqrt(np.mean(dang[held] ** 2))) if held.any() else float("nan")
             rows.append({"trap.theta": f"{theta:g}", "seed": seed, "fill_s": f"{a.fill_time:g}",
                          "eta_filled": f"{eta[-1]:.4g}", "quiet_second_half": str(quiet).lower(),
-                         "tau": f"{tau:g}", "watch_s": f"{a.watch:g}", "eta_start": f"{e[0]:.4g}",
+                         "tau": f"{value:g}" if kind == "tau" else "inf",
+                         "epsilon": f"{value:g}" if kind == "epsilon" else "",
+                         "watch_s": f"{a.watch:g}", "eta_start": f"{e[0]:.4g}",
                          "eta_end": f"{e[-1]:.4g}", "eta_min": f"{e.min():.4g}",
                          "emptied": str(bool(e[0] >= 0.1 and e.min() < 0.02)).lower(),
                          "rods_held": int(held.sum()), "rms_turn_held_rad": f"{rms:.3g}",
-                         "free_rod_rms_turn_rad": f"{math.sqrt(2 * a.watch / tau):.3g}"})
+                         "free_rod_rms_turn_rad": (f"{math.sqrt(2 * a.watch / value):.3g}"
+                                                   if kind == "tau" else "")})
             print(rows[-1], file=sys.stderr)
     write_rows(a.out, rows)
     return 0
