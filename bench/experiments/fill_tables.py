@@ -27,6 +27,7 @@ SW = "docs/data/sweeps"
 CONV = [f"{SW}/conv_default.d", f"{SW}/conv_substeps48.d", f"{SW}/conv_dt001.d"]
 KICK = [f"{SW}/kick_friction_19l.d"]
 LONG = [f"{SW}/long_19l.d"]
+STRONG = [f"{SW}/kick_friction_strong_19l.d"]
 
 def runs(workdir):
     """A workdir's per-run summaries (NAME.csv), which abrods-thetac pools."""
@@ -54,6 +55,10 @@ def blocks(out):
                      f"{out}/kick_friction_stationarity_points.csv"], True),
         "BTABLE": ([PY, f"{EXP}/plug_events.py", *LONG, "--out", f"{out}/long_events.csv"], True),
         "PKTABLE": ([PY, f"{EXP}/plug_events.py", *CONV, *KICK, *LONG, "--peaks"], False),
+        "I2TABLE": ([PY, f"{EXP}/plug_events.py", *STRONG, "--out", f"{out}/kick_strong_events.csv"],
+                    True),
+        "I2PTABLE": (["scripts/abrods-thetac", *runs(STRONG[0]), "--param", "epsilon"], True),
+        "I2OTABLE": ([PY, f"{EXP}/overlap_tails.py", *STRONG, "--by", "epsilon"], False),
         "IKTABLE": (["scripts/abrods-thetac", f"{out}/kick_friction_events.csv", "--param",
                      "epsilon", "--eta-column", "filled_fraction_last_two_thirds"], True),
     }
@@ -66,9 +71,13 @@ FIGURES = [
      "--plot", "docs/figures/conv_eta_theta.png"],
     [PY, f"{EXP}/summarize_points.py", *KICK, "--label", "kick_friction_19l.d=kick, friction",
      "--plot", "docs/figures/kick_friction_eta_theta.png"],
+    ["scripts/abrods-thetac", *runs(STRONG[0]), "--param", "epsilon", "--out",
+     f"{SW}/thetac_kick_strong.csv"],
+    [PY, f"{EXP}/thetac_eps_plot.py", f"{SW}/thetac_kick_strong.csv", "--range", "60", "140",
+     "--out", "docs/figures/thetac_epsilon.png"],
 ]
 # Blocks whose command reads what an earlier block's command writes.
-ORDER = ["HPTABLE", "IPTABLE", "HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE", "PKTABLE"]
+ORDER = ["HPTABLE", "IPTABLE", "HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE", "PKTABLE", "I2TABLE", "I2PTABLE", "I2OTABLE"]
 
 
 def render(name, table):

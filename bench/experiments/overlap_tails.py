@@ -1,0 +1,68 @@
+#!/usr/bin/python3
+"""How deep the contacts of a sweep's runs went: from the time series that
+abrods-sweep --timeseries keeps with --output.overlaps true (columns
+overlap_p90[mm] and overlap_max[mm], measured at the exact poses of each
+sample), per workdir and point (seeds pooled), the samples after --skip
+seconds (the placement's first contacts left out), the worst sample, the
+fraction of samples whose deepest contact exceeds 0.2 and 0.3 mm, and the
+median of the samples' 90th percentiles. The contact target of
+docs/model.md is 90 % of touching points within 0.05 mm and none deeper than
+0.2 mm.
+
+  bench/experiments/overlap_tails.py docs/data/sweeps/kick_friction_strong_19l.d [--by epsilon]
+"""
+import argparse
+import csv
+import glob
+import gzip
+import os
+import sys
+
+from stationarity import params_of
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("workdir", nargs="+")
+    ap.add_argument("--skip", type=float, default=50.0, help="samples before this time are left out [50 s]")
+    ap.add_argument("--by", default=None,
+                    help="pool over every key but this one (and the seed), e.g. epsilon "
+                         "[default: a row per point]")
+    a = ap.parse_args()
+    groups = {}
+    for d in a.workdir:
+        files = sorted(glob.glob(os.path.join(d, "*.ts.csv.gz")))
+        if not files:
+            print(f"overlap_tails: {d}: no *.ts.csv.gz", file=sys.stderr)
+            return 2
+        for path in files:
+            p = params_of(path)
+            p.pop("seed", None)
+            key = (os.path.basename(os.path.normpath(d)),
+                   f"{a.by}={p.get(a.by, '')}" if a.by else ", ".join(f"{k}={v}" for k, v in p.items()))
+            with gzip.open(path, "rt") as f:
+                rows = [r for r in csv.DictReader(f) if float(r["time[s]"]) > a.skip]
+            if rows and "overlap_max[mm]" not in rows[0]:
+                print(f"overlap_tails: {path}: no overlap columns (run with --output.overlaps true)",
+                      file=sys.stderr)
+                return 2
+            g = groups.setdefault(key, {"max": [], "p90": [], "runs": 0})
+            g["runs"] += 1
+            g["max"] += [float(r["overlap_max[mm]"]) for r in rows]
+            g["p90"] += [float(r["overlap_p90[mm]"]) for r in rows]
+    print("| workdir | point | runs | samples | worst (mm) | samples deeper than 0.2 mm | "
+          "deeper than 0.3 mm | median p90 (mm) |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for (work, point), g in sorted(groups.items()):
+        m, p90 = g["max"], sorted(g["p90"])
+        if not m:
+            continue
+        print(f"| {work} | {point} | {g['runs']} | {len(m)} | {max(m):.3f} | "
+              f"{sum(x > 0.2 for x in m) / len(m):.3f} | {sum(x > 0.3 for x in m) / len(m):.4f} | "
+              f"{p90[len(p90) // 2]:.4f} |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
