@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # (l) What sets theta_c in the model (issue 12, step 5): the theory's
 # theta_c = (phi v^2 tau / D_eff)^(1/(1+alpha)), tested part by part, each
-# family an eta(theta) curve at 100..140 deg, 900 s, 4 seeds, time series kept:
+# family an eta(theta) curve at THETAS (60..140 deg in 10 deg steps unless
+# given), 900 s, 4 seeds, time series kept:
 #   phi at fixed rod count: fill 1.2 (the rod count follows the trap), box
 #       19.3, 27.3 and 39 rod lengths (phi falls 4x; the paper's two boxes);
 #   rod count at fixed box: fill 0.6, 1.2, 2.4 in the 19.3-rod-length box;
@@ -9,14 +10,18 @@
 #   rod speed v: 0.17, 0.34, 0.68 cm/s, all at dt 0.01 s (0.68 cm/s needs
 #       dt <= 0.0147 s: one dt for the family, so that only v changes).
 # NOISE sets the rotational noise of every run: it must put theta_c inside
-# 100..140 deg (choose it from (i)/(i2); the default, tau 20 s, traps up to
-# 140 deg in (h), so it would show no threshold). Fit D_eff and alpha to all
+# the swept angles (choose it from (i2): kick noise at epsilon ~0.7 cm^-1 put
+# it near 110 deg in its first seeds; the default, tau 20 s, traps up to 140
+# deg in (h), so it would show no threshold). The theory's theta_c scales as
+# phi^(1/(1+alpha)): the 4x lower phi of the 39-rod-length box moves it by a
+# factor ~0.6-0.7, hence the wide angle range. Fit D_eff and alpha to all
 # families at once: bench/experiments/thetac_fit_rows.py turns the tables into
 # rows with phi at each threshold, then `thetac-predict fit --fit-alpha`.
 # Resumable; shard k holds seed k+1 of every point.
 source "$(dirname "$0")/common.sh"
 read -r -a noise <<< "${NOISE:---tau 20}"
-common=(--timeseries --checkpoint-every 300 --grid trap.theta=100:140:10 --seeds 4)
+common=(--timeseries --checkpoint-every 300 --keep-checkpoints --grid "trap.theta=${THETAS:-60:140:10}"
+        --seeds 4)
 run=(--duration 900 --output.sample-every 2 --output.average-last 0.3333333333 "${noise[@]}")
 sharded_sweep thetac_box_19l 4 "${common[@]}" --grid box.side=8.685,12.285,17.55 -- "${run[@]}"
 sharded_sweep thetac_fill_19l 4 "${common[@]}" --grid fill=0.6,1.2,2.4 -- "${run[@]}"
