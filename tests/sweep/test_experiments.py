@@ -93,6 +93,28 @@ class PlugEvents(unittest.TestCase):
                           p.stdout)
 
 
+class OverlapTails(unittest.TestCase):
+    def test_worst_sample_and_tail_fractions(self):
+        with tempfile.TemporaryDirectory() as d:
+            work = os.path.join(d, "w.d")
+            os.makedirs(work)
+            for seed, deep in ((1, 0.25), (2, 0.35)):
+                with gzip.open(os.path.join(work, f"epsilon=0.7,trap.theta=100,seed={seed}.ts.csv.gz"),
+                               "wt", newline="") as f:
+                    w = csv.writer(f)
+                    w.writerow(["time[s]", "eta[1]", "overlap_p90[mm]", "overlap_max[mm]"])
+                    # 10 samples after 50 s, one of them deep; a deeper one before
+                    # 50 s is the placement's and left out.
+                    w.writerow([10, 0, 0.5, 0.9])
+                    for k in range(10):
+                        w.writerow([60 + k, 0, 0.01 * (k + 1), deep if k == 3 else 0.05])
+            p = script("overlap_tails.py", work, "--by", "epsilon")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            # 20 samples: worst 0.35; 2 deeper than 0.2 mm, 1 deeper than 0.3 mm; the
+            # median of the p90s (0.01 ... 0.10, twice) is the upper middle one, 0.06.
+            self.assertIn("| w.d | epsilon=0.7 | 2 | 20 | 0.350 | 0.100 | 0.0500 | 0.0600 |", p.stdout)
+
+
 class Stationarity(unittest.TestCase):
     def test_a_drift_shared_by_the_seeds_is_found_and_flat_runs_pass(self):
         with tempfile.TemporaryDirectory() as d:
