@@ -10,11 +10,8 @@ cycle, whose mapping is epsilon^2 v0^2 / (2 f)) and for impact friction
   PYTHONPATH=build /usr/bin/python3 bench/experiments/kick_mapping.py
 """
 import argparse
-import csv
 import math
 import os
-
-import numpy as np
 
 import abrods
 from csv_out import write_rows
