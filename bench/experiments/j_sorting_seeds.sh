@@ -12,9 +12,9 @@ source "$(dirname "$0")/common.sh"
 common=(--config "$ROOT/models/circular-cell.ini" --trap.theta 70 --A.count 150 --A.tau 20
         --duration 900 --output.sample-every 2 --output.average-last 0.3333333333)
 # A against A with more rotational noise.
-sharded_sweep sorting_AA_19 8 --timeseries --checkpoint-every 300 \
+sharded_sweep sorting_AA_19 8 --timeseries --checkpoint-every 300 --keep-checkpoints \
   --grid B.tau=5,1,0.2 --seeds 8 -- "${common[@]}" --species A,B --B.count 225
 # A against run-and-tumble R&T rods, and against R&T-shaped rods with A's noise.
-sharded_sweep sorting_A_RT 8 --timeseries --checkpoint-every 300 \
+sharded_sweep sorting_A_RT 8 --timeseries --checkpoint-every 300 --keep-checkpoints \
   --grid RT.run-time=0.5,inf --seeds 8 -- "${common[@]}" --species A,RT --RT.shape rt \
   --RT.tau 20 --RT.tumble-time 1 --RT.count 225
