@@ -14,7 +14,7 @@
 source "$(dirname "$0")/common.sh"
 extra=()
 [ -n "${TURN_SWEEP:-}" ] && extra=(--engine.turn-sweep "$TURN_SWEEP")
-IFS=, read -r -a windows <<< "${WINDOWS:-0.65:110:140,0.7:90:130,0.75:60:100}"
+IFS=, read -r -a windows <<< "${WINDOWS:-0.65:115:140,0.7:105:135,0.75:60:115}"
 for w in "${windows[@]}"; do
   IFS=: read -r eps first last <<< "$w"
   sharded_sweep "thetac_eps${eps}${TURN_SWEEP:+_sweep$TURN_SWEEP}_19l" 8 --timeseries --checkpoint-every 300 --keep-checkpoints \
