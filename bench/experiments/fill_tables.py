@@ -47,7 +47,7 @@ def blocks(out):
         "HSTABLE": ([PY, f"{EXP}/stationarity.py", *CONV, "--out", f"{out}/conv_stationarity.csv",
                      "--by-point", f"{out}/conv_stationarity_points.csv"], True),
         "HKTABLE": (["scripts/abrods-thetac", f"{out}/conv_events.csv", "--param", "workdir",
-                     "--eta-column", "filled_fraction_last_two_thirds"], True),
+                     "--eta-column", "filled_fraction_last_two_thirds", "--trapped-min", "0.5"], True),
         "ITABLE": ([PY, f"{EXP}/plug_events.py", *KICK, "--out", f"{out}/kick_friction_events.csv"],
                    True),
         "ISTABLE": ([PY, f"{EXP}/stationarity.py", *KICK, "--out",
@@ -63,9 +63,9 @@ def blocks(out):
                       f"{out}/kick_strong_stationarity.csv", "--by-point",
                       f"{out}/kick_strong_stationarity_points.csv"], True),
         "I2KTABLE": (["scripts/abrods-thetac", f"{out}/kick_strong_events.csv", "--param",
-                      "epsilon", "--eta-column", "filled_fraction_last_two_thirds"], True),
+                      "epsilon", "--eta-column", "filled_fraction_last_two_thirds", "--trapped-min", "0.5"], True),
         "IKTABLE": (["scripts/abrods-thetac", f"{out}/kick_friction_events.csv", "--param",
-                     "epsilon", "--eta-column", "filled_fraction_last_two_thirds"], True),
+                     "epsilon", "--eta-column", "filled_fraction_last_two_thirds", "--trapped-min", "0.5"], True),
     }
 
 

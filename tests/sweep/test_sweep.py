@@ -335,6 +335,22 @@ class ThetacEstimator(unittest.TestCase):
             self.assertIn("no threshold in range", r["note"])
             self.assertIn("no threshold in range", p.stderr)
 
+    def test_a_trap_mostly_empty_everywhere_has_no_threshold_with_trapped_min(self):
+        with tempfile.TemporaryDirectory() as d:
+            path, out = os.path.join(d, "s.csv"), os.path.join(d, "t.csv")
+            # A filled fraction of 0.15 at narrow angles and 0 beyond: contrast
+            # enough for the default rule, but never filled half the time.
+            self.synthetic(path, {"20": 100.0}, trapped=0.15, free=0.0, noise=0.005)
+            p = run(THETAC, path, "--param", "tau", "--out", out, "--bootstrap", "200")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertNotEqual(rows(out)[0]["thetac_deg"], "")
+            p = run(THETAC, path, "--param", "tau", "--out", out, "--bootstrap", "200",
+                    "--trapped-min", "0.5")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            r = rows(out)[0]
+            self.assertEqual(r["thetac_deg"], "")
+            self.assertIn("no trapped plateau", r["note"])
+
     def test_half_filled_recovers_an_all_or_nothing_step(self):
         # Each run ends filled (0.8) or empty (0.01), filled with probability
         # 1 - (theta - 100) / 40 between 100 and 140 degrees: half at 120.
