@@ -273,6 +273,7 @@ class ShardsMerge(unittest.TestCase):
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("2 of 4 runs finished, 0 under way", p.stdout)
             self.assertIn("2 left, ~", p.stdout)
+            self.assertIn("per 1 s run", p.stdout)
             self.assertEqual(len([n for n in os.listdir(work) if n.endswith(".csv")]), 2)  # ran nothing
 
     def test_bad_shard_is_refused(self):
