@@ -253,9 +253,18 @@ class ShardsMerge(unittest.TestCase):
             self.assertEqual(p.returncode, 2)
             self.assertIn("differ from those the runs", p.stderr)
             self.assertIn("dt=0.02", p.stderr)
-            # Reading what is there is always allowed.
+            # Reading what is there is always allowed, and says when the runs differ in length.
             p = run(SWEEP, *base, "--collect", "--", "--duration", "3", "--dt", "0.01")
             self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertNotIn("different lengths", p.stderr)
+            other = ["--grid", "trap.theta=100", "--binary", BINARY, "--quiet", "--workdir", work,
+                     "--out", out]
+            p = run(SWEEP, *other, "--", "--duration", "1", "--dt", "0.02")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            p = run(SWEEP, "--grid", "trap.theta=60,100", *base[2:], "--collect", "--",
+                    "--duration", "2", "--dt", "0.02")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("different lengths (time_s 1, 2 s)", p.stderr)
             # And keeping checkpoints needs checkpoints.
             p = run(SWEEP, *base, "--keep-checkpoints", "--", "--duration", "2", "--dt", "0.02")
             self.assertEqual(p.returncode, 2)
