@@ -244,6 +244,10 @@ class ShardsMerge(unittest.TestCase):
             p = run(SWEEP, *base, "--", "--duration", "3", "--dt", "0.02")
             self.assertEqual(p.returncode, 1)
             self.assertIn("needs its end checkpoint", p.stderr)
+            # No --duration: the scene's own (300 s), which the 2 s run is not.
+            p = run(SWEEP, *base, "--", "--dt", "0.02")
+            self.assertEqual(p.returncode, 1)
+            self.assertIn("extending it to --duration 300", p.stderr)
             # Shorter than the run.
             p = run(SWEEP, *base, "--", "--duration", "1", "--dt", "0.02")
             self.assertEqual(p.returncode, 1)
