@@ -115,6 +115,27 @@ class OverlapTails(unittest.TestCase):
             self.assertIn("| w.d | epsilon=0.7 | 2 | 20 | 0.350 | 0.100 | 0.0500 | 0.0600 |", p.stdout)
 
 
+class ComparePoints(unittest.TestCase):
+    def test_window_means_compared_point_by_point(self):
+        with tempfile.TemporaryDirectory() as d:
+            a, b = os.path.join(d, "a.d"), os.path.join(d, "b.d")
+            t = list(range(0, 1801, 2))
+            for seed in (1, 2, 3):
+                # a: runs of 1800 s, 0.4 up to 900 s and 0.9 after: over (600, 900] it
+                # reads 0.4 whatever came later. b: 900 s runs at 0.4 (100 deg) and 0.7 (120).
+                for work, theta, series in ((a, 100, [0.4 if ti <= 900 else 0.9 for ti in t]),
+                                            (a, 120, [0.4] * len(t)),
+                                            (b, 100, [0.4] * 451), (b, 120, [0.7] * 451)):
+                    name = f"trap.theta={theta},seed={seed}"
+                    write_series(work, name, t[:len(series)],
+                                 [x + 0.01 * seed for x in series])
+                    open(os.path.join(work, name + ".csv"), "w").close()  # finished
+            p = script("compare_points.py", a, b, "--window", "600", "900")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("| trap.theta=100 | 0.420 ± 0.006 (3) | 0.420 ± 0.006 (3) | +0.000 | yes", p.stdout)
+            self.assertIn("| trap.theta=120 | 0.420 ± 0.006 (3) | 0.720 ± 0.006 (3) | +0.300 | no", p.stdout)
+
+
 class Stationarity(unittest.TestCase):
     def test_a_drift_shared_by_the_seeds_is_found_and_flat_runs_pass(self):
         with tempfile.TemporaryDirectory() as d:

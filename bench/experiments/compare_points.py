@@ -1,0 +1,88 @@
+#!/usr/bin/python3
+"""Two sweeps of one grid compared point by point: the mean of eta over a
+time window of each run (from its kept time series, so that runs of
+different lengths, or runs extended since, are read over the same window),
+mean and standard error over seeds per point and sweep, and whether the two
+agree within two combined standard errors (z = difference / combined SE).
+Only points both sweeps hold are compared, each over the seeds it has.
+
+  bench/experiments/compare_points.py docs/data/sweeps/kick_friction_strong_19l.d \\
+      docs/data/sweeps/kick_strong_sweep035_19l.d --only epsilon=0.7,0.8 --window 600 900
+"""
+import argparse
+import csv
+import glob
+import gzip
+import math
+import os
+import sys
+
+from stationarity import params_of
+
+
+def window_mean(path, t0, t1, column):
+    with gzip.open(path, "rt") as f:
+        xs = [float(r[column]) for r in csv.DictReader(f) if t0 < float(r["time[s]"]) <= t1]
+    return sum(xs) / len(xs) if xs else None
+
+
+def stat(xs):
+    m = sum(xs) / len(xs)
+    se = math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1) / len(xs)) if len(xs) > 1 else float("nan")
+    return m, se
+
+
+def runs_of(workdir, only, t0, t1, column):
+    """point (its parameters but the seed, as a sorted tuple) -> [window mean per run]."""
+    out = {}
+    for path in sorted(glob.glob(os.path.join(workdir, "*.ts.csv.gz"))):
+        if not os.path.exists(path[:-len(".ts.csv.gz")] + ".csv"):
+            continue  # a run under way: its series is not final
+        p = params_of(path)
+        p.pop("seed", None)
+        if any(p.get(k) not in vs for k, vs in only.items()):
+            continue
+        m = window_mean(path, t0, t1, column)
+        if m is not None:
+            out.setdefault(tuple(sorted(p.items())), []).append(m)
+    return out
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("reference")
+    ap.add_argument("other")
+    ap.add_argument("--only", action="append", default=[], metavar="KEY=V1,V2",
+                    help="compare only points with these values (repeatable)")
+    ap.add_argument("--window", nargs=2, type=float, metavar=("T0", "T1"), required=True,
+                    help="the time window (s] of each run to average")
+    ap.add_argument("--column", default="eta[1]")
+    a = ap.parse_args()
+    only = {}
+    for item in a.only:
+        k, _, v = item.partition("=")
+        only[k] = set(v.split(","))
+    t0, t1 = a.window
+    ref = runs_of(a.reference, only, t0, t1, a.column)
+    oth = runs_of(a.other, only, t0, t1, a.column)
+    common = sorted(set(ref) & set(oth), key=lambda k: [(n, float(v)) for n, v in k])
+    if not common:
+        print("compare_points: no point is in both sweeps yet", file=sys.stderr)
+        return 2
+    names = [os.path.basename(os.path.normpath(d)) for d in (a.reference, a.other)]
+    print(f"| point | {names[0]}: η (seeds) | {names[1]}: η (seeds) | difference | agree (z) |")
+    print("| --- | --- | --- | --- | --- |")
+    for key in common:
+        (m1, s1), (m2, s2) = stat(ref[key]), stat(oth[key])
+        se = math.hypot(s1, s2)
+        z = (m2 - m1) / se if se > 0 else float("nan")
+        verdict = "undecided" if math.isnan(z) else ("yes" if abs(z) < 2 else "no")
+        point = ", ".join(f"{k}={v}" for k, v in key)
+        print(f"| {point} | {m1:.3f} ± {s1:.3f} ({len(ref[key])}) | {m2:.3f} ± {s2:.3f} "
+              f"({len(oth[key])}) | {m2 - m1:+.3f} | {verdict} ({z:.1f}) |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
