@@ -32,8 +32,9 @@ def stat(xs):
     return m, se
 
 
-def runs_of(workdir, only, t0, t1, column):
-    """point (its parameters but the seed, as a sorted tuple) -> [window mean per run]."""
+def runs_of(workdir, only, t0, t1, column, need=None):
+    """point (its parameters but the seed, as a sorted tuple) -> [window mean per run];
+    with need = (t0, t1), only runs that also have samples in that window."""
     out = {}
     for path in sorted(glob.glob(os.path.join(workdir, "*.ts.csv.gz"))):
         if not os.path.exists(path[:-len(".ts.csv.gz")] + ".csv"):
@@ -43,6 +44,8 @@ def runs_of(workdir, only, t0, t1, column):
         if any(p.get(k) not in vs for k, vs in only.items()):
             continue
         m = window_mean(path, t0, t1, column)
+        if need is not None and window_mean(path, *need, column) is None:
+            continue
         if m is not None:
             out.setdefault(tuple(sorted(p.items())), []).append(m)
     return out
@@ -57,6 +60,10 @@ def main():
                     help="compare only points with these values (repeatable)")
     ap.add_argument("--window", nargs=2, type=float, metavar=("T0", "T1"), required=True,
                     help="the time window (s] of each run to average")
+    ap.add_argument("--other-window", nargs=2, type=float, metavar=("T0", "T1"),
+                    help="average the other sweep over this window instead; both sweeps then "
+                         "keep only runs with samples in both windows (give one workdir twice "
+                         "to compare a run's early and late eta, seed by seed)")
     ap.add_argument("--column", default="eta[1]")
     a = ap.parse_args()
     only = {}
@@ -64,13 +71,17 @@ def main():
         k, _, v = item.partition("=")
         only[k] = set(v.split(","))
     t0, t1 = a.window
-    ref = runs_of(a.reference, only, t0, t1, a.column)
-    oth = runs_of(a.other, only, t0, t1, a.column)
+    w2 = tuple(a.other_window) if a.other_window else (t0, t1)
+    need = w2 if a.other_window else None
+    ref = runs_of(a.reference, only, t0, t1, a.column, need)
+    oth = runs_of(a.other, only, *w2, a.column, (t0, t1) if a.other_window else None)
     common = sorted(set(ref) & set(oth), key=lambda k: [(n, float(v)) for n, v in k])
     if not common:
         print("compare_points: no point is in both sweeps yet", file=sys.stderr)
         return 2
     names = [os.path.basename(os.path.normpath(d)) for d in (a.reference, a.other)]
+    if a.other_window:
+        names = [f"{names[0]} {t0:g}–{t1:g} s", f"{names[1]} {w2[0]:g}–{w2[1]:g} s"]
     print(f"| point | {names[0]}: η (seeds) | {names[1]}: η (seeds) | difference | agree (z) |")
     print("| --- | --- | --- | --- | --- |")
     for key in common:

@@ -134,6 +134,11 @@ class ComparePoints(unittest.TestCase):
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("| trap.theta=100 | 0.420 ± 0.006 (3) | 0.420 ± 0.006 (3) | +0.000 | yes", p.stdout)
             self.assertIn("| trap.theta=120 | 0.420 ± 0.006 (3) | 0.720 ± 0.006 (3) | +0.300 | no", p.stdout)
+            # One sweep early against late, run by run: a's rise after 900 s.
+            p = script("compare_points.py", a, a, "--window", "600", "900", "--other-window",
+                       "1000", "1800")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("| trap.theta=100 | 0.420 ± 0.006 (3) | 0.920 ± 0.006 (3) | +0.500 | no", p.stdout)
 
 
 class Stationarity(unittest.TestCase):
