@@ -18,18 +18,13 @@ import os
 import sys
 
 from stationarity import params_of
+from summarize_points import stat
 
 
 def window_mean(path, t0, t1, column):
     with gzip.open(path, "rt") as f:
         xs = [float(r[column]) for r in csv.DictReader(f) if t0 < float(r["time[s]"]) <= t1]
     return sum(xs) / len(xs) if xs else None
-
-
-def stat(xs):
-    m = sum(xs) / len(xs)
-    se = math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1) / len(xs)) if len(xs) > 1 else float("nan")
-    return m, se
 
 
 def runs_of(workdir, only, t0, t1, column, need=None):

@@ -33,12 +33,12 @@ import glob
 import gzip
 import importlib.machinery
 import importlib.util
-import math
 import os
 import sys
 
 from csv_out import write_rows
 from stationarity import params_of
+from summarize_points import stat
 
 
 def _load_thetac():
@@ -134,6 +134,13 @@ def order(value):
         return (1, 0.0, value)
 
 
+def in_order(groups):
+    """Each point's key, its runs and its name ("k=v, ..."), by workdir and then by the
+    values of its keys."""
+    for key in sorted(groups, key=lambda k: (k[0], [order(v) for _, v in k[1:]])):
+        yield key, groups[key], ", ".join(f"{k_}={v}" for k_, v in key[1:])
+
+
 def quantiles(values):
     """min / median (the upper one of an even count) / max as text, or '-'."""
     if not values:
@@ -150,13 +157,11 @@ def print_peaks(groups):
           "runs frozen at the end | their eta at the end (min / median / max) | "
           "frozen plugs larger than the largest that left |")
     print("| --- | --- | --- | --- | --- | --- | --- |")
-    for key in sorted(groups, key=lambda k: (k[0], [order(v) for _, v in k[1:]])):
-        g = groups[key]
+    for key, g, point in in_order(groups):
         peaks = [float(q) for r in g for q in r["peak_eta_before_escapes"].split(";") if q]
         frozen = [float(r["eta_end"]) for r in g if r["frozen_end"] == "true"]
         # With no escape at a point there is no plug that left to compare with.
         above = f"{sum(f > max(peaks) for f in frozen)}/{len(frozen)}" if frozen and peaks else "-"
-        point = ", ".join(f"{k_}={v}" for k_, v in key[1:])
         print(f"| {key[0]} | {point} | {len(peaks)} | {quantiles(peaks)} | {len(frozen)}/{len(g)} | "
               f"{quantiles(frozen)} | {above} |")
     return 0
@@ -250,18 +255,13 @@ def main():
           "escapes per filled hour | time filled, last two thirds (± SE over seeds) | "
           "frozen at end | escapes after frozen / frozen hours | last change (s, per run) |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
-    for key in sorted(groups, key=lambda k: (k[0], [order(v) for _, v in k[1:]])):
-        g = groups[key]
+    for key, g, point in in_order(groups):
         k = sum(r["filled_end"] == "true" for r in g)
         lo, hi = wilson(k, len(g), 1.96)  # groups are never empty
         hours = sum(float(r["filled_s"]) for r in g) / 3600
         esc = sum(r["escapes"] for r in g)
         rate = f"{esc / hours:.2g}" if hours > 0 else "-"
-        point = ", ".join(f"{k_}={v}" for k_, v in key[1:])
-        ff = [float(r["filled_fraction_last_two_thirds"]) for r in g]
-        ff_mean = sum(ff) / len(ff)
-        ff_se = (math.sqrt(sum((f - ff_mean) ** 2 for f in ff) / (len(ff) - 1) / len(ff))
-                 if len(ff) > 1 else float("nan"))
+        ff_mean, ff_se = stat([float(r["filled_fraction_last_two_thirds"]) for r in g])
         print(f"| {key[0]} | {point} | {len(g)} | {k}/{len(g)} [{lo:.2f}, {hi:.2f}] | "
               f"{sum(r['fills'] for r in g)} | {esc} | {rate} | {ff_mean:.3f} ± {ff_se:.3f} | "
               f"{sum(r['frozen_end'] == 'true' for r in g)}/{len(g)} | "

@@ -15,6 +15,8 @@ import os
 import sys
 from collections import defaultdict
 
+from summarize_points import stat
+
 ORDER = ["default", "substeps48", "dt001", "inertial"]
 
 
@@ -33,11 +35,6 @@ def main():
     if not thetas:
         print(f"summarize_convergence: no runs under {data}/conv_*.d", file=sys.stderr)
         return 2
-
-    def stat(xs):
-        m = sum(xs) / len(xs)
-        se = math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1) / len(xs)) if len(xs) > 1 else float("nan")
-        return m, se
 
     print("| θ | " + " | ".join(f"{s}: η (seeds)" for s in settings) + " | agree with default |")
     print("| --- |" + " --- |" * (len(settings) + 1))
