@@ -300,8 +300,7 @@ Scene resume_scene(const std::string& checkpoint, const std::vector<KeySetting>&
                  " would change the run; only --duration, --threads and --output.* may be given");
   std::ifstream file;
   CheckpointScene c = read_checkpoint_scene(checkpoint, file);
-  if (std::none_of(c.settings.begin(), c.settings.end(),
-                   [](const KeySetting& s) { return s.key == kTurnSweepKey; })) {
+  if (!records_turn_sweep(c.settings)) {
     // Made before steps were split: continue it unsplit, as it began.
     std::cerr << "abrods: --resume " << checkpoint << ": the checkpoint predates --"
               << kTurnSweepKey << "; resumed with it off, as the run began\n";

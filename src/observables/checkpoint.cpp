@@ -47,6 +47,11 @@ class Checkpoint : public Observer {
 
 }  // namespace
 
+bool records_turn_sweep(const std::vector<KeySetting>& settings) {
+  return std::any_of(settings.begin(), settings.end(),
+                     [](const KeySetting& s) { return s.key == kTurnSweepKey; });
+}
+
 void write_checkpoint(const Sim& sim, const std::string& path) {
   AtomicFile f(path);
   CheckpointOut out(f.out());
@@ -57,8 +62,7 @@ void write_checkpoint(const Sim& sim, const std::string& path) {
   // engine.turn-sweep is written resolved, so that a build with another
   // default resumes the run as it was made.
   std::vector<KeySetting> settings = sc.settings;
-  if (std::none_of(settings.begin(), settings.end(),
-                   [](const KeySetting& s) { return s.key == kTurnSweepKey; }))
+  if (!records_turn_sweep(settings))
     settings.push_back({kTurnSweepKey, sc.turn_sweep > 0.0 ? number_text(sc.turn_sweep) : "off"});
   out.put(uint64_t(settings.size()));
   for (const auto& s : settings) {

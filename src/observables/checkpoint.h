@@ -25,5 +25,7 @@ CheckpointScene read_checkpoint_scene(const std::string& path, std::ifstream& fi
 // Written resolved into every checkpoint (its default came after the first
 // checkpoints): a checkpoint without it predates it, and resumes with it off.
 inline constexpr const char* kTurnSweepKey = "engine.turn-sweep";
+// Whether `settings` (a scene's, or a checkpoint's) name engine.turn-sweep.
+bool records_turn_sweep(const std::vector<KeySetting>& settings);
 
 }  // namespace abrods
