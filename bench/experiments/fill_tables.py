@@ -35,8 +35,9 @@ def runs(workdir):
 
 
 def blocks(out):
-    """Each block's command and whether its summary lines are shown; the CSVs
-    the commands write (and the ones later blocks read back) go to `out`: the
+    """Each block's command, whether its summary lines are shown and, for some,
+    a file its output is also kept in (a table a figure draws); the CSVs the
+    commands write (and the ones later blocks read back) go to `out`: the
     committed docs/data/sweeps, or a scratch directory for --check."""
     return {
         "HPTABLE": (["scripts/abrods-thetac", *runs(f"{SW}/conv_default.d")], True),
@@ -57,7 +58,8 @@ def blocks(out):
         "PKTABLE": ([PY, f"{EXP}/plug_events.py", *CONV, *KICK, *LONG, "--peaks"], False),
         "I2TABLE": ([PY, f"{EXP}/plug_events.py", *STRONG, "--out", f"{out}/kick_strong_events.csv"],
                     True),
-        "I2PTABLE": (["scripts/abrods-thetac", *runs(STRONG[0]), "--param", "epsilon"], True),
+        "I2PTABLE": (["scripts/abrods-thetac", *runs(STRONG[0]), "--param", "epsilon"], True,
+                     f"{out}/thetac_kick_strong.csv"),
         "I2OTABLE": ([PY, f"{EXP}/overlap_tails.py", *STRONG, "--by", "epsilon"], False),
         "I2STABLE": ([PY, f"{EXP}/stationarity.py", *STRONG, "--out",
                       f"{out}/kick_strong_stationarity.csv", "--by-point",
@@ -80,8 +82,6 @@ FIGURES = [
      "--plot", "docs/figures/conv_eta_theta.png"],
     [PY, f"{EXP}/summarize_points.py", *KICK, "--label", "kick_friction_19l.d=kick, friction",
      "--plot", "docs/figures/kick_friction_eta_theta.png"],
-    ["scripts/abrods-thetac", *runs(STRONG[0]), "--param", "epsilon", "--out",
-     f"{SW}/thetac_kick_strong.csv"],
     [PY, f"{EXP}/thetac_eps_plot.py", f"{SW}/thetac_kick_strong.csv", "--range", "60", "140",
      "--out", "docs/figures/thetac_epsilon.png"],
 ]
@@ -90,12 +90,16 @@ ORDER = ["HPTABLE", "IPTABLE", "HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE
 
 
 def render(name, table):
-    cmd, with_stderr = table[name]
+    cmd, with_stderr, *keep = table[name]
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0 and "plug_events: no runs" in p.stderr:
         return "_No run of this sweep has finished yet._"
     if p.returncode != 0:
         sys.exit(f"fill_tables: {name}: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr}")
+    if keep:
+        with open(keep[0] + ".tmp", "w") as f:
+            f.write(p.stdout)
+        os.replace(keep[0] + ".tmp", keep[0])
     out = p.stdout.rstrip("\n")
     if out.startswith("param,"):  # abrods-thetac's CSV: shown as a table
         rows = list(csv.reader(out.splitlines()))
