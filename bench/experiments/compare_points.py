@@ -11,6 +11,7 @@ Only points both sweeps hold are compared, each over the seeds it has.
 """
 import argparse
 import csv
+import functools
 import glob
 import gzip
 import math
@@ -21,9 +22,15 @@ from stationarity import params_of
 from summarize_points import stat
 
 
-def window_mean(path, t0, t1, column):
+@functools.lru_cache(maxsize=None)
+def series_of(path, column):
+    """A run's (time, value) samples, read once however many windows and sweeps ask."""
     with gzip.open(path, "rt") as f:
-        xs = [float(r[column]) for r in csv.DictReader(f) if t0 < float(r["time[s]"]) <= t1]
+        return tuple((float(r["time[s]"]), float(r[column])) for r in csv.DictReader(f))
+
+
+def window_mean(path, t0, t1, column):
+    xs = [x for t, x in series_of(path, column) if t0 < t <= t1]
     return sum(xs) / len(xs) if xs else None
 
 
