@@ -4,7 +4,9 @@
 whose fills, escapes, plug sizes, quiet stretches and drifts are known."""
 import csv
 import gzip
+import math
 import os
+import random
 import subprocess
 import sys
 import tempfile
@@ -168,6 +170,45 @@ class Stationarity(unittest.TestCase):
         m, se = stationarity.batch_mean_se([0.3] * 50, 5)
         self.assertAlmostEqual(m, 0.3)
         self.assertEqual(se, 0.0)
+
+
+class Relaxation(unittest.TestCase):
+    """Exponential approaches with known eta_inf and T, seeds scattered about
+    them, read back within three of the bootstrap's standard errors."""
+
+    def write_point(self, work, theta, end, curve, seed_sd, sample_sd):
+        rng = random.Random(theta)
+        t = list(range(0, end + 1, 2))
+        for seed in range(1, 9):
+            shift = rng.gauss(0, seed_sd)
+            name = f"trap.theta={theta},seed={seed}"
+            write_series(work, name, t, [curve(ti) + shift + rng.gauss(0, sample_sd) for ti in t])
+            open(os.path.join(work, name + ".csv"), "w").close()  # finished
+
+    def test_relaxation_time_and_plateau_recovered(self):
+        with tempfile.TemporaryDirectory() as d:
+            work = os.path.join(d, "w.d")
+            # 100 deg: T = 400 s, runs of 2700 s (6.75 T): relaxed (the last third 0.003
+            # below eta_inf, within its error). 120 deg: T = 900 s,
+            # runs of 1800 s (2 T): the last third is still 0.11 below eta_inf.
+            self.write_point(work, 100, 2700, lambda t: 0.7 - 0.6 * math.exp(-t / 400), 0.03, 0.01)
+            self.write_point(work, 120, 1800, lambda t: 0.7 - 0.6 * math.exp(-t / 900), 0.01, 0.01)
+            self.write_point(work, 130, 1800, lambda t: 0.1 + 0.4 * t / 1800, 0.01, 0.01)
+            self.write_point(work, 140, 1800, lambda t: 0.003, 0.0005, 0.001)
+            out = os.path.join(d, "relax.csv")
+            p = script("relaxation.py", work, "--out", out, "--bootstrap", "100")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            rows = {r["trap.theta"]: r for r in read(out)}
+            for theta, T in (("100", 400), ("120", 900)):
+                r = rows[theta]
+                self.assertLess(abs(float(r["eta_inf"]) - 0.7), 3 * float(r["eta_inf_se"]), r)
+                self.assertLess(abs(float(r["T_s"]) - T), 3 * float(r["T_se"]), r)
+            self.assertEqual(rows["100"]["verdict"], "relaxed")
+            self.assertEqual(rows["120"]["verdict"], "still relaxing")
+            # Over 1200-1800 s, 0.6 exp(-t / 900) averages 0.11.
+            self.assertAlmostEqual(float(rows["120"]["gap"]), 0.11, delta=0.02)
+            self.assertEqual(rows["130"]["verdict"], "no plateau in sight")  # a ramp
+            self.assertEqual(rows["140"]["verdict"], "flat")
 
 
 if __name__ == "__main__":
