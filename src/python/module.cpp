@@ -220,26 +220,36 @@ PYBIND11_MODULE(abrods, m) {
       .def(py::init(&make_scene), py::arg("path") = py::none(),
            "A scene from an INI file (None = the built-in default, models/periodic-19.3l.ini) "
            "and keyword keys over it, checked as the command line checks them (ValueError).")
-      .def_property_readonly("rods_per_species",
-                             [](const PyScene& s) {
-                               py::dict d;
-                               for (const auto& sp : s.scene.species)
-                                 d[py::str(sp.name)] = sp.count ? py::cast(*sp.count) : py::none();
-                               return d;
-                             })
-      .def_property_readonly("species",
-                             [](const PyScene& s) {
-                               std::vector<std::string> names;
-                               for (const auto& sp : s.scene.species) names.push_back(sp.name);
-                               return names;
-                             })
+      .def_property_readonly(
+          "rods_per_species",
+          [](const PyScene& s) {
+            py::dict d;
+            for (const auto& sp : s.scene.species)
+              d[py::str(sp.name)] = sp.count ? py::cast(*sp.count) : py::none();
+            return d;
+          },
+          "Each species' rod count as given; None where it is set by the "
+          "fill (phi_r/F), which only the placed Simulation knows.")
+      .def_property_readonly(
+          "species",
+          [](const PyScene& s) {
+            std::vector<std::string> names;
+            for (const auto& sp : s.scene.species) names.push_back(sp.name);
+            return names;
+          },
+          "The species' names, in the order of the species key.")
       .def_property_readonly(
           "ini", [](const PyScene& s) { return scene_ini(s.scene); },
           "The resolved scene as an INI text (every key, defaults included), as "
           "abrods --print-scene writes it.")
-      .def_property_readonly("dt", [](const PyScene& s) { return s.scene.dt; })
-      .def_property_readonly("duration", [](const PyScene& s) { return s.scene.duration; })
-      .def_property_readonly("seed", [](const PyScene& s) { return s.scene.seed; })
+      .def_property_readonly(
+          "dt", [](const PyScene& s) { return s.scene.dt; }, "The time step (s).")
+      .def_property_readonly(
+          "duration", [](const PyScene& s) { return s.scene.duration; },
+          "The run's length (s), as the command line would run it.")
+      .def_property_readonly(
+          "seed", [](const PyScene& s) { return s.scene.seed; },
+          "The seed that keys every random draw (with the step and the rod's id).")
       .def("__repr__", [](const PyScene& s) {
         std::ostringstream os;
         os << "abrods.Scene(" << (s.path.empty() ? "None" : "'" + s.path + "'");
@@ -249,7 +259,8 @@ PYBIND11_MODULE(abrods, m) {
       });
 
   py::class_<PySimulation>(m, "Simulation")
-      .def(py::init<const PyScene&>(), py::arg("scene"))
+      .def(py::init<const PyScene&>(), py::arg("scene"),
+           "Place the scene's rods and trap; the run starts at time 0.")
       .def("run", &PySimulation::run, py::arg("seconds"),
            "Advance by `seconds` (rounded to whole steps); releases the GIL; Ctrl-C stops "
            "between steps with KeyboardInterrupt.")
@@ -265,16 +276,27 @@ PYBIND11_MODULE(abrods, m) {
             });
           },
           py::arg("path"), "Write a checkpoint now; abrods.resume(path) continues from it exactly.")
-      .def("__enter__", [](PySimulation& s) -> PySimulation& { return s; })
-      .def("__exit__",
-           [](PySimulation& s, py::handle type, py::handle, py::handle) {
-             if (type.is_none()) s.finish();
-           })
-      .def_property_readonly("time", [](const PySimulation& s) { return s.sim().time(); })
-      .def_property_readonly("step_count", [](const PySimulation& s) { return s.sim().steps(); })
-      .def_property_readonly("dt", [](const PySimulation& s) { return s.sim().dt(); })
-      .def_property_readonly("rod_count",
-                             [](const PySimulation& s) { return s.sim().rods().size(); })
+      .def(
+          "__enter__", [](PySimulation& s) -> PySimulation& { return s; },
+          "The simulation itself: `with Simulation(scene) as sim:` finishes it on leaving.")
+      .def(
+          "__exit__",
+          [](PySimulation& s, py::handle type, py::handle, py::handle) {
+            if (type.is_none()) s.finish();
+          },
+          "Finish (write the outputs) unless an exception is leaving the block: no half run "
+          "is written as if complete.")
+      .def_property_readonly(
+          "time", [](const PySimulation& s) { return s.sim().time(); },
+          "Simulated time so far (s).")
+      .def_property_readonly(
+          "step_count", [](const PySimulation& s) { return s.sim().steps(); },
+          "Steps taken so far.")
+      .def_property_readonly(
+          "dt", [](const PySimulation& s) { return s.sim().dt(); }, "The time step (s).")
+      .def_property_readonly(
+          "rod_count", [](const PySimulation& s) { return s.sim().rods().size(); },
+          "Number of rods placed (all species).")
       .def_property(
           "positions",
           [](const PySimulation& s) {
@@ -329,12 +351,14 @@ PYBIND11_MODULE(abrods, m) {
             return view(self.cast<const PySimulation&>().sim().rods().species, self);
           },
           "Each rod's species index (N, into species_names); a read-only view.")
-      .def_property_readonly("species_names",
-                             [](const PySimulation& s) {
-                               std::vector<std::string> n;
-                               for (const auto& sp : s.sim().species()) n.push_back(sp.def.name);
-                               return n;
-                             })
+      .def_property_readonly(
+          "species_names",
+          [](const PySimulation& s) {
+            std::vector<std::string> n;
+            for (const auto& sp : s.sim().species()) n.push_back(sp.def.name);
+            return n;
+          },
+          "The species' names; species[i] indexes into this list.")
       .def_property_readonly(
           "rod_areas",
           [](const PySimulation& s) {
@@ -387,13 +411,17 @@ PYBIND11_MODULE(abrods, m) {
           },
           "Contact overlap at the exact current poses: all touching points, and those of pairs "
           "that meet across a periodic seam (seam_*).")
-      .def("__getattr__", [](const PySimulation& s, const std::string& name) {
-        const auto& cols = s.sim().recorder().columns();
-        for (size_t c = 0; c < cols.size(); ++c)
-          if (base_name(cols[c]) == name) return column(s, int(c));
-        throw py::attribute_error("abrods.Simulation has no attribute or time-series column '" +
-                                  name + "'");
-      });
+      .def(
+          "__getattr__",
+          [](const PySimulation& s, const std::string& name) {
+            const auto& cols = s.sim().recorder().columns();
+            for (size_t c = 0; c < cols.size(); ++c)
+              if (base_name(cols[c]) == name) return column(s, int(c));
+            throw py::attribute_error("abrods.Simulation has no attribute or time-series column '" +
+                                      name + "'");
+          },
+          "A time-series column by name (sim.eta, sim.n_trap_A, ...) as an array over the "
+          "samples.");
 
   m.def(
       "resume",

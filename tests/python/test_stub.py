@@ -63,3 +63,19 @@ def test_the_stubs_keywords_are_accepted():
                 if a.arg == "placement" and word == "file":
                     continue  # needs a placement file
                 abrods.Scene(**{a.arg: word})
+
+
+def test_every_member_says_what_it_is():
+    # An editor shows a member's docstring on hover: none may be empty (a
+    # property's setter shares its getter's).
+    undocumented = []
+    for node in parsed().body:
+        body = node.body if isinstance(node, ast.ClassDef) else [node]
+        for n in body:
+            if not isinstance(n, ast.FunctionDef):
+                continue
+            if any(ast.unparse(d).endswith(".setter") for d in n.decorator_list):
+                continue
+            if not ast.get_docstring(n):
+                undocumented.append(f"{getattr(node, 'name', '')}.{n.name}")
+    assert undocumented == []
