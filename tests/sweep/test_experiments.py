@@ -211,5 +211,34 @@ class Relaxation(unittest.TestCase):
             self.assertEqual(rows["140"]["verdict"], "flat")
 
 
+class SortingPurity(unittest.TestCase):
+    def test_purity_per_run_then_over_seeds(self):
+        with tempfile.TemporaryDirectory() as d:
+            work = os.path.join(d, "w.d")
+            os.makedirs(work)
+            # B.tau=1: purities 0.9, 0.8, 0.7 (A 90/80/70, B 10/20/30); B.tau=5: one
+            # run with nothing at rest (no purity), one at 0.5.
+            for tau, seed, na, nb in (("1", 1, 90, 10), ("1", 2, 80, 20), ("1", 3, 70, 30),
+                                      ("5", 1, 0, 0), ("5", 2, 30, 30)):
+                with open(os.path.join(work, f"B.tau={tau},seed={seed}.csv"), "w") as f:
+                    f.write("eta_mean,n_rest_A_mean,n_rest_B_mean,rods\n"
+                            f"0.5,{na},{nb},375\n")
+            out = os.path.join(d, "purity.csv")
+            p = script("sorting_purity.py", work, "--counts", "A=150,B=225", "--out", out)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            rows = {r["B.tau"]: r for r in read(out)}
+            self.assertAlmostEqual(float(rows["1"]["purity"]), 0.8)
+            self.assertAlmostEqual(float(rows["1"]["purity_se"]), 0.1 / math.sqrt(3), places=3)
+            # (80 / 150) / (20 / 225) = 6
+            self.assertAlmostEqual(float(rows["1"]["selectivity"]), 6.0, places=2)
+            self.assertEqual(rows["5"]["runs_with_rods_at_rest"], "1")
+            self.assertAlmostEqual(float(rows["5"]["purity"]), 0.5)
+            self.assertEqual(rows["1"]["mixture_share"], "0.4")
+            self.assertIn("| w.d | B.tau=5 | 2 (1 with rods at rest) |", p.stdout)
+            p = script("sorting_purity.py", work, "--counts", "A=150,RT=225")
+            self.assertNotEqual(p.returncode, 0)
+            self.assertIn("species A, B", p.stderr)
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -1,0 +1,112 @@
+#!/usr/bin/python3
+"""How well a trap sorts a two-species mixture, per parameter point of
+abrods-sweep workdirs (seeds pooled): the rods of each species at rest in the
+trap (the summary's n_rest_<species>_mean, averaged over the run's averaging
+window), and the purity of the first species among them,
+
+    purity = n_rest_first / (n_rest_first + n_rest_second),
+
+per run, then mean and standard error over the runs (seeds independent). A
+run with no rod at rest in the trap has no purity: it is counted, not
+averaged. Beside it, the first species' share of the whole mixture (the
+purity of a trap that does not sort) and the selectivity, the ratio of the
+two species' trapped fractions (n_rest / count per species, the counts
+given by --counts, the first named being the "first" species), which is 1
+for no sorting.
+
+  bench/experiments/sorting_purity.py docs/data/sweeps/sorting_AA_19.d --counts A=150,B=225
+"""
+import argparse
+import csv
+import glob
+import math
+import os
+import sys
+
+from csv_out import write_rows
+from plug_events import order
+from summarize_points import params_of, stat
+
+
+def species_of(row):
+    names = [k[len("n_rest_"):-len("_mean")] for k in row
+             if k.startswith("n_rest_") and k.endswith("_mean")]
+    return names
+
+
+def fmt(m, se, digits):
+    return f"{m:.{digits}f} ± {se:.{digits}f}" if not math.isnan(se) else f"{m:.{digits}f}"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("workdir", nargs="+")
+    ap.add_argument("--counts", required=True, metavar="A=150,B=225",
+                    help="each species' rod count in the mixture")
+    ap.add_argument("--out", help="CSV to write, a row per point")
+    a = ap.parse_args()
+    try:
+        counts = {k: int(v) for k, v in (kv.split("=", 1) for kv in a.counts.split(","))}
+    except ValueError:
+        sys.exit(f"sorting_purity: --counts {a.counts}: give NAME=COUNT,NAME=COUNT")
+    if len(counts) != 2 or min(counts.values()) < 1:
+        sys.exit(f"sorting_purity: --counts {a.counts}: two species, each with at least one rod")
+    rows = []
+    for d in a.workdir:
+        points = {}
+        for path in sorted(glob.glob(os.path.join(d, "*.csv"))):
+            if path.endswith(".ts.csv"):
+                continue
+            with open(path) as f:
+                run = next(csv.DictReader(f), None)
+            if run is None:
+                continue
+            names = species_of(run)
+            if sorted(names) != sorted(counts):
+                sys.exit(f"sorting_purity: {path}: species {', '.join(names)}, "
+                         f"but --counts names {', '.join(counts)}")
+            p = params_of(path)
+            p.pop("seed", None)
+            points.setdefault(tuple(p.items()), []).append(run)
+        first, second = list(counts)
+        share = counts[first] / (counts[first] + counts[second])
+        for key in sorted(points, key=lambda k: [order(v) for _, v in k]):
+            runs = points[key]
+            n1 = [float(r[f"n_rest_{first}_mean"]) for r in runs]
+            n2 = [float(r[f"n_rest_{second}_mean"]) for r in runs]
+            pur = [x / (x + y) for x, y in zip(n1, n2) if x + y > 0]
+            m1, s1 = stat(n1)
+            m2, s2 = stat(n2)
+            pm, ps = stat(pur) if pur else (float("nan"), float("nan"))
+            sel = (m1 / counts[first]) / (m2 / counts[second]) if m2 > 0 else float("inf")
+            row = {"workdir": os.path.basename(os.path.normpath(d))}
+            row.update(dict(key))
+            row.update({"runs": len(runs), "runs_with_rods_at_rest": len(pur),
+                        f"n_rest_{first}": f"{m1:.4g}", f"n_rest_{first}_se": f"{s1:.3g}",
+                        f"n_rest_{second}": f"{m2:.4g}", f"n_rest_{second}_se": f"{s2:.3g}",
+                        "purity": f"{pm:.4g}", "purity_se": f"{ps:.3g}",
+                        "mixture_share": f"{share:.4g}", "selectivity": f"{sel:.3g}"})
+            rows.append(row)
+    if a.out:
+        write_rows(a.out, rows)
+    fixed = {"workdir", "runs", "runs_with_rods_at_rest", "purity", "purity_se", "mixture_share",
+             "selectivity"}
+    print(f"| workdir | point | runs | {first} at rest (± SE) | {second} at rest (± SE) | "
+          f"purity of {first} (± SE over runs) | {first}'s share of the mixture | selectivity |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for r in rows:
+        point = ", ".join(f"{k}={v}" for k, v in r.items()
+                          if k not in fixed and not k.startswith("n_rest_"))
+        runs = (f"{r['runs']}" if r["runs"] == r["runs_with_rods_at_rest"]
+                else f"{r['runs']} ({r['runs_with_rods_at_rest']} with rods at rest)")
+        print(f"| {r['workdir']} | {point or '-'} | {runs} | "
+              f"{fmt(float(r[f'n_rest_{first}']), float(r[f'n_rest_{first}_se']), 1)} | "
+              f"{fmt(float(r[f'n_rest_{second}']), float(r[f'n_rest_{second}_se']), 1)} | "
+              f"{fmt(float(r['purity']), float(r['purity_se']), 3)} | {r['mixture_share']} | "
+              f"{r['selectivity']} |")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
