@@ -6,9 +6,12 @@ run) to the shortest run's end by a single exponential approach
 
     eta(t) = eta_inf - b exp(-t / T),
 
-with standard errors for eta_inf and T from a bootstrap over the seeds (runs
-drawn with replacement, --bootstrap times, each refitted), so that the error
-bars are those of independent runs, not of correlated samples.
+with errors from a bootstrap over the seeds (runs drawn with replacement,
+--bootstrap times, each draw's mean refitted; standard errors scaled by
+sqrt(n / (n - 1)), T's as its 16-84 % range), so that the error bars are
+those of independent runs, not of correlated samples. Runs sampled on other
+grids are interpolated onto the first run's; runs longer than the shortest
+are read to its end (said on stderr).
 
 The single exponential is an assumption, not a law: a trap filled by rods
 diffusing in from a finite box approaches its plug exponentially once the
@@ -17,10 +20,17 @@ number), but nucleation and the plug's own rearrangements are not
 exponential. So the fit says how long the relaxation is (T, and the run's
 length in units of T) and how far the last third still is from where the
 curve is heading (gap = eta_inf - last third), not what eta is at t = inf.
-A point whose fit puts T beyond ten times the fitted span has no plateau in
-sight ("no plateau in sight"); one with no trend at all (|b| below the
-series' noise) is "flat"; one whose T the seeds do not pin down (bootstrap
-error above half of T, or fits failing) is "T unresolved", whatever its gap.
+Verdicts, in this order:
+  undecided (n runs)   fewer than 3 runs;
+  flat                 the fitted change over the window is below twice its
+                       bootstrap error, or below --noise-floor;
+  no plateau in sight  the fit's T is at the grid's top (100 spans: a line),
+                       or half the draws' are;
+  T unresolved         half T's 68 % range exceeds T / 2, or more than 10 %
+                       of the draws' fits end at a grid edge;
+  relaxed              |gap| + 2 SE(gap) is below the last third's own error
+                       bar: running on would not move the result;
+  still relaxing       otherwise.
 
   bench/experiments/relaxation.py docs/data/sweeps/kick_friction_strong_19l.d \\
       --only epsilon=0.7 [--out docs/data/sweeps/kick_strong_relaxation.csv]
@@ -41,101 +51,137 @@ from stationarity import params_of
 from summarize_points import stat
 
 
-# A relaxation time is resolved when the bootstrap's error on it is below
-# this fraction of it.
+# A relaxation time is resolved when half the bootstrap's 68 % interval of
+# it is below this fraction of it, and at most this share of the resamples'
+# fits end at the grid's edge.
 T_RESOLVED = 0.5
+EDGE_SHARE = 0.1
+MIN_RUNS = 3
+# Columns a row adds to its point's parameters.
+RESULT_COLUMNS = ("workdir", "runs", "end_s", "eta_last_third", "eta_last_third_se", "change",
+                  "change_se", "eta_inf", "eta_inf_se", "T_s", "T_lo_s", "T_hi_s", "T_edge",
+                  "end_over_T", "gap", "gap_se", "verdict")  # fewer seeds give a bootstrap of a handful of distinct draws
 
 
-def approach(t, eta_inf, b, T):
-    return eta_inf - b * np.exp(-t / T)
+def approach(s, eta_inf, b, T):
+    """s is the time since the fit window's start, b the amplitude there."""
+    return eta_inf - b * np.exp(-s / T)
 
 
-def linear_part(t, y, T):
+def linear_part(s, y, T):
     """For a fixed T the model is linear in (eta_inf, b): their least-squares
     values and the residual sum of squares."""
-    A = np.column_stack([np.ones_like(t), -np.exp(-t / T)])
+    A = np.column_stack([np.ones_like(s), -np.exp(-s / T)])
     coef, *_ = np.linalg.lstsq(A, y, rcond=None)
     r = y - A @ coef
     return float(coef[0]), float(coef[1]), float(r @ r)
 
 
-def fit(t, y):
-    """(eta_inf, b, T) of the exponential approach by least squares, T found
-    by minimising the residual over a log grid from span / 100 to 100 span
-    and refined by golden section (the other two are linear given T), or
-    None when the series is too short. A T at the grid's top means the curve
-    is a line, at its bottom a step: neither says how long the relaxation is."""
-    if len(t) < 3:
-        return None
-    span = t[-1] - t[0]
+def fit(s, y):
+    """(eta_inf, b, T, edge) of the exponential approach by least squares over
+    s = t - t0 (so that b is the amplitude at the window's start and a late
+    window stays well conditioned), T found by minimising the residual over a
+    log grid from span / 100 to 100 span and refined by golden section (the
+    other two are linear given T). edge is "high" when T is at the grid's top
+    (the curve is a line: no plateau in sight), "low" at its bottom (a step:
+    T is below span / 100), else None."""
+    span = s[-1] - s[0]
     logs = np.linspace(math.log(span / 100), math.log(100 * span), 241)
-    rss = [linear_part(t, y, math.exp(g))[2] for g in logs]
+    rss = [linear_part(s, y, math.exp(g))[2] for g in logs]
     k = int(np.argmin(rss))
+    edge = "low" if k == 0 else "high" if k == len(logs) - 1 else None
     lo, hi = logs[max(k - 1, 0)], logs[min(k + 1, len(logs) - 1)]
     golden = (math.sqrt(5) - 1) / 2
     for _ in range(40):
         a, b = hi - golden * (hi - lo), lo + golden * (hi - lo)
-        if linear_part(t, y, math.exp(a))[2] < linear_part(t, y, math.exp(b))[2]:
+        if linear_part(s, y, math.exp(a))[2] < linear_part(s, y, math.exp(b))[2]:
             hi = b
         else:
             lo = a
     T = math.exp((lo + hi) / 2)
-    eta_inf, amp, _ = linear_part(t, y, T)
-    return eta_inf, amp, T
+    eta_inf, amp, _ = linear_part(s, y, T)
+    return eta_inf, amp, T, edge
+
+
+def read_series(path, column):
+    try:
+        return series_of(path, column)
+    except KeyError:
+        sys.exit(f"relaxation: {path}: no column '{column}' (--column)")
 
 
 def point_series(paths, column, t_from):
-    """The runs' samples on the time grid they share, from t_from to the shortest run's end."""
-    runs = [series_of(p, column) for p in paths]
-    end = min(s[-1][0] for s in runs)
-    grid = [t for t, _ in runs[0] if t_from <= t <= end]
+    """The runs' samples from t_from to the shortest run's end, on the first
+    run's time grid (a run sampled on another grid is interpolated onto it),
+    and the number of runs cut short."""
+    runs = [read_series(p, column) for p in paths]
+    end = min(r[-1][0] for r in runs)
+    grid = np.array([t for t, _ in runs[0] if t_from <= t <= end])
     table = []
-    for s in runs:
-        d = dict(s)
-        if any(t not in d for t in grid):
-            return None, None, end  # sampled on other grids: not pooled
-        table.append([d[t] for t in grid])
-    return np.array(grid), np.array(table), end
+    for r in runs:
+        t, x = np.array([u for u, _ in r]), np.array([v for _, v in r])
+        table.append(np.interp(grid, t, x))
+    cut = sum(r[-1][0] > end for r in runs)
+    return grid, np.array(table), end, cut
+
+
+def readings(s, table, last_mask):
+    """One fit of the runs' mean, and what it says: eta_inf, T, the fitted
+    change over the window, the gap from the last third, the grid edge."""
+    eta_inf, b, T, edge = fit(s, table.mean(axis=0))
+    change = b * (1 - math.exp(-(s[-1] - s[0]) / T))
+    gap = eta_inf - float(table[:, last_mask].mean())
+    return eta_inf, T, change, gap, edge
 
 
 def analyse(t, table, end, boots, rng, noise_floor):
     n = table.shape[0]
-    mean = table.mean(axis=0)
-    last = [float(np.mean(row[t > 2 * end / 3])) for row in table]
+    last_mask = t > 2 * end / 3
+    last = [float(np.mean(row[last_mask])) for row in table]
     last_m, last_se = stat(last)
     row = {"runs": n, "end_s": f"{end:g}", "eta_last_third": f"{last_m:.4g}",
            "eta_last_third_se": f"{last_se:.3g}"}
-    p = fit(t, mean)
-    span = t[-1] - t[0]
-    # The series' own noise: the spread of the pooled mean about its fit.
-    if p is None:
-        row["verdict"] = "no fit"
+    s = t - t[0]
+    eta_inf, T, change, gap, edge = readings(s, table, last_mask)
+    row["change"] = f"{change:.3g}"
+    if n < MIN_RUNS:
+        row["verdict"] = f"undecided ({n} runs)"
         return row
-    resid = float(np.std(mean - approach(t, *p)))
-    if abs(p[1]) * (math.exp(-t[0] / p[2]) - math.exp(-t[-1] / p[2])) < max(3 * resid, noise_floor):
-        row["verdict"] = "flat"
+    draws = [readings(s, table[[rng.randrange(n) for _ in range(n)]], last_mask)
+             for _ in range(boots)]
+    # The bootstrap's spread underestimates the error of a mean of n runs by
+    # sqrt((n - 1) / n); scaled back, as the jackknife would.
+    scale = math.sqrt(n / (n - 1))
+
+    def se(k):
+        return scale * float(np.std([d[k] for d in draws], ddof=1))
+
+    change_se = se(2)
+    row["change_se"] = f"{change_se:.3g}"
+    if abs(change) < max(2 * change_se, noise_floor):
+        row["verdict"] = "flat"  # no change over the window beyond the seeds' scatter
         return row
-    if p[2] > 10 * span:
-        row.update({"T_s": f"{p[2]:.4g}", "verdict": "no plateau in sight"})
+    high = sum(d[4] == "high" for d in draws) / boots
+    if edge == "high" or high > 0.5:
+        row.update({"verdict": "no plateau in sight"})
         return row
-    fits = []
-    for _ in range(boots):
-        pick = [rng.randrange(n) for _ in range(n)]
-        q = fit(t, table[pick].mean(axis=0))
-        if q is not None:
-            fits.append(q)
-    inf_se = float(np.std([q[0] for q in fits], ddof=1)) if len(fits) > 1 else float("nan")
-    T_se = float(np.std([q[2] for q in fits], ddof=1)) if len(fits) > 1 else float("nan")
-    gap = p[0] - last_m
-    row.update({"eta_inf": f"{p[0]:.4g}", "eta_inf_se": f"{inf_se:.3g}", "T_s": f"{p[2]:.4g}",
-                "T_se": f"{T_se:.3g}", "end_over_T": f"{end / p[2]:.3g}",
-                "gap": f"{gap:.3g}"})
-    if len(fits) < 0.9 * boots or not T_se < T_RESOLVED * p[2]:
-        # The seeds do not pin the curve down: a gap within such an error
-        # bar is no evidence of having relaxed.
+    logT = np.log([d[1] for d in draws])
+    T_lo, T_hi = (math.exp(v) for v in np.percentile(logT, [16, 84]))
+    gap_se = se(3)
+    row.update({"eta_inf": f"{eta_inf:.4g}", "eta_inf_se": f"{se(0):.3g}",
+                "T_s": f"{T:.4g}", "T_lo_s": f"{T_lo:.4g}", "T_hi_s": f"{T_hi:.4g}",
+                "T_edge": edge or "", "end_over_T": f"{end / T:.3g}",
+                "gap": f"{gap:.3g}", "gap_se": f"{gap_se:.3g}"})
+    edges = sum(d[4] is not None for d in draws) / boots
+    if edge != "low" and (edges > EDGE_SHARE or (T_hi - T_lo) / 2 > T_RESOLVED * T):
+        # The seeds do not pin the curve down: no gap read from it is evidence.
         row["verdict"] = "T unresolved"
+    elif abs(gap) + 2 * gap_se < last_se:
+        # What is left to relax is, at 95 %, smaller than the last third's own
+        # error bar: the result would not move by running on.
+        row["verdict"] = "relaxed"
     else:
-        row["verdict"] = "relaxed" if abs(gap) < max(last_se, inf_se) else "still relaxing"
+        row["verdict"] = "still relaxing"
     return row
 
 
@@ -158,48 +204,71 @@ def main():
     for o in a.only:
         k, _, vs = o.partition("=")
         only[k] = vs.split(",")
-    rng = random.Random(a.seed)
     rows = []
     for d in a.workdir:
+        name = os.path.basename(os.path.normpath(d))
         points = {}
         for path in sorted(glob.glob(os.path.join(d, "*.ts.csv.gz"))):
+            # A run being extended keeps its old NAME.csv until it ends, and its
+            # series is replaced atomically then: either is a finished run.
             if not os.path.exists(path[:-len(".ts.csv.gz")] + ".csv"):
-                continue  # under way: its series is not final
+                continue  # under way for the first time: no series yet worth reading
             p = params_of(path)
             p.pop("seed", None)
             if any(p.get(k) not in vs for k, vs in only.items()):
                 continue
+            if not read_series(path, a.column):
+                print(f"relaxation: {path}: no samples, left out", file=sys.stderr)
+                continue
             points.setdefault(tuple(p.items()), []).append(path)
         if not points:
             print(f"relaxation: {d}: no finished runs with time series", file=sys.stderr)
-            return 2
+            continue
         for key in sorted(points, key=lambda k: [order(v) for _, v in k]):
             paths = points[key]
-            row = {"workdir": os.path.basename(os.path.normpath(d))}
+            row = {"workdir": name}
             row.update(dict(key))
-            end = min(series_of(p, a.column)[-1][0] for p in paths)
-            t, table, end = point_series(paths, a.column, a.t_from if a.t_from is not None else end / 3)
-            if t is None or len(t) < 10:
+            end = min(read_series(p, a.column)[-1][0] for p in paths)
+            t_from = a.t_from if a.t_from is not None else end / 3
+            label = ", ".join(f"{k}={v}" for k, v in key)
+            if t_from >= 2 * end / 3:
+                sys.exit(f"relaxation: --from {t_from:g} s: must be before the last third "
+                         f"of the shortest run ({2 * end / 3:g} s at {label})")
+            t, table, end, cut = point_series(paths, a.column, t_from)
+            if cut:
+                print(f"relaxation: {name} {label}: {cut} of {len(paths)} runs read only to "
+                      f"{end:g} s, the shortest run's end", file=sys.stderr)
+            if len(t) < 10:
                 row.update({"runs": len(paths), "end_s": f"{end:g}", "verdict": "too few samples"})
             else:
+                # Each point's own draws, so that its errors do not depend on
+                # which other points were read before it.
+                rng = random.Random(f"{a.seed}:{name}:{label}")
                 row.update(analyse(t, table, end, a.bootstrap, rng, a.noise_floor))
             rows.append(row)
+    if not rows:
+        return 2
     if a.out:
         write_rows(a.out, rows)
-    print("| workdir | point | runs | end (s) | last third (± SE) | eta_inf (± SE) | T (s, ± SE) | "
-          "end / T | gap | verdict |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
-    skip = {"workdir", "runs", "end_s", "eta_last_third", "eta_last_third_se", "eta_inf",
-            "eta_inf_se", "T_s", "T_se", "end_over_T", "gap", "verdict"}
+    print("| workdir | point | runs | end (s) | last third (± SE) | change over the fit (± SE) | "
+          "eta_inf (± SE) | T (s, 68 %) | end / T | gap (± SE) | verdict |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for r in rows:
-        point = ", ".join(f"{k}={v}" for k, v in r.items() if k not in skip)
-        last = (f"{float(r['eta_last_third']):.3f} ± {float(r['eta_last_third_se']):.3f}"
-                if "eta_last_third" in r else "-")
-        inf = f"{float(r['eta_inf']):.3f} ± {float(r['eta_inf_se']):.3f}" if "eta_inf" in r else "-"
-        T = (f"{float(r['T_s']):.0f} ± {float(r['T_se']):.0f}" if "T_se" in r
-             else f"{float(r['T_s']):.0f}" if "T_s" in r else "-")
-        print(f"| {r['workdir']} | {point} | {r['runs']} | {r['end_s']} | {last} | {inf} | {T} | "
-              f"{r.get('end_over_T', '-')} | {r.get('gap', '-')} | {r['verdict']} |")
+        point = ", ".join(f"{k}={v}" for k, v in r.items() if k not in RESULT_COLUMNS)
+
+        def pm(k, digits=3):
+            if k not in r:
+                return "-"
+            se = f" ± {float(r[k + '_se']):.{digits}f}" if r.get(k + "_se") else ""
+            return f"{float(r[k]):.{digits}f}{se}"
+
+        T = "-"
+        if "T_s" in r:
+            T = (f"< {float(r['T_hi_s']):.0f}" if r["T_edge"] == "low" else
+                 f"{float(r['T_s']):.0f} [{float(r['T_lo_s']):.0f}, {float(r['T_hi_s']):.0f}]")
+        print(f"| {r['workdir']} | {point} | {r['runs']} | {r['end_s']} | {pm('eta_last_third')} | "
+              f"{pm('change')} | {pm('eta_inf')} | {T} | {r.get('end_over_T', '-')} | "
+              f"{pm('gap')} | {r['verdict']} |")
     return 0
 
 

@@ -8,7 +8,8 @@ window), and the purity of the first species among them,
 
 per run, then mean and standard error over the runs (seeds independent). A
 run with no rod at rest in the trap has no purity: it is counted, not
-averaged. Beside it, the first species' share of the whole mixture (the
+averaged. A run with few rods at rest weighs as much as one with many, so
+the pooled purity (the point's mean counts' ratio) is given beside it. Beside it, the first species' share of the whole mixture (the
 purity of a trap that does not sort) and the selectivity, the ratio of the
 two species' trapped fractions (n_rest / count per species, the counts
 given by --counts, the first named being the "first" species), which is 1
@@ -35,7 +36,19 @@ def species_of(row):
 
 
 def fmt(m, se, digits):
+    if math.isnan(m):
+        return "-"
     return f"{m:.{digits}f} ± {se:.{digits}f}" if not math.isnan(se) else f"{m:.{digits}f}"
+
+
+def run_params(path):
+    """A run's parameters from its file name, or None for a file that is not
+    a run's summary (a note, abrods-sweep's temporary file)."""
+    try:
+        p = params_of(path)
+    except ValueError:
+        return None
+    return p if "seed" in p else None
 
 
 def main():
@@ -47,7 +60,7 @@ def main():
     ap.add_argument("--out", help="CSV to write, a row per point")
     a = ap.parse_args()
     try:
-        counts = {k: int(v) for k, v in (kv.split("=", 1) for kv in a.counts.split(","))}
+        counts = {k.strip(): int(v) for k, v in (kv.split("=", 1) for kv in a.counts.split(","))}
     except ValueError:
         sys.exit(f"sorting_purity: --counts {a.counts}: give NAME=COUNT,NAME=COUNT")
     if len(counts) != 2 or min(counts.values()) < 1:
@@ -56,7 +69,9 @@ def main():
     for d in a.workdir:
         points = {}
         for path in sorted(glob.glob(os.path.join(d, "*.csv"))):
-            if path.endswith(".ts.csv"):
+            p = run_params(path)
+            if p is None:
+                print(f"sorting_purity: {path}: not a run's summary, left out", file=sys.stderr)
                 continue
             with open(path) as f:
                 run = next(csv.DictReader(f), None)
@@ -66,35 +81,45 @@ def main():
             if sorted(names) != sorted(counts):
                 sys.exit(f"sorting_purity: {path}: species {', '.join(names)}, "
                          f"but --counts names {', '.join(counts)}")
-            p = params_of(path)
             p.pop("seed", None)
             points.setdefault(tuple(p.items()), []).append(run)
         first, second = list(counts)
         share = counts[first] / (counts[first] + counts[second])
         for key in sorted(points, key=lambda k: [order(v) for _, v in k]):
             runs = points[key]
-            n1 = [float(r[f"n_rest_{first}_mean"]) for r in runs]
-            n2 = [float(r[f"n_rest_{second}_mean"]) for r in runs]
+            try:
+                n1 = [float(r[f"n_rest_{first}_mean"]) for r in runs]
+                n2 = [float(r[f"n_rest_{second}_mean"]) for r in runs]
+            except ValueError:
+                sys.exit(f"sorting_purity: {d}: a run at {dict(key)} has an empty or "
+                         "non-numeric n_rest_*_mean")
             pur = [x / (x + y) for x, y in zip(n1, n2) if x + y > 0]
             m1, s1 = stat(n1)
             m2, s2 = stat(n2)
             pm, ps = stat(pur) if pur else (float("nan"), float("nan"))
-            sel = (m1 / counts[first]) / (m2 / counts[second]) if m2 > 0 else float("inf")
+            # No rod of either species at rest: no sorting to speak of.
+            sel = ((m1 / counts[first]) / (m2 / counts[second]) if m2 > 0
+                   else float("inf") if m1 > 0 else float("nan"))
+            pooled = m1 / (m1 + m2) if m1 + m2 > 0 else float("nan")
             row = {"workdir": os.path.basename(os.path.normpath(d))}
             row.update(dict(key))
             row.update({"runs": len(runs), "runs_with_rods_at_rest": len(pur),
                         f"n_rest_{first}": f"{m1:.4g}", f"n_rest_{first}_se": f"{s1:.3g}",
                         f"n_rest_{second}": f"{m2:.4g}", f"n_rest_{second}_se": f"{s2:.3g}",
                         "purity": f"{pm:.4g}", "purity_se": f"{ps:.3g}",
+                        "purity_pooled": f"{pooled:.4g}",
                         "mixture_share": f"{share:.4g}", "selectivity": f"{sel:.3g}"})
             rows.append(row)
+    if not rows:
+        print("sorting_purity: no runs", file=sys.stderr)
+        return 2
     if a.out:
         write_rows(a.out, rows)
-    fixed = {"workdir", "runs", "runs_with_rods_at_rest", "purity", "purity_se", "mixture_share",
-             "selectivity"}
+    fixed = {"workdir", "runs", "runs_with_rods_at_rest", "purity", "purity_se", "purity_pooled",
+             "mixture_share", "selectivity"}
     print(f"| workdir | point | runs | {first} at rest (± SE) | {second} at rest (± SE) | "
-          f"purity of {first} (± SE over runs) | {first}'s share of the mixture | selectivity |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+          f"purity of {first} (± SE over runs) | pooled | {first}'s share of the mixture | selectivity |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for r in rows:
         point = ", ".join(f"{k}={v}" for k, v in r.items()
                           if k not in fixed and not k.startswith("n_rest_"))
@@ -103,8 +128,9 @@ def main():
         print(f"| {r['workdir']} | {point or '-'} | {runs} | "
               f"{fmt(float(r[f'n_rest_{first}']), float(r[f'n_rest_{first}_se']), 1)} | "
               f"{fmt(float(r[f'n_rest_{second}']), float(r[f'n_rest_{second}_se']), 1)} | "
-              f"{fmt(float(r['purity']), float(r['purity_se']), 3)} | {r['mixture_share']} | "
-              f"{r['selectivity']} |")
+              f"{fmt(float(r['purity']), float(r['purity_se']), 3)} | "
+              f"{fmt(float(r['purity_pooled']), float('nan'), 3)} | {r['mixture_share']} | "
+              f"{'-' if r['selectivity'] == 'nan' else r['selectivity']} |")
     return 0
 
 

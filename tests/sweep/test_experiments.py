@@ -7,6 +7,7 @@ import gzip
 import math
 import os
 import random
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -174,41 +175,103 @@ class Stationarity(unittest.TestCase):
 
 class Relaxation(unittest.TestCase):
     """Exponential approaches with known eta_inf and T, seeds scattered about
-    them, read back within three of the bootstrap's standard errors."""
+    them (fixed offsets) plus sample noise, read back within fixed bounds and
+    within the bootstrap's errors; and the verdicts of the cases that are not
+    approaches."""
 
-    def write_point(self, work, theta, end, curve, seed_sd, sample_sd):
+    OFFSETS = (-0.035, -0.025, -0.015, -0.005, 0.005, 0.015, 0.025, 0.035)
+
+    def write_point(self, work, theta, end, curve, offset_scale, sample_sd, seeds=8, step=2):
         rng = random.Random(theta)
-        t = list(range(0, end + 1, 2))
-        for seed in range(1, 9):
-            shift = rng.gauss(0, seed_sd)
+        t = list(range(0, end + 1, step))
+        for seed in range(1, seeds + 1):
+            shift = offset_scale * self.OFFSETS[seed - 1]
             name = f"trap.theta={theta},seed={seed}"
             write_series(work, name, t, [curve(ti) + shift + rng.gauss(0, sample_sd) for ti in t])
             open(os.path.join(work, name + ".csv"), "w").close()  # finished
+
+    def run_on(self, work, *args):
+        out = os.path.join(os.path.dirname(work), "relax.csv")
+        p = script("relaxation.py", work, "--out", out, "--bootstrap", "100", *args)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        return {r["trap.theta"]: r for r in read(out)}, p
 
     def test_relaxation_time_and_plateau_recovered(self):
         with tempfile.TemporaryDirectory() as d:
             work = os.path.join(d, "w.d")
             # 100 deg: T = 400 s, runs of 2700 s (6.75 T): relaxed (the last third 0.003
-            # below eta_inf, within its error). 120 deg: T = 900 s,
-            # runs of 1800 s (2 T): the last third is still 0.11 below eta_inf.
-            self.write_point(work, 100, 2700, lambda t: 0.7 - 0.6 * math.exp(-t / 400), 0.03, 0.01)
-            self.write_point(work, 120, 1800, lambda t: 0.7 - 0.6 * math.exp(-t / 900), 0.01, 0.01)
-            self.write_point(work, 130, 1800, lambda t: 0.1 + 0.4 * t / 1800, 0.01, 0.01)
-            self.write_point(work, 140, 1800, lambda t: 0.003, 0.0005, 0.001)
-            out = os.path.join(d, "relax.csv")
-            p = script("relaxation.py", work, "--out", out, "--bootstrap", "100")
-            self.assertEqual(p.returncode, 0, p.stderr)
-            rows = {r["trap.theta"]: r for r in read(out)}
-            for theta, T in (("100", 400), ("120", 900)):
+            # below eta_inf, within its error). 120 deg: T = 900 s, runs of 1800 s
+            # (2 T): the last third is still 0.11 below eta_inf. 125 deg: a falling
+            # approach (a plug melting), T = 300 s over 2700 s.
+            self.write_point(work, 100, 2700, lambda t: 0.7 - 0.6 * math.exp(-t / 400), 1, 0.01)
+            self.write_point(work, 120, 1800, lambda t: 0.7 - 0.6 * math.exp(-t / 900), 0.3, 0.01)
+            self.write_point(work, 125, 2700, lambda t: 0.2 + 0.6 * math.exp(-t / 300), 0.3, 0.01)
+            self.write_point(work, 130, 1800, lambda t: 0.1 + 0.4 * t / 1800, 0.3, 0.01)
+            self.write_point(work, 140, 1800, lambda t: 0.003, 0.01, 0.001)
+            rows, _ = self.run_on(work)
+            for theta, inf, T in (("100", 0.7, 400), ("120", 0.7, 900), ("125", 0.2, 300)):
                 r = rows[theta]
-                self.assertLess(abs(float(r["eta_inf"]) - 0.7), 3 * float(r["eta_inf_se"]), r)
-                self.assertLess(abs(float(r["T_s"]) - T), 3 * float(r["T_se"]), r)
+                self.assertAlmostEqual(float(r["eta_inf"]), inf, delta=0.01, msg=r)
+                self.assertAlmostEqual(float(r["T_s"]), T, delta=0.05 * T, msg=r)
+                self.assertLessEqual(float(r["T_lo_s"]), float(r["T_s"]))
+                self.assertGreaterEqual(float(r["T_hi_s"]), float(r["T_s"]))
+            # The seeds' offsets (SE 0.0086 at 100 deg) are what eta_inf's error is.
+            spread = statistics.stdev(self.OFFSETS) / math.sqrt(8)
+            self.assertAlmostEqual(float(rows["100"]["eta_inf_se"]), spread, delta=0.5 * spread)
             self.assertEqual(rows["100"]["verdict"], "relaxed")
             self.assertEqual(rows["120"]["verdict"], "still relaxing")
             # Over 1200-1800 s, 0.6 exp(-t / 900) averages 0.11.
             self.assertAlmostEqual(float(rows["120"]["gap"]), 0.11, delta=0.02)
+            self.assertEqual(rows["125"]["verdict"], "relaxed")
             self.assertEqual(rows["130"]["verdict"], "no plateau in sight")  # a ramp
             self.assertEqual(rows["140"]["verdict"], "flat")
+
+    def test_a_noisy_but_clear_rise_is_no_flat_point(self):
+        with tempfile.TemporaryDirectory() as d:
+            work = os.path.join(d, "w.d")
+            # A rise of 0.1 over the fit window under sample noise of 0.15: far
+            # beyond one sample's noise, well within what 8 x 900 samples pin down.
+            self.write_point(work, 100, 2700, lambda t: 0.7 - 0.3 * math.exp(-t / 600), 0.3, 0.15)
+            rows, _ = self.run_on(work)
+            self.assertNotEqual(rows["100"]["verdict"], "flat")
+            self.assertAlmostEqual(float(rows["100"]["change"]), 0.3 * (math.exp(-1.5) - math.exp(-4.5)),
+                                   delta=3 * float(rows["100"]["change_se"]))
+
+    def test_a_late_window_and_a_short_relaxation(self):
+        with tempfile.TemporaryDirectory() as d:
+            work = os.path.join(d, "w.d")
+            # T = 20 s seen from 1200 s on, after a step at 1200 s: exp(-t / T) of
+            # the absolute time would vanish below rounding; from the window's start it does not.
+            self.write_point(work, 100, 2700,
+                             lambda t: 0.3 if t < 1200 else 0.7 - 0.4 * math.exp(-(t - 1200) / 20),
+                             0.3, 0.005)
+            rows, _ = self.run_on(work, "--from", "1200")
+            self.assertAlmostEqual(float(rows["100"]["T_s"]), 20, delta=2)
+
+    def test_too_few_seeds_and_other_grids(self):
+        with tempfile.TemporaryDirectory() as d:
+            work = os.path.join(d, "w.d")
+            self.write_point(work, 100, 2700, lambda t: 0.7 - 0.6 * math.exp(-t / 400), 1, 0.01,
+                             seeds=2)
+            # Three runs sampled every 2 s, three every 5 s, one of them longer.
+            self.write_point(work, 120, 1800, lambda t: 0.7 - 0.6 * math.exp(-t / 600), 0.3, 0.01,
+                             seeds=3)
+            for seed, end in ((4, 1800), (5, 1800), (6, 2000)):
+                name = f"trap.theta=120,seed={seed}"
+                t = list(range(0, end + 1, 5))
+                write_series(work, name, t, [0.7 - 0.6 * math.exp(-ti / 600) for ti in t])
+                open(os.path.join(work, name + ".csv"), "w").close()
+            rows, p = self.run_on(work)
+            self.assertEqual(rows["100"]["verdict"], "undecided (2 runs)")
+            self.assertEqual(rows["120"]["runs"], "6")
+            self.assertAlmostEqual(float(rows["120"]["T_s"]), 600, delta=30)
+            self.assertIn("1 of 6 runs read only to 1800 s", p.stderr)
+            p = script("relaxation.py", work, "--column", "eta[2]")
+            self.assertNotEqual(p.returncode, 0)
+            self.assertIn("no column 'eta[2]' (--column)", p.stderr)
+            p = script("relaxation.py", work, "--from", "1500")
+            self.assertNotEqual(p.returncode, 0)
+            self.assertIn("--from 1500 s: must be before the last third", p.stderr)
 
 
 class SortingPurity(unittest.TestCase):
@@ -216,10 +279,12 @@ class SortingPurity(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             work = os.path.join(d, "w.d")
             os.makedirs(work)
-            # B.tau=1: purities 0.9, 0.8, 0.7 (A 90/80/70, B 10/20/30); B.tau=5: one
-            # run with nothing at rest (no purity), one at 0.5.
-            for tau, seed, na, nb in (("1", 1, 90, 10), ("1", 2, 80, 20), ("1", 3, 70, 30),
-                                      ("5", 1, 0, 0), ("5", 2, 30, 30)):
+            # B.tau=1: purities 0.9, 0.8, 0.7 (A 9/80/70, B 1/20/30: per run 0.8 on
+            # average, pooled 159/210); B.tau=5: one run with nothing at rest (no
+            # purity), one at 0.5; B.tau=20: nothing at rest at all.
+            for tau, seed, na, nb in (("1", 1, 9, 1), ("1", 2, 80, 20), ("1", 3, 70, 30),
+                                      ("5", 1, 0, 0), ("5", 2, 30, 30), ("20", 1, 0, 0),
+                                      ("20", 2, 0, 0)):
                 with open(os.path.join(work, f"B.tau={tau},seed={seed}.csv"), "w") as f:
                     f.write("eta_mean,n_rest_A_mean,n_rest_B_mean,rods\n"
                             f"0.5,{na},{nb},375\n")
@@ -229,12 +294,24 @@ class SortingPurity(unittest.TestCase):
             rows = {r["B.tau"]: r for r in read(out)}
             self.assertAlmostEqual(float(rows["1"]["purity"]), 0.8)
             self.assertAlmostEqual(float(rows["1"]["purity_se"]), 0.1 / math.sqrt(3), places=3)
-            # (80 / 150) / (20 / 225) = 6
-            self.assertAlmostEqual(float(rows["1"]["selectivity"]), 6.0, places=2)
+            self.assertAlmostEqual(float(rows["1"]["purity_pooled"]), 159 / 210, places=3)
+            # (53 / 150) / (17 / 225) = 4.68
+            self.assertAlmostEqual(float(rows["1"]["selectivity"]), 4.68, places=2)
+            self.assertAlmostEqual(float(rows["5"]["selectivity"]), 1.5, places=2)
+            self.assertEqual(rows["20"]["selectivity"], "nan")
+            self.assertIn("| w.d | B.tau=20 | 2 (0 with rods at rest) | 0.0 ± 0.0 | 0.0 ± 0.0 | - | - |",
+                          p.stdout)
             self.assertEqual(rows["5"]["runs_with_rods_at_rest"], "1")
             self.assertAlmostEqual(float(rows["5"]["purity"]), 0.5)
             self.assertEqual(rows["1"]["mixture_share"], "0.4")
             self.assertIn("| w.d | B.tau=5 | 2 (1 with rods at rest) |", p.stdout)
+            open(os.path.join(work, "notes.csv"), "w").close()  # not a run: left out
+            p = script("sorting_purity.py", work, "--counts", "A=150, B=225")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("notes.csv: not a run's summary", p.stderr)
+            p = script("sorting_purity.py", work, "--counts", "A=150")
+            self.assertNotEqual(p.returncode, 0)
+            self.assertIn("two species", p.stderr)
             p = script("sorting_purity.py", work, "--counts", "A=150,RT=225")
             self.assertNotEqual(p.returncode, 0)
             self.assertIn("species A, B", p.stderr)
