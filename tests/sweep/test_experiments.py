@@ -39,6 +39,13 @@ def script(name, *args):
                           capture_output=True, text=True)
 
 
+def assert_refused(test, message, name, *args):
+    """The script exits non-zero and says `message` on stderr."""
+    p = script(name, *args)
+    test.assertNotEqual(p.returncode, 0)
+    test.assertIn(message, p.stderr)
+
+
 def read(path):
     with open(path) as f:
         return list(csv.DictReader(f))
@@ -266,12 +273,10 @@ class Relaxation(unittest.TestCase):
             self.assertEqual(rows["120"]["runs"], "6")
             self.assertAlmostEqual(float(rows["120"]["T_s"]), 600, delta=30)
             self.assertIn("1 of 6 runs read only to 1800 s", p.stderr)
-            p = script("relaxation.py", work, "--column", "eta[2]")
-            self.assertNotEqual(p.returncode, 0)
-            self.assertIn("no column 'eta[2]' (--column)", p.stderr)
-            p = script("relaxation.py", work, "--from", "1500")
-            self.assertNotEqual(p.returncode, 0)
-            self.assertIn("--from 1500 s: must be before the last third", p.stderr)
+            assert_refused(self, "no column 'eta[2]' (--column)", "relaxation.py", work,
+                           "--column", "eta[2]")
+            assert_refused(self, "--from 1500 s: must be before the last third", "relaxation.py",
+                           work, "--from", "1500")
 
 
 class SortingPurity(unittest.TestCase):
@@ -309,12 +314,8 @@ class SortingPurity(unittest.TestCase):
             p = script("sorting_purity.py", work, "--counts", "A=150, B=225")
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("notes.csv: not a run's summary", p.stderr)
-            p = script("sorting_purity.py", work, "--counts", "A=150")
-            self.assertNotEqual(p.returncode, 0)
-            self.assertIn("two species", p.stderr)
-            p = script("sorting_purity.py", work, "--counts", "A=150,RT=225")
-            self.assertNotEqual(p.returncode, 0)
-            self.assertIn("species A, B", p.stderr)
+            assert_refused(self, "two species", "sorting_purity.py", work, "--counts", "A=150")
+            assert_refused(self, "species A, B", "sorting_purity.py", work, "--counts", "A=150,RT=225")
 
 
 if __name__ == "__main__":
