@@ -185,6 +185,33 @@ def analyse(t, table, end, boots, rng, noise_floor):
     return row
 
 
+def plot(path, curves, column):
+    """Each point's whole mean series (from t = 0, to the shortest run's end),
+    with the fitted approach over its fit window where there is one."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for label, paths, t0, row in curves:
+        t, table, _, _ = point_series(paths, column, 0.0)
+        m = table.mean(axis=0)
+        se = table.std(axis=0, ddof=1) / math.sqrt(len(paths)) if len(paths) > 1 else 0 * m
+        line, = ax.plot(t, m, lw=1, label=f"{label} ({row['verdict']})")
+        ax.fill_between(t, m - se, m + se, color=line.get_color(), alpha=0.2, lw=0)
+        if "eta_inf" in row:
+            s = t[t >= t0] - t0
+            T = float(row["T_s"])
+            b = float(row["change"]) / (1 - math.exp(-s[-1] / T))  # the amplitude at t0
+            ax.plot(s + t0, approach(s, float(row["eta_inf"]), b, float(row["T_s"])), ls="--",
+                    color=line.get_color(), lw=1)
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel(column)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path + ".tmp.png", dpi=120)
+    os.replace(path + ".tmp.png", path)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -199,12 +226,14 @@ def main():
     ap.add_argument("--noise-floor", type=float, default=0.01,
                     help="a total change of eta below this is no trend [0.01]")
     ap.add_argument("--out", help="CSV to write")
+    ap.add_argument("--plot", metavar="PNG",
+                    help="each point's mean eta(t) over its runs (band: SE over runs) and its fit")
     a = ap.parse_args()
     only = {}
     for o in a.only:
         k, _, vs = o.partition("=")
         only[k] = vs.split(",")
-    rows = []
+    rows, curves = [], []
     for d in a.workdir:
         name = os.path.basename(os.path.normpath(d))
         points = {}
@@ -245,11 +274,15 @@ def main():
                 # which other points were read before it.
                 rng = random.Random(f"{a.seed}:{name}:{label}")
                 row.update(analyse(t, table, end, a.bootstrap, rng, a.noise_floor))
+                if a.plot:
+                    curves.append((f"{name} {label}", paths, t[0], row))
             rows.append(row)
     if not rows:
         return 2
     if a.out:
         write_rows(a.out, rows)
+    if a.plot:
+        plot(a.plot, curves, a.column)
     print("| workdir | point | runs | end (s) | last third (± SE) | change over the fit (± SE) | "
           "eta_inf (± SE) | T (s, 68 %) | end / T | gap (± SE) | verdict |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")

@@ -215,7 +215,10 @@ class Relaxation(unittest.TestCase):
             self.write_point(work, 125, 2700, lambda t: 0.2 + 0.6 * math.exp(-t / 300), 0.3, 0.01)
             self.write_point(work, 130, 1800, lambda t: 0.1 + 0.4 * t / 1800, 0.3, 0.01)
             self.write_point(work, 140, 1800, lambda t: 0.003, 0.01, 0.001)
-            rows, _ = self.run_on(work)
+            png = os.path.join(d, "relax.png")
+            rows, _ = self.run_on(work, "--plot", png)
+            with open(png, "rb") as f:
+                self.assertEqual(f.read(8), b"\x89PNG\r\n\x1a\n")
             for theta, inf, T in (("100", 0.7, 400), ("120", 0.7, 900), ("125", 0.2, 300)):
                 r = rows[theta]
                 self.assertAlmostEqual(float(r["eta_inf"]), inf, delta=0.01, msg=r)
