@@ -67,7 +67,9 @@ def blocks(out):
         "H3TABLE": ([PY, f"{EXP}/compare_points.py", *STRONG, f"{SW}/kick_strong_sweep035_19l.d",
                      "--only", "epsilon=0.7,0.8", "--window", "600", "900"], False),
         "I2XTABLE": ([PY, f"{EXP}/compare_points.py", *STRONG, *STRONG, "--only", "epsilon=0.7",
-                      "--window", "600", "900", "--other-window", "1200", "1800"], False),
+                      "--window", "600", "900", "--other-window", "1800", "2700"], False),
+        "I2RTABLE": ([PY, f"{EXP}/relaxation.py", *STRONG, "--only", "epsilon=0.7", "--out",
+                      f"{out}/kick_strong_relaxation.csv"], True),
         "I2KTABLE": (["scripts/abrods-thetac", f"{out}/kick_strong_events.csv", "--param",
                       "epsilon", "--eta-column", "filled_fraction_last_two_thirds", "--trapped-min", "0.5"], True),
         "IKTABLE": (["scripts/abrods-thetac", f"{out}/kick_friction_events.csv", "--param",
@@ -82,11 +84,13 @@ FIGURES = [
      "--plot", "docs/figures/conv_eta_theta.png"],
     [PY, f"{EXP}/summarize_points.py", *KICK, "--label", "kick_friction_19l.d=kick, friction",
      "--plot", "docs/figures/kick_friction_eta_theta.png"],
+    [PY, f"{EXP}/relaxation.py", *STRONG, "--only", "epsilon=0.7", "--plot",
+     "docs/figures/eta_t_kick07.png"],
     [PY, f"{EXP}/thetac_eps_plot.py", f"{SW}/thetac_kick_strong.csv", "--range", "60", "140",
      "--out", "docs/figures/thetac_epsilon.png"],
 ]
 # Blocks whose command reads what an earlier block's command writes.
-ORDER = ["HPTABLE", "IPTABLE", "HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE", "PKTABLE", "I2TABLE", "I2PTABLE", "I2OTABLE", "I2STABLE", "I2KTABLE", "H3TABLE", "I2XTABLE"]
+ORDER = ["HPTABLE", "IPTABLE", "HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE", "PKTABLE", "I2TABLE", "I2PTABLE", "I2OTABLE", "I2STABLE", "I2KTABLE", "H3TABLE", "I2XTABLE", "I2RTABLE"]
 
 
 def render(name, table):
