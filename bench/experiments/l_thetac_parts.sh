@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # (l) What sets theta_c in the model (issue 12, step 5): the theory's
 # theta_c = (phi v^2 tau / D_eff)^(1/(1+alpha)), tested part by part, each
-# family an eta(theta) curve at THETAS (60..140 deg in 10 deg steps unless
-# given), DURATION s (2700 unless given), 4 seeds, time series and end
-# checkpoints kept:
+# family an eta(theta) curve at THETAS (60..140 deg in 20 deg steps unless
+# given: a first pass, as (i2) was, to be refined at 5 deg steps where a
+# threshold shows), 4 seeds, time series and end checkpoints kept:
 #   phi at fixed rod count: fill 1.2 (the rod count follows the trap), box
 #       19.3, 27.3 and 39 rod lengths (phi falls 4x; the paper's two boxes);
 #   rod count at fixed box: fill 0.6, 1.2, 2.4 in the 19.3-rod-length box;
@@ -12,28 +12,55 @@
 #       dt <= 0.0147 s: one dt for the family, so that only v changes).
 # NOISE sets the rotational noise of every run: it must put theta_c inside
 # the swept angles. The default is (i2)'s kick noise at epsilon = 0.7 cm^-1
-# with impact friction (persistence ~0.2 s), where theta_c is ~120-130 deg in
-# the paper's box; tau 20 s traps up to 140 deg in (h), so it would show no
-# threshold. At that noise the trap fills by diffusion, with a relaxation time
-# of ~900 s in the paper's box (docs/experiments.md, (i2)), hence 2700 s;
-# relaxation.py says which points are still relaxing, and running this script
-# again with a longer DURATION extends every run from its end checkpoint (a
-# family alone: the sweep line of that family). The theory's theta_c scales as
-# phi^(1/(1+alpha)): the 4x lower phi of the 39-rod-length box moves it by a
-# factor ~0.6-0.7, hence the wide angle range. Fit D_eff and alpha to all
-# families at once: bench/experiments/thetac_fit_rows.py turns the tables into
-# rows with phi at each threshold, then `thetac-predict fit --fit-alpha`.
+# with impact friction (persistence tau ~0.2 s), where theta_c is ~126-129
+# deg in the paper's box; tau 20 s traps up to 140 deg in (h), so it would
+# show no threshold. At that noise the trap fills by diffusion: relaxation
+# times of 700-1100 s in the paper's box ((i2), I2RTABLE), of the order of
+# the time A_box / (2 pi D) a rod of diffusivity D = v^2 tau / 2 takes to
+# sweep the box. So each point runs DURATION (2700 s unless given, ~3 T in
+# the paper's box at v = 0.34 cm/s) scaled as that time is: by the box's
+# area over the paper's, and by (0.34 / v)^2. Each box side and speed is its
+# own workdir (thetac_box<side>_19l.d, thetac_v<v>_19l.d), so that each keeps
+# its own length and is extended alone: running this script again with a
+# longer DURATION extends every run from its end checkpoint;
+# relaxation.py says which points are still relaxing. The theory's theta_c
+# scales as phi^(1/(1+alpha)): the 4x lower phi of the 39-rod-length box
+# moves it by a factor ~0.6-0.7, hence the wide angle range. Fit D_eff and
+# alpha to all families at once: bench/experiments/thetac_fit_rows.py turns
+# the tables into rows with phi at each threshold, then `thetac-predict fit
+# --fit-alpha`. FAMILIES (default "box fill mu v") picks the families to run.
 # Resumable; shard k holds seed k+1 of every point.
 source "$(dirname "$0")/common.sh"
 read -r -a noise <<< "${NOISE:---tau inf --kick-persistence friction --epsilon 0.7}"
-common=(--timeseries --checkpoint-every 300 --keep-checkpoints --grid "trap.theta=${THETAS:-60:140:10}"
+base="${DURATION:-2700}"
+common=(--timeseries --checkpoint-every 300 --keep-checkpoints --grid "trap.theta=${THETAS:-60:140:20}"
         --seeds 4)
-run=(--duration "${DURATION:-2700}" --output.sample-every 2 --output.average-last 0.3333333333 "${noise[@]}")
-sharded_sweep thetac_box_19l 4 "${common[@]}" --grid box.side=8.685,12.285,17.55 -- "${run[@]}"
-sharded_sweep thetac_fill_19l 4 "${common[@]}" --grid fill=0.6,1.2,2.4 -- "${run[@]}"
-sharded_sweep thetac_mu_19l 4 "${common[@]}" --grid contact.rod-trap-friction=0,0.03,0.1,0.3 -- "${run[@]}"
-sharded_sweep thetac_v_19l 4 "${common[@]}" --grid v=0.17,0.34,0.68 -- "${run[@]}" --dt 0.01
-for f in box.side fill contact.rod-trap-friction v; do
-  name=$(case $f in box.side) echo box ;; fill) echo fill ;; v) echo v ;; *) echo mu ;; esac)
-  "$THETAC" "$DATA/thetac_${name}_19l.csv" --param "$f" --out "$DATA/thetac_${name}_19l_table.csv"
+out=(--output.sample-every 2 --output.average-last 0.3333333333 "${noise[@]}")
+# scaled FACTOR: DURATION times FACTOR, in whole seconds.
+scaled() { awk -v d="$base" -v f="$1" 'BEGIN { printf "%d", d * f + 0.5 }'; }
+for family in ${FAMILIES:-box fill mu v}; do
+  case $family in
+    box)
+      for side in 8.685 12.285 17.55; do
+        sharded_sweep "thetac_box${side}_19l" 4 "${common[@]}" --grid "box.side=$side" \
+          -- --duration "$(scaled "$(awk -v s="$side" 'BEGIN { print (s / 8.685)^2 }')")" "${out[@]}"
+      done
+      "$THETAC" "$DATA"/thetac_box*_19l.csv --param box.side --out "$DATA/thetac_box_19l_table.csv" ;;
+    fill)
+      sharded_sweep thetac_fill_19l 4 "${common[@]}" --grid fill=0.6,1.2,2.4 \
+        -- --duration "$base" "${out[@]}"
+      "$THETAC" "$DATA/thetac_fill_19l.csv" --param fill --out "$DATA/thetac_fill_19l_table.csv" ;;
+    mu)
+      sharded_sweep thetac_mu_19l 4 "${common[@]}" --grid contact.rod-trap-friction=0,0.03,0.1,0.3 \
+        -- --duration "$base" "${out[@]}"
+      "$THETAC" "$DATA/thetac_mu_19l.csv" --param contact.rod-trap-friction \
+        --out "$DATA/thetac_mu_19l_table.csv" ;;
+    v)
+      for v in 0.17 0.34 0.68; do
+        sharded_sweep "thetac_v${v}_19l" 4 "${common[@]}" --grid "v=$v" \
+          -- --duration "$(scaled "$(awk -v v="$v" 'BEGIN { print (0.34 / v)^2 }')")" "${out[@]}" --dt 0.01
+      done
+      "$THETAC" "$DATA"/thetac_v*_19l.csv --param v --out "$DATA/thetac_v_19l_table.csv" ;;
+    *) echo "l_thetac_parts.sh: FAMILIES: $family is none of box, fill, mu, v" >&2; exit 2 ;;
+  esac
 done
