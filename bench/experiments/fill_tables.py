@@ -68,6 +68,8 @@ def blocks(out):
                      "--only", "epsilon=0.7,0.8", "--window", "600", "900"], False),
         "I2XTABLE": ([PY, f"{EXP}/compare_points.py", *STRONG, *STRONG, "--only", "epsilon=0.7",
                       "--window", "600", "900", "--other-window", "1800", "2700"], False),
+        "H3OTABLE": ([PY, f"{EXP}/overlap_tails.py", *STRONG, f"{SW}/kick_strong_sweep035_19l.d",
+                      "--until", "900"], False),
         "I2RTABLE": ([PY, f"{EXP}/relaxation.py", *STRONG, "--only", "epsilon=0.7", "--out",
                       f"{out}/kick_strong_relaxation.csv"], True),
         "I2KTABLE": (["scripts/abrods-thetac", f"{out}/kick_strong_events.csv", "--param",
@@ -90,7 +92,7 @@ FIGURES = [
      "--out", "docs/figures/thetac_epsilon.png"],
 ]
 # Blocks whose command reads what an earlier block's command writes.
-ORDER = ["HPTABLE", "IPTABLE", "HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE", "PKTABLE", "I2TABLE", "I2PTABLE", "I2OTABLE", "I2STABLE", "I2KTABLE", "H3TABLE", "I2XTABLE", "I2RTABLE"]
+ORDER = ["HPTABLE", "IPTABLE", "HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE", "PKTABLE", "I2TABLE", "I2PTABLE", "I2OTABLE", "I2STABLE", "I2KTABLE", "H3TABLE", "H3OTABLE", "I2XTABLE", "I2RTABLE"]
 
 
 def render(name, table):

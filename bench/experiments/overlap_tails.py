@@ -3,7 +3,7 @@
 abrods-sweep --timeseries keeps with --output.overlaps true (columns
 overlap_p90[mm] and overlap_max[mm], measured at the exact poses of each
 sample), per workdir and point (seeds pooled), the samples after --skip
-seconds (the placement's first contacts left out), the worst sample, the
+seconds (and up to --until) (the placement's first contacts left out), the worst sample, the
 fraction of samples whose deepest contact exceeds 0.2 and 0.3 mm, and the
 median of the samples' 90th percentiles. The contact target of
 docs/model.md is 90 % of touching points within 0.05 mm and none deeper than
@@ -13,6 +13,7 @@ docs/model.md is 90 % of touching points within 0.05 mm and none deeper than
 """
 import argparse
 import csv
+import math
 import glob
 import gzip
 import os
@@ -26,6 +27,9 @@ def main():
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("workdir", nargs="+")
     ap.add_argument("--skip", type=float, default=50.0, help="samples before this time are left out [50 s]")
+    ap.add_argument("--until", type=float, default=math.inf,
+                    help="samples after this time are left out, so that runs of different "
+                         "lengths compare over the same span [none]")
     ap.add_argument("--by", default=None,
                     help="pool over every key but this one (and the seed), e.g. epsilon "
                          "[default: a row per point]")
@@ -42,7 +46,7 @@ def main():
             key = (os.path.basename(os.path.normpath(d)),
                    f"{a.by}={p.get(a.by, '')}" if a.by else ", ".join(f"{k}={v}" for k, v in p.items()))
             with gzip.open(path, "rt") as f:
-                rows = [r for r in csv.DictReader(f) if float(r["time[s]"]) > a.skip]
+                rows = [r for r in csv.DictReader(f) if a.skip < float(r["time[s]"]) <= a.until]
             if rows and "overlap_max[mm]" not in rows[0]:
                 print(f"overlap_tails: {path}: no overlap columns (run with --output.overlaps true)",
                       file=sys.stderr)

@@ -123,6 +123,10 @@ class OverlapTails(unittest.TestCase):
             # 20 samples: worst 0.35; 2 deeper than 0.2 mm, 1 deeper than 0.3 mm; the
             # median of the p90s (0.01 ... 0.10, twice) is the upper middle one, 0.06.
             self.assertIn("| w.d | epsilon=0.7 | 2 | 20 | 0.350 | 0.100 | 0.0500 | 0.0600 |", p.stdout)
+            # Up to 62 s: 3 samples per run (60, 61, 62 s), the deep ones (63 s) after.
+            p = script("overlap_tails.py", work, "--by", "epsilon", "--until", "62")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("| w.d | epsilon=0.7 | 2 | 6 | 0.050 | 0.000 | 0.0000 | 0.0200 |", p.stdout)
 
 
 class ComparePoints(unittest.TestCase):
