@@ -70,6 +70,13 @@ def blocks(out):
                       "--window", "600", "900", "--other-window", "1800", "2700"], False),
         "H3OTABLE": ([PY, f"{EXP}/overlap_tails.py", *STRONG, f"{SW}/kick_strong_sweep035_19l.d",
                       "--until", "900"], False),
+        "JTABLE": ([PY, f"{EXP}/sorting_purity.py", f"{SW}/sorting_AA_19.d", "--counts", "A=150,B=225",
+                    "--out", f"{out}/sorting_AA_purity.csv"], False),
+        "JRTABLE": ([PY, f"{EXP}/sorting_purity.py", f"{SW}/sorting_A_RT.d", "--counts",
+                     "A=150,RT=225", "--out", f"{out}/sorting_A_RT_purity.csv"], False),
+        "JSTABLE": ([PY, f"{EXP}/stationarity.py", f"{SW}/sorting_AA_19.d", f"{SW}/sorting_A_RT.d",
+                     "--out", f"{out}/sorting_stationarity.csv", "--by-point",
+                     f"{out}/sorting_stationarity_points.csv"], True),
         "I2RTABLE": ([PY, f"{EXP}/relaxation.py", *STRONG, "--only", "epsilon=0.7", "--out",
                       f"{out}/kick_strong_relaxation.csv"], True),
         "I2KTABLE": (["scripts/abrods-thetac", f"{out}/kick_strong_events.csv", "--param",
@@ -92,13 +99,13 @@ FIGURES = [
      "--out", "docs/figures/thetac_epsilon.png"],
 ]
 # Blocks whose command reads what an earlier block's command writes.
-ORDER = ["HPTABLE", "IPTABLE", "HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE", "PKTABLE", "I2TABLE", "I2PTABLE", "I2OTABLE", "I2STABLE", "I2KTABLE", "H3TABLE", "H3OTABLE", "I2XTABLE", "I2RTABLE"]
+ORDER = ["HPTABLE", "IPTABLE", "HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE", "PKTABLE", "I2TABLE", "I2PTABLE", "I2OTABLE", "I2STABLE", "I2KTABLE", "H3TABLE", "H3OTABLE", "I2XTABLE", "I2RTABLE", "JTABLE", "JRTABLE", "JSTABLE"]
 
 
 def render(name, table):
     cmd, with_stderr, *keep = table[name]
     p = subprocess.run(cmd, capture_output=True, text=True)
-    if p.returncode != 0 and "plug_events: no runs" in p.stderr:
+    if p.returncode != 0 and re.search(r"^\w+: no runs", p.stderr, re.M):
         return "_No run of this sweep has finished yet._"
     if p.returncode != 0:
         sys.exit(f"fill_tables: {name}: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr}")
