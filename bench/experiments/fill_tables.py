@@ -24,10 +24,12 @@ import tempfile
 PY = "/usr/bin/python3"
 EXP = "bench/experiments"
 SW = "docs/data/sweeps"
-CONV = [f"{SW}/conv_default.d", f"{SW}/conv_substeps48.d", f"{SW}/conv_dt001.d"]
+CONV = [f"{SW}/conv_default.d", f"{SW}/conv_substeps48.d", f"{SW}/conv_dt001.d",
+        f"{SW}/conv_inertial.d"]
 KICK = [f"{SW}/kick_friction_19l.d"]
 LONG = [f"{SW}/long_19l.d"]
 STRONG = [f"{SW}/kick_friction_strong_19l.d"]
+OUTLINE = [f"{SW}/outline_bullet_19l.d", f"{SW}/outline_rounded_19l.d"]
 
 def runs(workdir):
     """A workdir's per-run summaries (NAME.csv), which abrods-thetac pools."""
@@ -77,6 +79,12 @@ def blocks(out):
         "JSTABLE": ([PY, f"{EXP}/stationarity.py", f"{SW}/sorting_AA_19.d", f"{SW}/sorting_A_RT.d",
                      "--out", f"{out}/sorting_stationarity.csv", "--by-point",
                      f"{out}/sorting_stationarity_points.csv"], True),
+        "KTABLE": ([PY, f"{EXP}/summarize_points.py", f"{SW}/conv_default.d", *OUTLINE, "--columns",
+                    "eta_mean,trap_smectic_mean,trap_tilt_mean,rods"], False),
+        "KSTABLE": ([PY, f"{EXP}/stationarity.py", *OUTLINE, "--out", f"{out}/outline_stationarity.csv",
+                     "--by-point", f"{out}/outline_stationarity_points.csv"], True),
+        "KPTABLE": (["scripts/abrods-thetac", f"{out}/outline_stationarity.csv", "--param", "workdir",
+                     "--eta-column", "last_mean"], True),
         "I2RTABLE": ([PY, f"{EXP}/relaxation.py", *STRONG, "--only", "epsilon=0.7", "--out",
                       f"{out}/kick_strong_relaxation.csv"], True),
         "I2KTABLE": (["scripts/abrods-thetac", f"{out}/kick_strong_events.csv", "--param",
@@ -90,16 +98,20 @@ def blocks(out):
 FIGURES = [
     [PY, f"{EXP}/summarize_points.py", *CONV, "--label", "conv_default.d=default (24 substeps, dt 0.02 s)",
      "--label", "conv_substeps48.d=48 substeps", "--label", "conv_dt001.d=dt 0.01 s",
+     "--label", "conv_inertial.d=inertial",
      "--plot", "docs/figures/conv_eta_theta.png"],
     [PY, f"{EXP}/summarize_points.py", *KICK, "--label", "kick_friction_19l.d=kick, friction",
      "--plot", "docs/figures/kick_friction_eta_theta.png"],
     [PY, f"{EXP}/relaxation.py", *STRONG, "--only", "epsilon=0.7", "--plot",
      "docs/figures/eta_t_kick07.png"],
+    [PY, f"{EXP}/summarize_points.py", f"{SW}/conv_default.d", *OUTLINE, "--label",
+     "conv_default.d=taper", "--label", "outline_bullet_19l.d=bullet", "--label",
+     "outline_rounded_19l.d=disc chain", "--plot", "docs/figures/outline_eta_theta.png"],
     [PY, f"{EXP}/thetac_eps_plot.py", f"{SW}/thetac_kick_strong.csv", "--range", "60", "140",
      "--out", "docs/figures/thetac_epsilon.png"],
 ]
 # Blocks whose command reads what an earlier block's command writes.
-ORDER = ["HPTABLE", "IPTABLE", "HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE", "PKTABLE", "I2TABLE", "I2PTABLE", "I2OTABLE", "I2STABLE", "I2KTABLE", "H3TABLE", "H3OTABLE", "I2XTABLE", "I2RTABLE", "JTABLE", "JRTABLE", "JSTABLE"]
+ORDER = ["HPTABLE", "IPTABLE", "HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE", "PKTABLE", "I2TABLE", "I2PTABLE", "I2OTABLE", "I2STABLE", "I2KTABLE", "H3TABLE", "H3OTABLE", "I2XTABLE", "I2RTABLE", "JTABLE", "JRTABLE", "JSTABLE", "KTABLE", "KSTABLE", "KPTABLE"]
 
 
 def render(name, table):

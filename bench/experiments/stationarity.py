@@ -110,9 +110,10 @@ def main():
     for d in a.workdir:
         files = sorted(glob.glob(os.path.join(d, "*.ts.csv.gz")))
         if not files:
+            # A sweep not begun yet beside others that have: said, and left out.
             print(f"stationarity: {d}: no *.ts.csv.gz (run abrods-sweep with --timeseries)",
                   file=sys.stderr)
-            return 2
+            continue
         for path in files:
             with gzip.open(path, "rt") as f:
                 series = list(csv.DictReader(f))
@@ -131,6 +132,9 @@ def main():
                         "last_mean": f"{m2:.6g}", "last_se": f"{s2:.3g}", "z": f"{z:.3g}",
                         "stationary": str(abs(z) < a.z_max).lower()})
             rows.append(row)
+    if not rows:
+        print("stationarity: no runs", file=sys.stderr)
+        return 2
     write_rows(a.out, rows)
     if a.by_point:
         by_point(rows, a.by_point, a.z_max)

@@ -83,8 +83,15 @@ def main():
             rows = by_theta[theta]
             cells = []
             for c in cols:
-                m, se = stat([float(r[c]) for r in rows])
-                cells.append(f"{m:.3g}" + (f" ± {se:.2g}" if se == se else ""))
+                # An observable a run could not measure (the tilt of an empty
+                # trap) is an empty cell: left out, and the runs that had it said.
+                xs = [float(r[c]) for r in rows if r[c] != ""]
+                if not xs:
+                    cells.append("-")
+                    continue
+                m, se = stat(xs)
+                cells.append(f"{m:.3g}" + (f" ± {se:.2g}" if se == se else "")
+                             + (f" ({len(xs)} runs)" if len(xs) < len(rows) else ""))
             print(f"| {wd} | {point} | {theta:g}° | {len(rows)} | " + " | ".join(cells) + " |")
     if a.plot:
         import matplotlib
@@ -93,7 +100,8 @@ def main():
         fig, ax = plt.subplots(figsize=(6, 4))
         for (wd, other), by_theta in sorted(data.items()):
             th = sorted(by_theta)
-            ms = [stat([float(r[cols[0]]) for r in by_theta[t]]) for t in th]
+            th = [t for t in th if any(r[cols[0]] != "" for r in by_theta[t])]
+            ms = [stat([float(r[cols[0]]) for r in by_theta[t] if r[cols[0]] != ""]) for t in th]
             lab = wd + ("" if not other else " " + ", ".join(f"{k}={v}" for k, v in other))
             ax.errorbar(th, [m for m, _ in ms], yerr=[0 if s != s else s for _, s in ms],
                         marker="o", capsize=3, label=lab)
