@@ -9,7 +9,11 @@ window), and the purity of the first species among them,
 per run, then mean and standard error over the runs (seeds independent). A
 run with no rod at rest in the trap has no purity: it is counted, not
 averaged. A run with few rods at rest weighs as much as one with many, so
-the pooled purity (the point's mean counts' ratio) is given beside it. Beside it, the first species' share of the whole mixture (the
+the pooled purity (the point's mean counts' ratio) is given beside it. Where
+the runs kept their time series (NAME.ts.csv.gz), the purity's stationarity:
+each run's purity over the last third minus the middle third (rods at rest
+summed over each third's samples), mean ± SE over runs, and "beyond error"
+where it exceeds the standard error of the last third's purity. Beside it, the first species' share of the whole mixture (the
 purity of a trap that does not sort) and the selectivity, the ratio of the
 two species' trapped fractions (n_rest / count per species, the counts
 given by --counts, the first named being the "first" species), which is 1
@@ -20,6 +24,7 @@ for no sorting.
 import argparse
 import csv
 import glob
+import gzip
 import math
 import os
 import sys
@@ -49,6 +54,43 @@ def run_params(path):
     except ValueError:
         return None
     return p if "seed" in p else None
+
+
+def window_purity(path, first, second):
+    """A run's purity over the middle and the last third of its time series
+    (rods at rest summed over each third's samples), or None where a third
+    held no rod at rest."""
+    with gzip.open(path, "rt") as f:
+        series = [(float(r["time[s]"]), float(r[f"n_rest_{first}[rods]"]),
+                   float(r[f"n_rest_{second}[rods]"])) for r in csv.DictReader(f)]
+    end = series[-1][0]
+    out = []
+    for lo, hi in ((end / 3, 2 * end / 3), (2 * end / 3, end)):
+        a = sum(x for t, x, _ in series if lo < t <= hi)
+        b = sum(y for t, _, y in series if lo < t <= hi)
+        out.append(a / (a + b) if a + b > 0 else None)
+    return out
+
+
+def purity_drift(runs, first, second):
+    """The purity's stationarity over the runs that kept their time series:
+    the paired difference last third minus middle third, mean and SE over
+    runs, and whether it is within the purity's own error bar."""
+    diffs, lasts = [], []
+    for r in runs:
+        ts = r["_path"][:-len(".csv")] + ".ts.csv.gz"
+        if not os.path.exists(ts):
+            continue
+        mid, last = window_purity(ts, first, second)
+        if mid is not None and last is not None:
+            diffs.append(last - mid)
+            lasts.append(last)
+    if len(diffs) < 2:
+        return {}
+    d, d_se = stat(diffs)
+    _, last_se = stat(lasts)
+    return {"purity_drift": f"{d:.3g}", "purity_drift_se": f"{d_se:.3g}",
+            "purity_drift_within_error": str(abs(d) < last_se).lower()}
 
 
 def main():
@@ -82,6 +124,7 @@ def main():
                 sys.exit(f"sorting_purity: {path}: species {', '.join(names)}, "
                          f"but --counts names {', '.join(counts)}")
             p.pop("seed", None)
+            run["_path"] = path
             points.setdefault(tuple(p.items()), []).append(run)
         first, second = list(counts)
         share = counts[first] / (counts[first] + counts[second])
@@ -109,6 +152,7 @@ def main():
                         "purity": f"{pm:.4g}", "purity_se": f"{ps:.3g}",
                         "purity_pooled": f"{pooled:.4g}",
                         "mixture_share": f"{share:.4g}", "selectivity": f"{sel:.3g}"})
+            row.update(purity_drift(runs, first, second))
             rows.append(row)
     if not rows:
         print("sorting_purity: no runs", file=sys.stderr)
@@ -116,10 +160,12 @@ def main():
     if a.out:
         write_rows(a.out, rows)
     fixed = {"workdir", "runs", "runs_with_rods_at_rest", "purity", "purity_se", "purity_pooled",
-             "mixture_share", "selectivity"}
+             "mixture_share", "selectivity", "purity_drift", "purity_drift_se",
+             "purity_drift_within_error"}
     print(f"| workdir | point | runs | {first} at rest (± SE) | {second} at rest (± SE) | "
-          f"purity of {first} (± SE over runs) | pooled | {first}'s share of the mixture | selectivity |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+          f"purity of {first} (± SE over runs) | pooled | {first}'s share of the mixture | selectivity | "
+          "purity, last minus middle third (± SE) |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for r in rows:
         point = ", ".join(f"{k}={v}" for k, v in r.items()
                           if k not in fixed and not k.startswith("n_rest_"))
@@ -130,7 +176,10 @@ def main():
               f"{fmt(float(r[f'n_rest_{second}']), float(r[f'n_rest_{second}_se']), 1)} | "
               f"{fmt(float(r['purity']), float(r['purity_se']), 3)} | "
               f"{fmt(float(r['purity_pooled']), float('nan'), 3)} | {r['mixture_share']} | "
-              f"{'-' if r['selectivity'] == 'nan' else r['selectivity']} |")
+              f"{'-' if r['selectivity'] == 'nan' else r['selectivity']} | "
+              + (f"{float(r['purity_drift']):+.3f} ± {float(r['purity_drift_se']):.3f}"
+                 f"{'' if r['purity_drift_within_error'] == 'true' else ' (beyond error)'}"
+                 if "purity_drift" in r else "-") + " |")
     return 0
 
 

@@ -300,6 +300,16 @@ class SortingPurity(unittest.TestCase):
                 with open(os.path.join(work, f"B.tau={tau},seed={seed}.csv"), "w") as f:
                     f.write("eta_mean,n_rest_A_mean,n_rest_B_mean,rods\n"
                             f"0.5,{na},{nb},375\n")
+            # B.tau=1's runs kept their series: purity 0.9 over the middle third
+            # (A 90, B 10 at rest) and 0.8 over the last (A 80, B 20): a drift of -0.1.
+            for seed in (1, 2, 3):
+                with gzip.open(os.path.join(work, f"B.tau=1,seed={seed}.ts.csv.gz"), "wt",
+                               newline="") as f:
+                    w = csv.writer(f)
+                    w.writerow(["time[s]", "eta[1]", "n_rest_A[rods]", "n_rest_B[rods]"])
+                    for t in range(0, 901, 2):
+                        na_t, nb_t = (90, 10) if t <= 600 else (80 + seed, 20 - seed)
+                        w.writerow([t, 0.5, na_t, nb_t])
             out = os.path.join(d, "purity.csv")
             p = script("sorting_purity.py", work, "--counts", "A=150,B=225", "--out", out)
             self.assertEqual(p.returncode, 0, p.stderr)
@@ -311,6 +321,11 @@ class SortingPurity(unittest.TestCase):
             self.assertAlmostEqual(float(rows["1"]["selectivity"]), 4.68, places=2)
             self.assertAlmostEqual(float(rows["5"]["selectivity"]), 1.5, places=2)
             self.assertEqual(rows["20"]["selectivity"], "nan")
+            # Last third 0.81, 0.82, 0.83 against 0.9: -0.08 on average, beyond the
+            # last third's SE (0.006).
+            self.assertAlmostEqual(float(rows["1"]["purity_drift"]), -0.08, places=3)
+            self.assertEqual(rows["1"]["purity_drift_within_error"], "false")
+            self.assertNotIn("purity_drift", {k for k, v in rows["5"].items() if v})
             self.assertIn("| w.d | B.tau=20 | 2 (0 with rods at rest) | 0.0 ± 0.0 | 0.0 ± 0.0 | - | - |",
                           p.stdout)
             self.assertEqual(rows["5"]["runs_with_rods_at_rest"], "1")
