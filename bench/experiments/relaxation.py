@@ -56,11 +56,11 @@ from summarize_points import stat
 # fits end at the grid's edge.
 T_RESOLVED = 0.5
 EDGE_SHARE = 0.1
-MIN_RUNS = 3
+MIN_RUNS = 3  # fewer seeds give a bootstrap of a handful of distinct draws
 # Columns a row adds to its point's parameters.
 RESULT_COLUMNS = ("workdir", "runs", "end_s", "eta_last_third", "eta_last_third_se", "change",
                   "change_se", "eta_inf", "eta_inf_se", "T_s", "T_lo_s", "T_hi_s", "T_edge",
-                  "end_over_T", "gap", "gap_se", "verdict")  # fewer seeds give a bootstrap of a handful of distinct draws
+                  "end_over_T", "gap", "gap_se", "verdict")
 
 
 def approach(s, eta_inf, b, T):
@@ -127,14 +127,17 @@ def point_series(paths, column, t_from):
 
 def readings(s, table, last_mask):
     """One fit of the runs' mean, and what it says: eta_inf, T, the fitted
-    change over the window, the gap from the last third, the grid edge."""
+    change over the window, the gap from the last third, the grid edge, and
+    the amplitude b at the window's start."""
     eta_inf, b, T, edge = fit(s, table.mean(axis=0))
     change = b * (1 - math.exp(-(s[-1] - s[0]) / T))
     gap = eta_inf - float(table[:, last_mask].mean())
-    return eta_inf, T, change, gap, edge
+    return eta_inf, T, change, gap, edge, b
 
 
 def analyse(t, table, end, boots, rng, noise_floor):
+    """The point's row, and its fit (eta_inf, b, T) where the row reports one
+    (else None), unrounded, for the plot."""
     n = table.shape[0]
     last_mask = t > 2 * end / 3
     last = [float(np.mean(row[last_mask])) for row in table]
@@ -142,11 +145,11 @@ def analyse(t, table, end, boots, rng, noise_floor):
     row = {"runs": n, "end_s": f"{end:g}", "eta_last_third": f"{last_m:.4g}",
            "eta_last_third_se": f"{last_se:.3g}"}
     s = t - t[0]
-    eta_inf, T, change, gap, edge = readings(s, table, last_mask)
+    eta_inf, T, change, gap, edge, b = readings(s, table, last_mask)
     row["change"] = f"{change:.3g}"
     if n < MIN_RUNS:
         row["verdict"] = f"undecided ({n} runs)"
-        return row
+        return row, None
     draws = [readings(s, table[[rng.randrange(n) for _ in range(n)]], last_mask)
              for _ in range(boots)]
     # The bootstrap's spread underestimates the error of a mean of n runs by
@@ -160,11 +163,11 @@ def analyse(t, table, end, boots, rng, noise_floor):
     row["change_se"] = f"{change_se:.3g}"
     if abs(change) < max(2 * change_se, noise_floor):
         row["verdict"] = "flat"  # no change over the window beyond the seeds' scatter
-        return row
+        return row, None
     high = sum(d[4] == "high" for d in draws) / boots
     if edge == "high" or high > 0.5:
         row.update({"verdict": "no plateau in sight"})
-        return row
+        return row, None
     logT = np.log([d[1] for d in draws])
     T_lo, T_hi = (math.exp(v) for v in np.percentile(logT, [16, 84]))
     gap_se = se(3)
@@ -182,7 +185,7 @@ def analyse(t, table, end, boots, rng, noise_floor):
         row["verdict"] = "relaxed"
     else:
         row["verdict"] = "still relaxing"
-    return row
+    return row, (eta_inf, b, T)
 
 
 def plot(path, curves, column):
@@ -192,18 +195,15 @@ def plot(path, curves, column):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    for label, paths, t0, row in curves:
+    for label, paths, t0, row, fitted in curves:
         t, table, _, _ = point_series(paths, column, 0.0)
         m = table.mean(axis=0)
         se = table.std(axis=0, ddof=1) / math.sqrt(len(paths)) if len(paths) > 1 else 0 * m
         line, = ax.plot(t, m, lw=1, label=f"{label} ({row['verdict']})")
         ax.fill_between(t, m - se, m + se, color=line.get_color(), alpha=0.2, lw=0)
-        if "eta_inf" in row:
+        if fitted is not None:
             s = t[t >= t0] - t0
-            T = float(row["T_s"])
-            b = float(row["change"]) / (1 - math.exp(-s[-1] / T))  # the amplitude at t0
-            ax.plot(s + t0, approach(s, float(row["eta_inf"]), b, float(row["T_s"])), ls="--",
-                    color=line.get_color(), lw=1)
+            ax.plot(s + t0, approach(s, *fitted), ls="--", color=line.get_color(), lw=1)
     ax.set_xlabel("t (s)")
     ax.set_ylabel(column)
     ax.legend(fontsize=7)
@@ -273,9 +273,10 @@ def main():
                 # Each point's own draws, so that its errors do not depend on
                 # which other points were read before it.
                 rng = random.Random(f"{a.seed}:{name}:{label}")
-                row.update(analyse(t, table, end, a.bootstrap, rng, a.noise_floor))
+                result, fitted = analyse(t, table, end, a.bootstrap, rng, a.noise_floor)
+                row.update(result)
                 if a.plot:
-                    curves.append((f"{name} {label}", paths, t[0], row))
+                    curves.append((f"{name} {label}", paths, t[0], row, fitted))
             rows.append(row)
     if not rows:
         return 2
