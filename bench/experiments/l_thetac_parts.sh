@@ -30,9 +30,32 @@
 # the tables into rows with phi at each threshold, then `thetac-predict fit
 # --fit-alpha`. FAMILIES (default "box fill mu v") picks the families to run.
 # Resumable; shard k holds seed k+1 of every point.
+# The box, fill and friction families each pass through the paper's box at
+# fill 1.2 and friction 0.03: at the default NOISE, DURATION and THETAS that
+# point is (i2)'s epsilon = 0.7 sweep (8 seeds, same flags, so the same runs),
+# and reference_rows.py lends its rows to each family's table instead of the
+# point being run again (~0.8 core-hours a family). With any of the three
+# set, the point is run in the family.
 source "$(dirname "$0")/common.sh"
+reuse=1
+[ -z "${NOISE:-}${DURATION:-}${THETAS:-}" ] || reuse=
 read -r -a noise <<< "${NOISE:---tau inf --kick-persistence friction --epsilon 0.7}"
 base="${DURATION:-2700}"
+# reference FAMILY KEY=VALUE: the (i2) rows as the family's point at the
+# defaults, into $DATA/thetac_FAMILY_19l_reference.csv (echoed, for the table).
+reference() {
+  local out="$DATA/thetac_$1_19l_reference.csv"
+  [ -n "${STATUS:-}" ] || $PY "$ROOT/bench/experiments/reference_rows.py" "$DATA/kick_friction_strong_19l.csv" \
+    --where epsilon=0.7 --set "$2" --out "$out" >&2
+  echo "$out"
+}
+# grid_without DEFAULT VALUES...: the comma-joined VALUES, DEFAULT left out when reused.
+grid_without() {
+  local d=$1 v out=()
+  shift
+  for v in "$@"; do [ -n "$reuse" ] && [ "$v" = "$d" ] || out+=("$v"); done
+  (IFS=,; echo "${out[*]}")
+}
 common=(--timeseries --checkpoint-every 300 --keep-checkpoints --grid "trap.theta=${THETAS:-60:140:20}"
         --seeds 4)
 out=(--output.sample-every 2 --output.average-last 0.3333333333 "${noise[@]}")
@@ -41,20 +64,27 @@ scaled() { awk -v d="$base" -v f="$1" 'BEGIN { printf "%d", d * f + 0.5 }'; }
 for family in ${FAMILIES:-box fill mu v}; do
   case $family in
     box)
-      for side in 8.685 12.285 17.55; do
+      sides=(8.685 12.285 17.55)
+      [ -z "$reuse" ] || sides=(12.285 17.55)
+      for side in "${sides[@]}"; do
         sharded_sweep "thetac_box${side}_19l" 4 "${common[@]}" --grid "box.side=$side" \
           -- --duration "$(scaled "$(awk -v s="$side" 'BEGIN { print (s / 8.685)^2 }')")" "${out[@]}"
       done
-      "$THETAC" "$DATA"/thetac_box*_19l.csv --param box.side --out "$DATA/thetac_box_19l_table.csv" ;;
+      tables=("$DATA"/thetac_box[0-9]*_19l.csv)
+      [ -z "$reuse" ] || tables+=("$(reference box box.side=8.685)")
+      "$THETAC" "${tables[@]}" --param box.side --out "$DATA/thetac_box_19l_table.csv" ;;
     fill)
-      sharded_sweep thetac_fill_19l 4 "${common[@]}" --grid fill=0.6,1.2,2.4 \
+      sharded_sweep thetac_fill_19l 4 "${common[@]}" --grid "fill=$(grid_without 1.2 0.6 1.2 2.4)" \
         -- --duration "$base" "${out[@]}"
-      "$THETAC" "$DATA/thetac_fill_19l.csv" --param fill --out "$DATA/thetac_fill_19l_table.csv" ;;
+      tables=("$DATA/thetac_fill_19l.csv")
+      [ -z "$reuse" ] || tables+=("$(reference fill fill=1.2)")
+      "$THETAC" "${tables[@]}" --param fill --out "$DATA/thetac_fill_19l_table.csv" ;;
     mu)
-      sharded_sweep thetac_mu_19l 4 "${common[@]}" --grid contact.rod-trap-friction=0,0.03,0.1,0.3 \
-        -- --duration "$base" "${out[@]}"
-      "$THETAC" "$DATA/thetac_mu_19l.csv" --param contact.rod-trap-friction \
-        --out "$DATA/thetac_mu_19l_table.csv" ;;
+      sharded_sweep thetac_mu_19l 4 "${common[@]}" \
+        --grid "contact.rod-trap-friction=$(grid_without 0.03 0 0.03 0.1 0.3)" -- --duration "$base" "${out[@]}"
+      tables=("$DATA/thetac_mu_19l.csv")
+      [ -z "$reuse" ] || tables+=("$(reference mu contact.rod-trap-friction=0.03)")
+      "$THETAC" "${tables[@]}" --param contact.rod-trap-friction --out "$DATA/thetac_mu_19l_table.csv" ;;
     v)
       for v in 0.17 0.34 0.68; do
         sharded_sweep "thetac_v${v}_19l" 4 "${common[@]}" --grid "v=$v" \

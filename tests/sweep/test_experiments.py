@@ -340,5 +340,31 @@ class SortingPurity(unittest.TestCase):
             assert_refused(self, "species A, B", "sorting_purity.py", work, "--counts", "A=150,RT=225")
 
 
+class ReferenceRows(unittest.TestCase):
+    def test_rows_picked_by_value_and_given_the_new_key(self):
+        with tempfile.TemporaryDirectory() as d:
+            src = os.path.join(d, "sweep.csv")
+            with open(src, "w") as f:
+                f.write("run,epsilon,trap.theta,seed,eta_mean\n"
+                        "0,0.5,60,1,0.9\n1,0.70,60,1,0.8\n2,0.7,140,1,0.01\n")
+            out = os.path.join(d, "ref.csv")
+            p = script("reference_rows.py", src, "--where", "epsilon=0.7", "--set", "fill=1.2",
+                       "--out", out)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            rows = read(out)
+            self.assertEqual([r["run"] for r in rows], ["1", "2"])  # 0.70 is 0.7
+            self.assertEqual({r["fill"] for r in rows}, {"1.2"})
+            with open(out) as f:
+                self.assertEqual(f.readline().strip(), "run,fill,epsilon,trap.theta,seed,eta_mean")
+            assert_refused(self, "no row of", "reference_rows.py", src, "--where", "epsilon=0.9",
+                           "--set", "fill=1.2", "--out", out)
+            assert_refused(self, "--where mu: no such column", "reference_rows.py", src, "--where",
+                           "mu=0", "--set", "fill=1.2", "--out", out)
+            assert_refused(self, "has that column already", "reference_rows.py", src, "--set",
+                           "seed=1", "--out", out)
+            assert_refused(self, "give KEY=VALUE", "reference_rows.py", src, "--set", "fill",
+                           "--out", out)
+
+
 if __name__ == "__main__":
     unittest.main()
