@@ -30,6 +30,31 @@ KICK = [f"{SW}/kick_friction_19l.d"]
 LONG = [f"{SW}/long_19l.d"]
 STRONG = [f"{SW}/kick_friction_strong_19l.d"]
 OUTLINE = [f"{SW}/outline_bullet_19l.d", f"{SW}/outline_rounded_19l.d"]
+I3 = [f"{SW}/thetac_eps0.7_19l.d"]
+# (i2)'s epsilon = 0.7 runs below (i3)'s window: the trapped plateau beside (i3)'s angles.
+I2_BELOW = [f"{STRONG[0]}/epsilon=0.7,trap.theta={t},seed={s}.csv" for t in (60, 80, 100)
+            for s in range(1, 9)]
+
+# (l)'s families: their workdirs, and the (i2) rows that stand for their point at
+# the defaults (reference_rows.py, as l_thetac_parts.sh writes them).
+L_DIRS = {"box": [f"{SW}/thetac_box12.285_19l.d", f"{SW}/thetac_box17.55_19l.d"],
+          "fill": [f"{SW}/thetac_fill_19l.d"], "mu": [f"{SW}/thetac_mu_19l.d"]}
+L_PARAM = {"box": "box.side", "fill": "fill", "mu": "contact.rod-trap-friction"}
+L_TAU = "0.216"  # the free rod's persistence at epsilon = 0.7 (docs/data/noise/kick_mapping.csv)
+# A block whose inputs do not exist yet prints one of these, and is shown as not begun.
+NOT_YET = [r"^\w+: no runs", r"need at least \d+ measured thresholds", r"^thetac_fit_rows: no rows"]
+
+
+def started(dirs):
+    return [d for d in dirs if os.path.isdir(d)]
+
+
+def l_table(family, out):
+    """abrods-thetac over a family's runs and its reference rows."""
+    files = [f for d in started(L_DIRS[family]) for f in runs(d)]
+    return (["scripts/abrods-thetac", *files, f"{SW}/thetac_{family}_19l_reference.csv", "--param",
+             L_PARAM[family]], True, f"{out}/thetac_{family}_19l_table.csv")
+
 
 def runs(workdir):
     """A workdir's per-run summaries (NAME.csv), which abrods-thetac pools."""
@@ -41,6 +66,7 @@ def blocks(out):
     a file its output is also kept in (a table a figure draws); the CSVs the
     commands write (and the ones later blocks read back) go to `out`: the
     committed docs/data/sweeps, or a scratch directory for --check."""
+    L_STARTED = started([d for dirs in L_DIRS.values() for d in dirs])
     return {
         "HPTABLE": (["scripts/abrods-thetac", *runs(f"{SW}/conv_default.d")], True),
         "IPTABLE": (["scripts/abrods-thetac", *runs(f"{SW}/kick_friction_19l.d"), "--param",
@@ -89,6 +115,26 @@ def blocks(out):
                       f"{out}/kick_strong_relaxation.csv"], True),
         "I2KTABLE": (["scripts/abrods-thetac", f"{out}/kick_strong_events.csv", "--param",
                       "epsilon", "--eta-column", "filled_fraction_last_two_thirds", "--trapped-min", "0.5"], True),
+        "I3TABLE": ([PY, f"{EXP}/plug_events.py", *I3, "--out", f"{out}/thetac_eps07_events.csv"], True),
+        "I3PTABLE": (["scripts/abrods-thetac", *I2_BELOW, *runs(I3[0]), "--param", "epsilon"], True,
+                     f"{out}/thetac_eps07.csv"),
+        "I3KTABLE": (["scripts/abrods-thetac", f"{out}/thetac_eps07_events.csv", "--param", "epsilon",
+                      "--eta-column", "filled_fraction_last_two_thirds", "--trapped-min", "0.5"], True),
+        "I3STABLE": ([PY, f"{EXP}/stationarity.py", *I3, "--out", f"{out}/thetac_eps07_stationarity.csv",
+                      "--by-point", f"{out}/thetac_eps07_stationarity_points.csv"], True),
+        "I3RTABLE": ([PY, f"{EXP}/relaxation.py", *I3, "--out", f"{out}/thetac_eps07_relaxation.csv"], True),
+        "I3XTABLE": ([PY, f"{EXP}/compare_points.py", *STRONG, *I3, "--only", "epsilon=0.7", "--only",
+                      "trap.theta=120,140", "--window", "1800", "2700"], False),
+        "LBTABLE": l_table("box", out),
+        "LFTABLE": l_table("fill", out),
+        "LMTABLE": l_table("mu", out),
+        "LETABLE": ([PY, f"{EXP}/plug_events.py", *L_STARTED], True) if L_STARTED else None,
+        "LSTABLE": ([PY, f"{EXP}/stationarity.py", *L_STARTED], True) if L_STARTED else None,
+        "LRTABLE": ([PY, f"{EXP}/relaxation.py", *L_STARTED], True) if L_STARTED else None,
+        "LROWSTABLE": ([PY, f"{EXP}/thetac_fit_rows.py", *(f"{out}/thetac_{k}_19l_table.csv" for k in L_DIRS),
+                        "--tau", L_TAU], True, f"{out}/thetac_fit_rows.csv"),
+        "LFITTABLE": (["build/theory/thetac-predict", "fit", "--csv", f"{out}/thetac_fit_rows.csv", "--fit-alpha",
+                       "--tau", L_TAU, "--v", "0.34"], False),
         "IKTABLE": (["scripts/abrods-thetac", f"{out}/kick_friction_events.csv", "--param",
                      "epsilon", "--eta-column", "filled_fraction_last_two_thirds", "--trapped-min", "0.5"], True),
     }
@@ -107,18 +153,22 @@ FIGURES = [
     [PY, f"{EXP}/summarize_points.py", f"{SW}/conv_default.d", *OUTLINE, "--label",
      "conv_default.d=taper", "--label", "outline_bullet_19l.d=bullet", "--label",
      "outline_rounded_19l.d=disc chain", "--plot", "docs/figures/outline_eta_theta.png"],
-    [PY, f"{EXP}/thetac_eps_plot.py", f"{SW}/thetac_kick_strong.csv", "--range", "60", "140",
+    [PY, f"{EXP}/thetac_eps_plot.py", f"{SW}/thetac_kick_strong.csv", f"{SW}/thetac_eps07.csv", "--range", "60", "140",
      "--out", "docs/figures/thetac_epsilon.png"],
 ]
 # Blocks whose command reads what an earlier block's command writes.
-ORDER = ["HPTABLE", "IPTABLE", "HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE", "PKTABLE", "I2TABLE", "I2PTABLE", "I2OTABLE", "I2STABLE", "I2KTABLE", "H3TABLE", "H3OTABLE", "I2XTABLE", "I2RTABLE", "JTABLE", "JRTABLE", "JSTABLE", "KTABLE", "KSTABLE", "KPTABLE"]
+ORDER = ["HPTABLE", "IPTABLE", "HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE", "PKTABLE", "I2TABLE", "I2PTABLE", "I2OTABLE", "I2STABLE", "I2KTABLE", "H3TABLE", "H3OTABLE", "I2XTABLE", "I2RTABLE", "JTABLE", "JRTABLE", "JSTABLE", "KTABLE", "KSTABLE", "KPTABLE", "I3TABLE",
+         "I3PTABLE", "I3KTABLE", "I3STABLE", "I3RTABLE", "I3XTABLE",
+         "LBTABLE", "LFTABLE", "LMTABLE", "LETABLE", "LSTABLE", "LRTABLE", "LROWSTABLE", "LFITTABLE"]
 
 
 def render(name, table):
+    if table[name] is None:
+        return "_No run of this sweep has finished yet._"
     cmd, with_stderr, *keep = table[name]
     p = subprocess.run(cmd, capture_output=True, text=True)
-    if p.returncode != 0 and re.search(r"^\w+: no runs", p.stderr, re.M):
-        return "_No run of this sweep has finished yet._"
+    if p.returncode != 0 and any(re.search(pat, p.stderr, re.M) for pat in NOT_YET):
+        return "_Not yet: " + p.stderr.strip().splitlines()[-1] + "_"
     if p.returncode != 0:
         sys.exit(f"fill_tables: {name}: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr}")
     if keep:
@@ -130,6 +180,8 @@ def render(name, table):
         rows = list(csv.reader(out.splitlines()))
         out = "\n".join(["| " + " | ".join(rows[0]) + " |", "|" + " --- |" * len(rows[0])] +
                         ["| " + " | ".join(r) + " |" for r in rows[1:]])
+    elif not out.startswith(("|", "_")):  # a tool's text report: kept as printed
+        out = "```text\n" + out + "\n```"
     if with_stderr and p.stderr.strip():
         out += "\n\n" + "\n".join("> " + line for line in p.stderr.strip().splitlines())
     return out

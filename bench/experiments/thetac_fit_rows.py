@@ -15,11 +15,14 @@ propagated into phi). Rows by the table's param:
 
 Every row gets --tau (the persistence time of the runs' noise) in a tau
 column. Rows without a threshold ("no threshold in range") are left out and
-said (there is no phi at a threshold that was not seen).
+said (there is no phi at a threshold that was not seen). A threshold that two
+tables share (the families' common point at the defaults, e.g. box 8.685 cm
+and fill 1.2) gives the same phi and theta_c twice: it is kept once, and said,
+so that it does not weigh double in the fit.
 
   bench/experiments/thetac_fit_rows.py docs/data/sweeps/thetac_box_19l_table.csv \\
       docs/data/sweeps/thetac_fill_19l_table.csv docs/data/sweeps/thetac_v_19l_table.csv \\
-      --tau 20 --out docs/data/sweeps/thetac_fit_rows.csv
+      --tau 0.216 --out docs/data/sweeps/thetac_fit_rows.csv
   build/theory/thetac-predict fit --csv docs/data/sweeps/thetac_fit_rows.csv --fit-alpha
 """
 import argparse
@@ -42,12 +45,15 @@ def main():
     ap.add_argument("--box-side", type=float, default=8.685, help="box side where not swept (cm)")
     ap.add_argument("--fill", type=float, default=1.2, help="phi_r/F where not swept")
     ap.add_argument("--arm", type=float, default=4.5, help="trap arm L (cm)")
-    ap.add_argument("--out", required=True)
+    ap.add_argument("--out", help="CSV to write (default: stdout)")
     a = ap.parse_args()
     if not (a.tau > 0 and a.box_side > 0 and a.fill > 0 and a.arm > 0):
         sys.exit("thetac_fit_rows: --tau, --box-side, --fill and --arm must be positive")
     out = []
+    seen = {}
     for path in a.table:
+        if not os.path.exists(path):
+            sys.exit(f"thetac_fit_rows: {path}: no such file")
         with open(path) as f:
             for r in csv.DictReader(f):
                 p, value = r["param"], r["value"]
@@ -66,6 +72,12 @@ def main():
                           file=sys.stderr)
                     continue
                 phi = f"{phi_at(float(th), fill, side, a.arm):.6g}"
+                key = (phi, value if p == "v" else "", th)
+                if key in seen:
+                    print(f"thetac_fit_rows: {path}: {p}={value}: the threshold of {seen[key]} "
+                          "(same phi, v and theta_c), kept once", file=sys.stderr)
+                    continue
+                seen[key] = f"{os.path.basename(path)}:{p}={value}"
                 row = {"param": "v" if p == "v" else "phi",
                        "value": value if p == "v" else phi,
                        "thetac_deg": th, "thetac_lo_deg": r.get("thetac_lo_deg", ""),

@@ -366,5 +366,44 @@ class ReferenceRows(unittest.TestCase):
                            "--out", out)
 
 
+class ThetacFitRows(unittest.TestCase):
+    def test_phi_at_each_threshold_friction_left_out_shared_point_once(self):
+        with tempfile.TemporaryDirectory() as d:
+            head = ("param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg,eta_trapped,eta_free,seeds,"
+                    "thetac_half_deg,thetac_half_lo_deg,thetac_half_hi_deg,note\n")
+            tables = {"fill": "fill,0.6,110,105,115,0.8,0,4,,,,\nfill,1.2,126,120,128,0.8,0,8,,,,\n"
+                              "fill,2.4,,,,0.9,0.3,4,,,,no threshold in range: no free plateau\n",
+                      "box": "box.side,8.685,126,119,129,0.8,0,8,,,,\nbox.side,17.55,100,95,104,0.8,0,4,,,,\n",
+                      "mu": "contact.rod-trap-friction,0.3,120,115,125,0.8,0,4,,,,\n",
+                      "v": "v,0.68,135,130,138,0.8,0,4,,,,\n"}
+            paths = []
+            for name, body in tables.items():
+                paths.append(os.path.join(d, f"{name}.csv"))
+                with open(paths[-1], "w") as f:
+                    f.write(head + body)
+            p = script("thetac_fit_rows.py", *paths, "--tau", "0.216")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            rows = list(csv.DictReader(p.stdout.splitlines()))
+            # fill 0.6, 1.2; box 17.55 (8.685 is fill 1.2's point); v 0.68
+            self.assertEqual([r["source"] for r in rows],
+                             ["fill.csv:fill=0.6", "fill.csv:fill=1.2", "box.csv:box.side=17.55",
+                              "v.csv:v=0.68"])
+            # phi = fill L^2 sin(theta_c) / 2 / side^2, L = 4.5 cm
+            want = 0.6 * 4.5 ** 2 * math.sin(math.radians(110)) / 2 / 8.685 ** 2
+            self.assertAlmostEqual(float(rows[0]["value"]), want, places=5)
+            want = 1.2 * 4.5 ** 2 * math.sin(math.radians(100)) / 2 / 17.55 ** 2
+            self.assertAlmostEqual(float(rows[2]["value"]), want, places=5)
+            self.assertEqual((rows[3]["param"], rows[3]["value"]), ("v", "0.68"))
+            self.assertAlmostEqual(float(rows[3]["phi"]),
+                                   1.2 * 4.5 ** 2 * math.sin(math.radians(135)) / 2 / 8.685 ** 2, places=5)
+            self.assertEqual({r["tau"] for r in rows}, {"0.216"})
+            self.assertIn("fill=2.4: no threshold in range, left out", p.stderr)
+            self.assertIn("param contact.rod-trap-friction left out", p.stderr)
+            self.assertIn("box.side=8.685: the threshold of fill.csv:fill=1.2", p.stderr)
+            assert_refused(self, "nothing.csv: no such file", "thetac_fit_rows.py",
+                           os.path.join(d, "nothing.csv"), "--tau", "0.2")
+            assert_refused(self, "must be positive", "thetac_fit_rows.py", paths[0], "--tau", "0")
+
+
 if __name__ == "__main__":
     unittest.main()
