@@ -300,11 +300,12 @@ Scene resume_scene(const std::string& checkpoint, const std::vector<KeySetting>&
                  " would change the run; only --duration, --threads and --output.* may be given");
   std::ifstream file;
   CheckpointScene c = read_checkpoint_scene(checkpoint, file);
-  if (!records_turn_sweep(c.settings)) {
-    // Made before steps were split: continue it unsplit, as it began.
-    std::cerr << "abrods: --resume " << checkpoint << ": the checkpoint predates --"
-              << kTurnSweepKey << "; resumed with it off, as the run began\n";
-    c.settings.push_back({kTurnSweepKey, "off"});
+  for (const LateKey& k : kLateKeys) {
+    if (records_key(c.settings, k.key)) continue;
+    // Made before the key: continue the run as it began.
+    std::cerr << "abrods: --resume " << checkpoint << ": the checkpoint predates --" << k.key
+              << "; resumed with it " << k.before << ", as the run began\n";
+    c.settings.push_back({k.key, k.before});
   }
   c.settings.insert(c.settings.end(), settings.begin(), settings.end());
   Scene sc = build_scene(c.ini, c.source, c.settings);

@@ -114,6 +114,7 @@ struct Scene {
   double length_units{};
   bool continuous{};
   double turn_sweep{};        // cm; 0 = off: one Box2D step per step
+  int part_substeps{};        // fewest substeps of each part of a split step
   std::string species_names;  // as given: comma-separated
   std::string placement;
   std::string placement_file;

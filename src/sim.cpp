@@ -179,6 +179,7 @@ EngineDef Sim::engine_def() const {
   EngineDef d;
   d.dt = scene_.dt;
   d.substeps = scene_.substeps;
+  d.part_substeps = scene_.part_substeps;
   d.contact_hertz = scene_.contact.hertz > 0.0 ? scene_.contact.hertz : contact_hertz_cap(scene_);
   d.damping_ratio = scene_.contact.damping_ratio;
   // Box2D's push-out speed caps how fast an overlap is undone; below the

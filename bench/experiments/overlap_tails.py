@@ -10,6 +10,11 @@ docs/model.md is 90 % of touching points within 0.05 mm and none deeper than
 0.2 mm.
 
   bench/experiments/overlap_tails.py docs/data/sweeps/kick_friction_strong_19l.d [--by epsilon]
+
+--only KEY=V1,V2 keeps the points with those values; --eta-above X keeps the
+samples whose eta exceeds X (those with a plug in the trap); --by-eta W pools
+each workdir's points and gives a row per band of the sample's eta, W wide
+(how the tail grows with the plug).
 """
 import argparse
 import csv
@@ -33,7 +38,21 @@ def main():
     ap.add_argument("--by", default=None,
                     help="pool over every key but this one (and the seed), e.g. epsilon "
                          "[default: a row per point]")
+    ap.add_argument("--only", action="append", default=[], metavar="KEY=V1,V2",
+                    help="only points with these values (repeatable)")
+    ap.add_argument("--eta-above", type=float, default=-math.inf,
+                    help="only samples whose eta[1] exceeds this [all]")
+    ap.add_argument("--by-eta", type=float, metavar="W",
+                    help="a row per band of the sample's eta, W wide, points pooled")
     a = ap.parse_args()
+    if a.by_eta is not None and not 0 < a.by_eta <= 1:
+        sys.exit(f"overlap_tails: --by-eta {a.by_eta}: give a band width 0 < W <= 1")
+    only = {}
+    for item in a.only:
+        k, sep, v = item.partition("=")
+        if not sep or not k or not v:
+            sys.exit(f"overlap_tails: --only {item!r}: give KEY=V1,V2")
+        only[k] = set(v.split(","))
     groups = {}
     for d in a.workdir:
         files = sorted(glob.glob(os.path.join(d, "*.ts.csv.gz")))
@@ -43,18 +62,30 @@ def main():
         for path in files:
             p = params_of(path)
             p.pop("seed", None)
-            key = (os.path.basename(os.path.normpath(d)),
-                   f"{a.by}={p.get(a.by, '')}" if a.by else ", ".join(f"{k}={v}" for k, v in p.items()))
+            if any(p.get(k) not in vs for k, vs in only.items()):
+                continue
+            work = os.path.basename(os.path.normpath(d))
+            point = f"{a.by}={p.get(a.by, '')}" if a.by else ", ".join(f"{k}={v}" for k, v in p.items())
             with gzip.open(path, "rt") as f:
-                rows = [r for r in csv.DictReader(f) if a.skip < float(r["time[s]"]) <= a.until]
+                rows = [r for r in csv.DictReader(f) if a.skip < float(r["time[s]"]) <= a.until
+                        and float(r["eta[1]"]) > a.eta_above]
             if rows and "overlap_max[mm]" not in rows[0]:
                 print(f"overlap_tails: {path}: no overlap columns (run with --output.overlaps true)",
                       file=sys.stderr)
                 return 2
-            g = groups.setdefault(key, {"max": [], "p90": [], "runs": 0})
-            g["runs"] += 1
-            g["max"] += [float(r["overlap_max[mm]"]) for r in rows]
-            g["p90"] += [float(r["overlap_p90[mm]"]) for r in rows]
+            by_key = {}
+            for r in rows:
+                if a.by_eta is None:
+                    key = (work, point)
+                else:
+                    band = min(int(float(r["eta[1]"]) / a.by_eta), int(math.ceil(1 / a.by_eta)) - 1)
+                    key = (work, f"eta {band * a.by_eta:.2f}-{(band + 1) * a.by_eta:.2f}")
+                by_key.setdefault(key, []).append(r)
+            for key, rs in by_key.items():
+                g = groups.setdefault(key, {"max": [], "p90": [], "runs": 0})
+                g["runs"] += 1
+                g["max"] += [float(r["overlap_max[mm]"]) for r in rs]
+                g["p90"] += [float(r["overlap_p90[mm]"]) for r in rs]
     print("| workdir | point | runs | samples | worst (mm) | samples deeper than 0.2 mm | "
           "deeper than 0.3 mm | median p90 (mm) |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")

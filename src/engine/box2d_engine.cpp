@@ -1,5 +1,6 @@
 // The engine on Box2D v3.1: one world, one dynamic body per rod, static
 // bodies for the trap and walls, Box2D's soft step with substeps.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -280,13 +281,17 @@ void Engine::step(Rods& rods, int split) {
   Impl& e = *impl_;
   b2SetLengthUnitsPerMeter(float(def_.length_units));
   if (e.periodic) e.periodic->snapshot();
-  const int substeps = (def_.substeps + split - 1) / split;
   e.step_dt = def_.dt / split;
-  b2World_Step(e.world, float(e.step_dt), substeps);
+  b2World_Step(e.world, float(e.step_dt), substeps_per_part(split));
   for (size_t i = 0; i < e.body.size(); ++i)
     e.angle[i] = e.continuous_angle(int(i), b2Body_GetRotation(e.body[i]));
   if (e.periodic) e.periodic->after_step();
   read(rods);
+}
+
+int Engine::substeps_per_part(int split) const {
+  if (split <= 1) return def_.substeps;
+  return std::max((def_.substeps + split - 1) / split, std::min(def_.substeps, def_.part_substeps));
 }
 
 }  // namespace abrods

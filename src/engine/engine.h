@@ -18,6 +18,7 @@ namespace abrods {
 struct EngineDef {
   double dt = 0.02;              // s
   int substeps = 24;             // soft-step substeps per step
+  int part_substeps = 8;         // fewest substeps of each part of a split step
   double contact_hertz = 200.0;  // contact stiffness (Hz); Box2D caps it at 0.125 substeps / dt
   double damping_ratio = 10.0;   // contact damping ratio
   double push_speed = 20.0;      // internal units/s: fastest overlap recovery
@@ -77,9 +78,13 @@ class Engine {
 
   // One step of dt: Box2D's soft step, periodic wraps, state into `rods`.
   // With split k > 1, a part of one: a Box2D step of dt/k with
-  // ceil(substeps/k) substeps (the same solver work per dt, and a stiffness
-  // cap 0.125 substeps / dt that is never lower).
+  // substeps_per_part(k) substeps.
   void step(Rods& rods, int split = 1);
+  // ceil(substeps/k), the same solver work per dt, but never fewer than
+  // min(substeps, part_substeps): a jammed plug in Box2D steps of few
+  // substeps compresses beyond the overlap target although the substep is
+  // as short (docs/model.md, "Fast-turning rods").
+  int substeps_per_part(int split) const;
 
   // Every touching contact point at the exact current poses.
   std::vector<ContactPoint> contacts() const;

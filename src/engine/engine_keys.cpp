@@ -29,11 +29,19 @@ KeyGroup engine_keys() {
       Key::number("engine.turn-sweep", "cm", "0.07",
                   "the farthest a rod's outline may sweep by turning in one Box2D step: a step "
                   "whose largest turn sweeps further is split into k Box2D steps of dt/k with "
-                  "ceil(substeps/k) substeps each, so that contacts are found anew as rods turn "
-                  "(docs/model.md, \"Fast-turning rods\"); off: one Box2D step per step")
+                  "ceil(substeps/k) substeps each (at least engine.part-substeps), so that "
+                  "contacts are found anew as rods turn (docs/model.md, \"Fast-turning rods\"); "
+                  "off: one Box2D step per step")
           .range(0.001, 1.0)
           .word("off", 0.0)
           .to(&Scene::turn_sweep),
+      Key::integer("engine.part-substeps", "", "8",
+                   "the fewest substeps of each Box2D step of a split step (at most substeps): "
+                   "with fewer, jammed plugs compress past the overlap target although the "
+                   "substep is as short (docs/model.md, \"Fast-turning rods\"); 1: "
+                   "ceil(substeps/k), as before this key")
+          .range(1, 256)
+          .to(&Scene::part_substeps),
       Key::flag("continuous", "false",
                 "Box2D time of impact against trap and walls; off: dt is bounded instead")
           .to(&Scene::continuous),

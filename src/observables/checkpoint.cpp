@@ -47,9 +47,9 @@ class Checkpoint : public Observer {
 
 }  // namespace
 
-bool records_turn_sweep(const std::vector<KeySetting>& settings) {
+bool records_key(const std::vector<KeySetting>& settings, const char* key) {
   return std::any_of(settings.begin(), settings.end(),
-                     [](const KeySetting& s) { return s.key == kTurnSweepKey; });
+                     [key](const KeySetting& s) { return s.key == key; });
 }
 
 void write_checkpoint(const Sim& sim, const std::string& path) {
@@ -59,11 +59,14 @@ void write_checkpoint(const Sim& sim, const std::string& path) {
   const Scene& sc = sim.scene();
   out.put(sc.source);
   out.put(sc.ini_text);
-  // engine.turn-sweep is written resolved, so that a build with another
-  // default resumes the run as it was made.
+  // The late keys are written resolved, so that a build with other defaults
+  // resumes the run as it was made.
   std::vector<KeySetting> settings = sc.settings;
-  if (!records_turn_sweep(settings))
-    settings.push_back({kTurnSweepKey, sc.turn_sweep > 0.0 ? number_text(sc.turn_sweep) : "off"});
+  if (!records_key(settings, "engine.turn-sweep"))
+    settings.push_back(
+        {"engine.turn-sweep", sc.turn_sweep > 0.0 ? number_text(sc.turn_sweep) : "off"});
+  if (!records_key(settings, "engine.part-substeps"))
+    settings.push_back({"engine.part-substeps", std::to_string(sc.part_substeps)});
   out.put(uint64_t(settings.size()));
   for (const auto& s : settings) {
     out.put(s.key);

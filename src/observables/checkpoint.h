@@ -22,10 +22,16 @@ struct CheckpointScene {
 };
 CheckpointScene read_checkpoint_scene(const std::string& path, std::ifstream& file);
 
-// Written resolved into every checkpoint (its default came after the first
-// checkpoints): a checkpoint without it predates it, and resumes with it off.
-inline constexpr const char* kTurnSweepKey = "engine.turn-sweep";
-// Whether `settings` (a scene's, or a checkpoint's) name engine.turn-sweep.
-bool records_turn_sweep(const std::vector<KeySetting>& settings);
+// Keys written resolved into every checkpoint, because their defaults came
+// after the first checkpoints: a checkpoint without one predates it, and
+// resumes with the value that leaves the run as it began.
+struct LateKey {
+  const char* key;
+  const char* before;  // the value that behaves as builds before the key
+};
+inline constexpr LateKey kLateKeys[] = {{"engine.turn-sweep", "off"},
+                                        {"engine.part-substeps", "1"}};
+// Whether `settings` (a scene's, or a checkpoint's) name `key`.
+bool records_key(const std::vector<KeySetting>& settings, const char* key);
 
 }  // namespace abrods

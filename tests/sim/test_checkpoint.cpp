@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 #include "run_binary.h"
 
@@ -118,16 +119,9 @@ TEST(Checkpoint, BadResumesAreRefused) {
 
 }  // namespace
 
-// engine.turn-sweep came after the first checkpoints and changed what a run
-// does: every checkpoint records it resolved, and one without it (made by an
-// older build) resumes with it off, as its run began, and says so.
-TEST(Checkpoint, TurnSweepIsRecordedAndOldCheckpointsResumeWithoutIt) {
-  ASSERT_EQ(run_abrods("-q --duration 0.2 --output.checkpoint ck_ts.ckpt").code, 0);
-  auto r = run_abrods("--resume ck_ts.ckpt --print-scene");
-  ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("turn-sweep = 0.07"), std::string::npos) << r.out;
-  // The same checkpoint with the setting taken out, as an older build wrote it.
-  const std::string f = slurp("ck_ts.ckpt");
+// The checkpoint at `path` as a build before `key` wrote it: the setting taken out.
+std::string without_setting(const std::string& path, const std::string& key) {
+  const std::string f = slurp(path);
   size_t at = f.find('\n') + 1;
   auto read_u64 = [&f](size_t pos) {
     uint64_t n = 0;
@@ -144,21 +138,36 @@ TEST(Checkpoint, TurnSweepIsRecordedAndOldCheckpointsResumeWithoutIt) {
   uint64_t left = 0;
   for (uint64_t k = 0; k < settings; ++k) {
     const size_t start = at;
-    const std::string key = f.substr(at + sizeof(uint64_t), read_u64(at));
+    const std::string name = f.substr(at + sizeof(uint64_t), read_u64(at));
     skip_string();
     skip_string();
-    if (key != "engine.turn-sweep") {
+    if (name != key) {
       kept += f.substr(start, at - start);
       ++left;
     }
   }
-  ASSERT_EQ(left + 1, settings) << "the checkpoint recorded engine.turn-sweep once";
+  EXPECT_EQ(left + 1, settings) << "the checkpoint recorded " << key << " once";
   std::string old = f.substr(0, count_at);
   old.append(reinterpret_cast<const char*>(&left), sizeof left);
-  old += kept + f.substr(at);
-  std::ofstream("ck_ts_old.ckpt", std::ios::binary) << old;
-  r = run_abrods("--resume ck_ts_old.ckpt --print-scene");
+  return old + kept + f.substr(at);
+}
+
+// engine.turn-sweep and engine.part-substeps came after the first
+// checkpoints and changed what a run does: every checkpoint records them
+// resolved, and one without a key (made by an older build) resumes with the
+// value that behaves as that build did, and says so.
+TEST(Checkpoint, LateKeysAreRecordedAndOldCheckpointsResumeWithoutThem) {
+  ASSERT_EQ(run_abrods("-q --duration 0.2 --output.checkpoint ck_ts.ckpt").code, 0);
+  auto r = run_abrods("--resume ck_ts.ckpt --print-scene");
   ASSERT_EQ(r.code, 0) << r.out;
-  EXPECT_NE(r.out.find("turn-sweep = off"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("predates --engine.turn-sweep"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("turn-sweep = 0.07"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("part-substeps = 8"), std::string::npos) << r.out;
+  for (const auto& [key, before] : {std::pair<std::string, std::string>{"engine.turn-sweep", "off"},
+                                    {"engine.part-substeps", "1"}}) {
+    std::ofstream("ck_ts_old.ckpt", std::ios::binary) << without_setting("ck_ts.ckpt", key);
+    r = run_abrods("--resume ck_ts_old.ckpt --print-scene");
+    ASSERT_EQ(r.code, 0) << r.out;
+    EXPECT_NE(r.out.find(key.substr(7) + " = " + before), std::string::npos) << key << r.out;
+    EXPECT_NE(r.out.find("predates --" + key), std::string::npos) << r.out;
+  }
 }

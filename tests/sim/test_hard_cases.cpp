@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "engine/engine.h"
 #include "observables/contact_overlap.h"
 #include "scene_args.h"
 #include "sim.h"
@@ -174,6 +175,35 @@ TEST(HardCases, FastTurningRodsOverlapWithoutTurnSweep) {
   const auto d = abrods::measure_overlaps(sim).depths;
   ASSERT_FALSE(d.empty());
   EXPECT_GT(d.back(), 0.3) << "deepest overlap (mm) of unsplit fast-turning rods";
+}
+
+// A split step's parts keep at least engine.part-substeps substeps (never
+// more than a whole step has): with 4 per part, a jammed plug at kick noise
+// (epsilon 0.7, 100 deg trap, turn sweep 0.035 cm: 6 parts) held contacts
+// deeper than 0.2 mm in 67-100 % of its samples once eta > 0.2; with 8, in
+// none (docs/model.md, "Fast-turning rods"; one seed, too long for a test).
+TEST(HardCases, SplitStepsKeepEnoughSubsteps) {
+  abrods::EngineDef d;
+  d.substeps = 24;
+  d.part_substeps = 8;
+  {
+    const abrods::Engine e(d);
+    EXPECT_EQ(e.substeps_per_part(1), 24);
+    EXPECT_EQ(e.substeps_per_part(2), 12);
+    EXPECT_EQ(e.substeps_per_part(3), 8);
+    EXPECT_EQ(e.substeps_per_part(6), 8);
+    EXPECT_EQ(e.substeps_per_part(40), 8);
+  }
+  d.part_substeps = 1;  // as before the key: ceil(substeps / k)
+  {
+    const abrods::Engine e(d);
+    EXPECT_EQ(e.substeps_per_part(6), 4);
+    EXPECT_EQ(e.substeps_per_part(40), 1);
+  }
+  d.substeps = 4;
+  d.part_substeps = 8;
+  const abrods::Engine e(d);
+  EXPECT_EQ(e.substeps_per_part(3), 4) << "never more than a whole step's substeps";
 }
 
 TEST(HardCases, NoRotationalNoise) {

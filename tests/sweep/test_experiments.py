@@ -128,6 +128,32 @@ class OverlapTails(unittest.TestCase):
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("| w.d | epsilon=0.7 | 2 | 6 | 0.050 | 0.000 | 0.0000 | 0.0200 |", p.stdout)
 
+    def test_samples_with_a_plug_and_bands_of_eta(self):
+        with tempfile.TemporaryDirectory() as d:
+            work = os.path.join(d, "w.d")
+            os.makedirs(work)
+            for theta in (60, 100):
+                with gzip.open(os.path.join(work, f"trap.theta={theta},seed=1.ts.csv.gz"), "wt",
+                               newline="") as f:
+                    w = csv.writer(f)
+                    w.writerow(["time[s]", "eta[1]", "overlap_p90[mm]", "overlap_max[mm]"])
+                    # eta 0.05 (shallow) for 4 samples, then 0.85 (deep at 60 deg) for 4.
+                    for k in range(8):
+                        full = k >= 4
+                        w.writerow([60 + k, 0.85 if full else 0.05, 0.02,
+                                    0.25 if full and theta == 60 else 0.05])
+            p = script("overlap_tails.py", work, "--eta-above", "0.2", "--only", "trap.theta=60")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("| w.d | trap.theta=60 | 1 | 4 | 0.250 | 1.000 | 0.0000 | 0.0200 |", p.stdout)
+            self.assertNotIn("trap.theta=100", p.stdout)
+            p = script("overlap_tails.py", work, "--by-eta", "0.1")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("| w.d | eta 0.00-0.10 | 2 | 8 | 0.050 | 0.000 |", p.stdout)
+            self.assertIn("| w.d | eta 0.80-0.90 | 2 | 8 | 0.250 | 0.500 |", p.stdout)
+            assert_refused(self, "--by-eta 0.0: give a band width", "overlap_tails.py", work,
+                           "--by-eta", "0")
+            assert_refused(self, "give KEY=V1,V2", "overlap_tails.py", work, "--only", "theta")
+
 
 class ComparePoints(unittest.TestCase):
     def test_window_means_compared_point_by_point(self):
