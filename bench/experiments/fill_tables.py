@@ -42,7 +42,8 @@ L_DIRS = {"box": [f"{SW}/thetac_box12.285_19l.d", f"{SW}/thetac_box17.55_19l.d"]
 L_PARAM = {"box": "box.side", "fill": "fill", "mu": "contact.rod-trap-friction"}
 L_TAU = "0.216"  # the free rod's persistence at epsilon = 0.7 (docs/data/noise/kick_mapping.csv)
 # A block whose inputs do not exist yet prints one of these, and is shown as not begun.
-NOT_YET = [r"^\w+: no runs", r"need at least \d+ measured thresholds", r"^thetac_fit_rows: no rows"]
+NOT_YET = [r"^\w+: no runs", r"need at least \d+ measured thresholds", r"^thetac_fit_rows: no rows",
+           r"needs at least two angles"]
 
 
 def started(dirs):
@@ -129,10 +130,14 @@ def blocks(out):
         "LFTABLE": l_table("fill", out),
         "LMTABLE": l_table("mu", out),
         "LETABLE": ([PY, f"{EXP}/plug_events.py", *L_STARTED], True) if L_STARTED else None,
-        "LSTABLE": ([PY, f"{EXP}/stationarity.py", *L_STARTED], True) if L_STARTED else None,
+        "LSTABLE": ([PY, f"{EXP}/stationarity.py", *L_STARTED, "--out", f"{out}/thetac_l_stationarity.csv",
+                     "--by-point", f"{out}/thetac_l_stationarity_points.csv"], True) if L_STARTED else None,
         "LRTABLE": ([PY, f"{EXP}/relaxation.py", *L_STARTED], True) if L_STARTED else None,
-        "LROWSTABLE": ([PY, f"{EXP}/thetac_fit_rows.py", *(f"{out}/thetac_{k}_19l_table.csv" for k in L_DIRS),
-                        "--tau", L_TAU], True, f"{out}/thetac_fit_rows.csv"),
+        # Evaluated when rendered: the family tables that the blocks above wrote.
+        "LROWSTABLE": lambda: ([PY, f"{EXP}/thetac_fit_rows.py",
+                                *(t for t in (f"{out}/thetac_{k}_19l_table.csv" for k in L_DIRS)
+                                  if os.path.exists(t)), "--tau", L_TAU], True,
+                               f"{out}/thetac_fit_rows.csv"),
         "LFITTABLE": (["build/theory/thetac-predict", "fit", "--csv", f"{out}/thetac_fit_rows.csv", "--fit-alpha",
                        "--tau", L_TAU, "--v", "0.34"], False),
         "IKTABLE": (["scripts/abrods-thetac", f"{out}/kick_friction_events.csv", "--param",
@@ -163,11 +168,14 @@ ORDER = ["HPTABLE", "IPTABLE", "HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE
 
 
 def render(name, table):
-    if table[name] is None:
+    block = table[name]() if callable(table[name]) else table[name]
+    if block is None:
         return "_No run of this sweep has finished yet._"
-    cmd, with_stderr, *keep = table[name]
+    cmd, with_stderr, *keep = block
     p = subprocess.run(cmd, capture_output=True, text=True)
     if p.returncode != 0 and any(re.search(pat, p.stderr, re.M) for pat in NOT_YET):
+        if keep and os.path.exists(keep[0]):
+            os.remove(keep[0])  # an earlier state's table is not this one's
         return "_Not yet: " + p.stderr.strip().splitlines()[-1] + "_"
     if p.returncode != 0:
         sys.exit(f"fill_tables: {name}: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr}")

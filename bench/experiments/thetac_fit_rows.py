@@ -54,6 +54,7 @@ def main():
     for path in a.table:
         if not os.path.exists(path):
             sys.exit(f"thetac_fit_rows: {path}: no such file")
+        name = os.path.basename(path)  # messages name the table, wherever it is
         with open(path) as f:
             for r in csv.DictReader(f):
                 p, value = r["param"], r["value"]
@@ -64,17 +65,17 @@ def main():
                 elif p == "fill":
                     fill = float(value)
                 elif p != "v":
-                    print(f"thetac_fit_rows: {path}: param {p} left out (not a parameter of the "
+                    print(f"thetac_fit_rows: {name}: param {p} left out (not a parameter of the "
                           "theory)", file=sys.stderr)
                     continue
                 if not th:
-                    print(f"thetac_fit_rows: {path}: {p}={value}: no threshold in range, left out",
+                    print(f"thetac_fit_rows: {name}: {p}={value}: no threshold in range, left out",
                           file=sys.stderr)
                     continue
                 phi = f"{phi_at(float(th), fill, side, a.arm):.6g}"
                 key = (phi, value if p == "v" else "", th)
                 if key in seen:
-                    print(f"thetac_fit_rows: {path}: {p}={value}: the threshold of {seen[key]} "
+                    print(f"thetac_fit_rows: {name}: {p}={value}: the threshold of {seen[key]} "
                           "(same phi, v and theta_c), kept once", file=sys.stderr)
                     continue
                 seen[key] = f"{os.path.basename(path)}:{p}={value}"
