@@ -11,7 +11,10 @@ in its time series:
 
 Two rounds, the second in reverse order; cost = the process's CPU time. The
 overlap is the largest 90th percentile and the deepest point over the samples
-after the warm-up (the first third), not only at the end."""
+after the warm-up (the first third), not only at the end. "0.05 p1" and
+"0.02 p1" run with engine.part-substeps 1 (ceil(substeps/k) substeps per part,
+as builds before the key), the others with its default 8: what the floor on a
+part's substeps costs and gives where steps are split into 4 or more parts."""
 import csv
 import io
 import os
@@ -26,7 +29,7 @@ SCENES = {
               "--epsilon", "0.7"], 150.0),
     "trap": ([], 150.0),
 }
-SWEEPS = ["off", "0.1", "0.07", "0.05", "0.02"]
+SWEEPS = ["off", "0.1", "0.07", "0.05", "0.05 p1", "0.02", "0.02 p1"]
 DT = 0.02  # every scene above runs at the default dt
 
 
@@ -36,10 +39,13 @@ def one(ctx, scene, sweep):
         duration = 0.4
         flags = flags + (["--count", "40", "--box.side", "3"] if scene == "dense" else
                          ["--trap.arm", "2", "--box.side", "4"])
-    ts = ctx.tmp(f"turn_sweep_{scene}_{sweep}.csv")
+    limit, _, part = sweep.partition(" p")
+    if part:
+        flags = flags + ["--engine.part-substeps", part]
+    ts = ctx.tmp(f"turn_sweep_{scene}_{sweep.replace(' ', '_')}.csv")
     ld = f"{os.getloadavg()[0]:.2f}"
     c0 = os.times()
-    text = run([ctx.bin("abrods"), "-q", *flags, "--duration", str(duration), "--engine.turn-sweep", sweep,
+    text = run([ctx.bin("abrods"), "-q", *flags, "--duration", str(duration), "--engine.turn-sweep", limit,
                 "--output.overlaps", "true", "--output.sample-every", "1" if duration > 1 else "0.2",
                 "--output.timeseries", ts, "--threads", "1"], ctx.log)
     c1 = os.times()
@@ -103,7 +109,9 @@ def section(data):
             "reverse order; medians of the rounds; cost = the process's CPU time, relative to the same "
             f"scene unsplit. 1-minute load before the runs {min(xs):.2f}-{max(xs):.2f} (two sweeps ran "
             "beside them: the ratios, taken within one session, are the comparison, and a ratio within "
-            "~10 % of 1 where no step was split is that load's noise). "
+            "~10 % of 1 where no step was split is that load's noise). \"p1\": with "
+            "`--engine.part-substeps 1` (each of k parts gets ceil(24/k) substeps, as builds before the "
+            "key); the other rows at its default 8, which binds only where a step has 4 or more parts. "
             "`docs/data/bench/turn_sweep.csv`.", "",
             table(T, ["scene", "sweep", "parts", "cost", "ns", "speed", "p90", "max"],
                   ["scene", "turn-sweep (cm)", "Box2D steps per step", "CPU / off", "CPU ns / rod-step",
