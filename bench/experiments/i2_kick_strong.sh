@@ -11,8 +11,15 @@
 # holds seed k+1 of every point. Each run keeps its end checkpoint
 # (--keep-checkpoints), so that points found not stationary at 900 s can be
 # extended by running this script again with a longer duration (DURATION=1800).
+# EPSILONS (comma-separated, default all four) extends only some: the merged
+# CSV is then collected from the whole workdir, every run at the length it has.
 source "$(dirname "$0")/common.sh"
+flags=(--tau inf --kick-persistence friction --duration "${DURATION:-900}" --output.sample-every 2
+       --output.average-last 0.3333333333 --output.overlaps true)
+grid=(--grid trap.theta=60,80,100,120,140 --seeds 8)
 sharded_sweep kick_friction_strong_19l 8 --timeseries --checkpoint-every 300 --keep-checkpoints \
-  --grid epsilon=0.5,0.6,0.7,0.8 --grid trap.theta=60,80,100,120,140 --seeds 8 \
-  -- --tau inf --kick-persistence friction --duration "${DURATION:-900}" --output.sample-every 2 \
-     --output.average-last 0.3333333333 --output.overlaps true
+  --grid "epsilon=${EPSILONS:-0.5,0.6,0.7,0.8}" "${grid[@]}" -- "${flags[@]}"
+if [ -n "${EPSILONS:-}" ] && [ -z "${STATUS:-}" ]; then
+  "$SWEEP" --collect --binary "$BINARY" --workdir "$DATA/kick_friction_strong_19l.d" \
+    --grid epsilon=0.5,0.6,0.7,0.8 "${grid[@]}" --out "$DATA/kick_friction_strong_19l.csv" -- "${flags[@]}"
+fi
