@@ -145,30 +145,14 @@ namespace {
 // Area fraction 0.5 in a 5 cm box, 20 s of noisy motion across the seams, at
 // dt 0.01 s (rods turning ~0.14 rad per step; docs/model.md, "Contacts");
 // checks that every rod is kept, inside the box, and that the seams were used.
-// engine.part-substeps 1: the run as docs/model.md measured it, before the
-// floor on a part's substeps (at 16 substeps it binds where a step has 3
-// parts, and the run's seam contacts then fall to 88 of the 100 asked for).
 std::unique_ptr<Sim> dense_run(const char* box) {
-  Scene sc = scene_from({"--trap.enabled",
-                         "false",
-                         "--box.side",
-                         "5",
-                         "--area-fraction",
-                         "0.5",
-                         "--tau",
-                         "1",
-                         "--placement",
-                         "lattice",
-                         "--duration",
-                         "20",
-                         "--dt",
-                         "0.01",
-                         "--substeps",
-                         "16",
-                         "--engine.part-substeps",
-                         "1",
-                         "--box.type",
-                         box});
+  Scene sc = scene_from({"--trap.enabled", "false", "--box.side", "5", "--area-fraction", "0.5",
+                         "--tau", "1", "--placement", "lattice", "--duration", "20", "--dt", "0.01",
+                         "--substeps", "16", "--box.type", box});
+  // The run as docs/model.md measured it, before the floor on a part's
+  // substeps (at 16 substeps it binds where a step has 3 parts, and the
+  // run's seam contacts then fall to 88 of the 100 asked for).
+  sc.part_substeps = 1;
   auto sim = std::make_unique<Sim>(sc);
   const size_t n = sim->rods().size();
   EXPECT_GT(n, 350u);
