@@ -54,7 +54,7 @@ def l_table(family, out):
     """abrods-thetac over a family's runs and its reference rows."""
     files = [f for d in started(L_DIRS[family]) for f in runs(d)]
     return (["scripts/abrods-thetac", *files, f"{SW}/thetac_{family}_19l_reference.csv", "--param",
-             L_PARAM[family]], True, f"{out}/thetac_{family}_19l_table.csv")
+             L_PARAM[family], "--skip-short-groups"], True, f"{out}/thetac_{family}_19l_table.csv")
 
 
 def runs(workdir):

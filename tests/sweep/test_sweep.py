@@ -390,5 +390,20 @@ class ThetacEstimator(unittest.TestCase):
             self.assertGreater(hi, half)
             self.assertLess(hi - lo, 25.0, r)
 
+    def test_a_group_with_one_angle_is_refused_or_left_out(self):
+        with tempfile.TemporaryDirectory() as d:
+            src = os.path.join(d, "s.csv")
+            self.synthetic(src, {"20": 120.0})
+            with open(src, "a") as f:
+                f.write("999,60,5,1,0.8\n")  # tau 5: one angle so far
+            p = run(THETAC, src, "--param", "tau", "--bootstrap", "0")
+            self.assertNotEqual(p.returncode, 0)
+            self.assertIn("group 5: needs at least two angles", p.stderr)
+            p = run(THETAC, src, "--param", "tau", "--bootstrap", "0", "--skip-short-groups")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertEqual([r["value"] for r in csv.DictReader(p.stdout.splitlines())], ["20"])
+            self.assertIn("group 5: fewer than two angles yet, left out", p.stderr)
+
+
 if __name__ == "__main__":
     unittest.main()
