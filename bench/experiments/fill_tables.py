@@ -97,6 +97,8 @@ def blocks(out):
                      "--only", "epsilon=0.7,0.8", "--window", "600", "900"], False),
         "I2XTABLE": ([PY, f"{EXP}/compare_points.py", *STRONG, *STRONG, "--only", "epsilon=0.7",
                       "--window", "600", "900", "--other-window", "1800", "2700"], False),
+        "I2X8TABLE": ([PY, f"{EXP}/compare_points.py", *STRONG, *STRONG, "--only", "epsilon=0.8",
+                       "--window", "600", "900", "--other-window", "1800", "2700"], False),
         "H3OTABLE": ([PY, f"{EXP}/overlap_tails.py", *STRONG, f"{SW}/kick_strong_sweep035_19l.d",
                       "--until", "900"], False),
         "JTABLE": ([PY, f"{EXP}/sorting_purity.py", f"{SW}/sorting_AA_19.d", "--counts", "A=150,B=225",
@@ -162,7 +164,7 @@ FIGURES = [
      "--out", "docs/figures/thetac_epsilon.png"],
 ]
 # Blocks whose command reads what an earlier block's command writes.
-ORDER = ["HPTABLE", "IPTABLE", "HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE", "PKTABLE", "I2TABLE", "I2PTABLE", "I2OTABLE", "I2STABLE", "I2KTABLE", "H3TABLE", "H3OTABLE", "I2XTABLE", "I2RTABLE", "JTABLE", "JRTABLE", "JSTABLE", "KTABLE", "KSTABLE", "KPTABLE", "I3TABLE",
+ORDER = ["HPTABLE", "IPTABLE", "HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE", "PKTABLE", "I2TABLE", "I2PTABLE", "I2OTABLE", "I2STABLE", "I2KTABLE", "H3TABLE", "H3OTABLE", "I2XTABLE", "I2X8TABLE", "I2RTABLE", "JTABLE", "JRTABLE", "JSTABLE", "KTABLE", "KSTABLE", "KPTABLE", "I3TABLE",
          "I3PTABLE", "I3KTABLE", "I3STABLE", "I3RTABLE", "I3XTABLE",
          "LBTABLE", "LFTABLE", "LMTABLE", "LETABLE", "LSTABLE", "LRTABLE", "LROWSTABLE", "LFITTABLE"]
 
