@@ -5,16 +5,17 @@
 # WINDOWS lists epsilon:first:last angles (deg), comma-separated; each window
 # is swept at 5 deg steps with 8 seeds into a workdir of its epsilon
 # (thetac_eps<epsilon>_19l.d), so that a window widened later reuses every
-# run already made. The default
-# windows bracket where (i2)'s first seeds put the threshold (epsilon 0.7:
-# ~110 deg; 0.6: above 120; 0.8: below 60): set them from (i2)'s full table
-# before running. TURN_SWEEP= sets engine.turn-sweep (cm) if (h3) shows the
-# default's contacts matter.
+# run already made. Run it with DURATION=2700 (the filling's relaxation
+# takes ~1000 s at these noises, (i2)). The default windows bracket what is
+# known (session 9): epsilon 0.7 done at 115-140 (theta_c 131 deg); 0.8
+# between 100 and 120 deg (its 2700 s runs, (i2y)); 0.75 between them; 0.65
+# above 131 deg, up to the widest trap the 19.3-rod-length box holds (~145).
+# TURN_SWEEP= sets engine.turn-sweep (cm).
 # Resumable; shard k holds seed k+1 of every point of a window.
 source "$(dirname "$0")/common.sh"
 extra=()
 [ -n "${TURN_SWEEP:-}" ] && extra=(--engine.turn-sweep "$TURN_SWEEP")
-IFS=, read -r -a windows <<< "${WINDOWS:-0.65:115:140,0.7:105:135,0.75:60:115}"
+IFS=, read -r -a windows <<< "${WINDOWS:-0.8:95:125,0.75:105:135,0.65:125:145}"
 for w in "${windows[@]}"; do
   IFS=: read -r eps first last <<< "$w"
   sharded_sweep "thetac_eps${eps}${TURN_SWEEP:+_sweep$TURN_SWEEP}_19l" 8 --timeseries --checkpoint-every 300 --keep-checkpoints \
