@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # (i3) theta_c(epsilon) at 5 deg steps around each threshold (issue 12, step
 # 4: ">= 8 seeds at 5 deg steps around the threshold"), with the flags of
-# (i2) (kick noise with impact friction, 900 s, overlaps, end checkpoints).
+# (i2) (kick noise with impact friction, overlaps, end checkpoints).
 # WINDOWS lists epsilon:first:last angles (deg), comma-separated; each window
 # is swept at 5 deg steps with 8 seeds into a workdir of its epsilon
 # (thetac_eps<epsilon>_19l.d), so that a window widened later reuses every
-# run already made. Run it with DURATION=2700 (the filling's relaxation
+# run already made. Runs last DURATION (2700 s unless given: the filling's relaxation
 # takes ~1000 s at these noises, (i2)). The default windows bracket what is
 # known (session 9): epsilon 0.7 done at 115-140 (theta_c 131 deg); 0.8
 # between 100 and 120 deg (its 2700 s runs, (i2y)); 0.75 between them; 0.65
@@ -20,6 +20,6 @@ for w in "${windows[@]}"; do
   IFS=: read -r eps first last <<< "$w"
   sharded_sweep "thetac_eps${eps}${TURN_SWEEP:+_sweep$TURN_SWEEP}_19l" 8 --timeseries --checkpoint-every 300 --keep-checkpoints \
     --grid "epsilon=$eps" --grid "trap.theta=$first:$last:5" --seeds 8 \
-    -- --tau inf --kick-persistence friction --duration "${DURATION:-900}" --output.sample-every 2 \
+    -- --tau inf --kick-persistence friction --duration "${DURATION:-2700}" --output.sample-every 2 \
        --output.average-last 0.3333333333 --output.overlaps true "${extra[@]}"
 done
