@@ -290,7 +290,7 @@ void Engine::step(Rods& rods, int split) {
 }
 
 int Engine::substeps_per_part(int split) const {
-  if (split <= 1) return def_.substeps;
+  // At split 1 this is the whole step's substeps.
   return std::max((def_.substeps + split - 1) / split, std::min(def_.substeps, def_.part_substeps));
 }
 

@@ -59,14 +59,12 @@ void write_checkpoint(const Sim& sim, const std::string& path) {
   const Scene& sc = sim.scene();
   out.put(sc.source);
   out.put(sc.ini_text);
-  // The late keys are written resolved, so that a build with other defaults
-  // resumes the run as it was made.
+  // The late keys are written resolved (as --print-scene shows them), so that
+  // a build with other defaults resumes the run as it was made.
   std::vector<KeySetting> settings = sc.settings;
-  if (!records_key(settings, "engine.turn-sweep"))
-    settings.push_back(
-        {"engine.turn-sweep", sc.turn_sweep > 0.0 ? number_text(sc.turn_sweep) : "off"});
-  if (!records_key(settings, "engine.part-substeps"))
-    settings.push_back({"engine.part-substeps", std::to_string(sc.part_substeps)});
+  for (const LateKey& k : kLateKeys)
+    if (!records_key(settings, k.key))
+      settings.push_back({k.key, find_scene_key(k.key)->text_of(sc)});
   out.put(uint64_t(settings.size()));
   for (const auto& s : settings) {
     out.put(s.key);
