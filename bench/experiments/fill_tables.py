@@ -89,6 +89,7 @@ def blocks(out):
                     True),
         "I2PTABLE": (["scripts/abrods-thetac", *runs(STRONG[0]), "--param", "epsilon"], True,
                      f"{out}/thetac_kick_strong.csv"),
+        "PACKTABLE": ([PY, f"{EXP}/trap_packing.py", "--table", "docs/data/trap_packing.csv"], False),
         "I2OTABLE": ([PY, f"{EXP}/overlap_tails.py", *STRONG, "--by", "epsilon"], False),
         "I2STABLE": ([PY, f"{EXP}/stationarity.py", *STRONG, "--out",
                       f"{out}/kick_strong_stationarity.csv", "--by-point",
@@ -164,9 +165,6 @@ FIGURES = [
      "--out", "docs/figures/thetac_epsilon.png"],
 ]
 # Blocks whose command reads what an earlier block's command writes.
-ORDER = ["HPTABLE", "IPTABLE", "HTABLE", "ETABLE", "HSTABLE", "HKTABLE", "ITABLE", "ISTABLE", "IKTABLE", "BTABLE", "PKTABLE", "I2TABLE", "I2PTABLE", "I2OTABLE", "I2STABLE", "I2KTABLE", "H3TABLE", "H3OTABLE", "I2XTABLE", "I2X8TABLE", "I2RTABLE", "JTABLE", "JRTABLE", "JSTABLE", "KTABLE", "KSTABLE", "KPTABLE", "I3TABLE",
-         "I3PTABLE", "I3KTABLE", "I3STABLE", "I3RTABLE", "I3XTABLE",
-         "LBTABLE", "LFTABLE", "LMTABLE", "LETABLE", "LSTABLE", "LRTABLE", "LROWSTABLE", "LFITTABLE"]
 
 
 def render(name, table):
@@ -204,7 +202,7 @@ def main():
     new = text
     with tempfile.TemporaryDirectory() as scratch:
         table = blocks(scratch if check else SW)
-        for name in ORDER:
+        for name in table:  # in order: a block that reads a CSV comes after the one writing it
             pat = re.compile(rf"(<!-- {name} -->\n)(.*?)(<!-- /{name} -->)", re.S)
             if not pat.search(new):
                 sys.exit(f"fill_tables: {path} has no block {name} (<!-- {name} --> ... "

@@ -67,6 +67,7 @@ SIGNATURES = {
         "species": "NDArray[np.int32]",
         "species_names": "list[str]",
         "rod_areas": "list[float]",
+        "rod_outlines": "list[tuple[list[NDArray[np.float64]], float]]",
         "trap": "dict[str, object] | None",
         "columns": "list[str]",
         "timeseries": "dict[str, NDArray[np.float64]]",

@@ -368,6 +368,28 @@ PYBIND11_MODULE(abrods, m) {
           },
           "Area of one rod of each species (cm^2).")
       .def_property_readonly(
+          "rod_outlines",
+          [](const PySimulation& s) {
+            py::list per_species;
+            for (const auto& sp : s.sim().species()) {
+              py::list pieces;
+              for (const auto& piece : sp.shape.pieces) {
+                py::array_t<double> a({py::ssize_t(piece.size()), py::ssize_t(2)});
+                auto v = a.mutable_unchecked<2>();
+                for (size_t k = 0; k < piece.size(); ++k) {
+                  v(py::ssize_t(k), 0) = units::to_cm(piece[k].x);
+                  v(py::ssize_t(k), 1) = units::to_cm(piece[k].y);
+                }
+                pieces.append(a);
+              }
+              per_species.append(py::make_tuple(pieces, units::to_cm(sp.shape.rounding)));
+            }
+            return per_species;
+          },
+          "Each species' outline in the rod's frame (cm, centroid at the origin, pointed end "
+          "toward +x): (pieces, rounding), the pieces convex K x 2 polygons, counter-clockwise, "
+          "each widened by `rounding` (0 but for the rounded shape).")
+      .def_property_readonly(
           "trap",
           [](const PySimulation& s) -> py::object {
             const auto& t = s.sim().trap();

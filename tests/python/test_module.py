@@ -90,6 +90,31 @@ def test_arrays_shapes_units_and_eta_from_numpy():
     assert np.quantile(np.hypot(*sim.velocities[free].T), 0.75) == pytest.approx(0.34, rel=0.1)
 
 
+def area_and_centroid(p):
+    """Shoelace area and centroid of a counter-clockwise polygon."""
+    x, y = p[:, 0], p[:, 1]
+    cross = x * np.roll(y, -1) - np.roll(x, -1) * y
+    a = 0.5 * np.sum(cross)
+    return a, np.array([np.sum((x + np.roll(x, -1)) * cross), np.sum((y + np.roll(y, -1)) * cross)]) / (6 * a)
+
+
+@pytest.mark.parametrize("shape", ["tapered", "stepped"])
+def test_outlines_match_the_areas_and_the_shape_keys(shape):
+    sim = abrods.Simulation(abrods.Scene(trap_enabled=False, count=5, shape=shape, tip_width=0.035))
+    (pieces, rounding), = sim.rod_outlines
+    assert rounding == 0
+    parts = [area_and_centroid(p) for p in pieces]
+    assert all(a > 0 for a, _ in parts)  # counter-clockwise
+    total = sum(a for a, _ in parts)
+    assert total == pytest.approx(sim.rod_areas[0], rel=1e-12)
+    assert np.hypot(*sum(a * c for a, c in parts)) / total == pytest.approx(0, abs=1e-12)
+    pts = np.vstack(pieces)
+    assert np.ptp(pts[:, 0]) == pytest.approx(0.45, rel=1e-12)
+    assert np.ptp(pts[:, 1]) == pytest.approx(0.11, rel=1e-12)
+    front = pts[np.isclose(pts[:, 0], pts[:, 0].max())]  # the pointed end is toward +x
+    assert np.ptp(front[:, 1]) == pytest.approx(0.035, rel=1e-12)
+
+
 def test_angles_are_a_view_and_poses_can_be_set():
     sim = abrods.Simulation(abrods.Scene(trap_enabled=False, count=50, tau="inf", v=0))
     a = sim.angles

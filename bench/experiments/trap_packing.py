@@ -1,0 +1,196 @@
+#!/usr/bin/python3
+"""How the rods fill the trap, from checkpoints: why eta = N0 a / A_t can pass 1.
+
+eta counts a rod by its centre, so a rod at the brim counts whole while part
+of it lies outside the triangle, and the model's rods are not hard: in a
+plug they overlap. For each checkpoint (resumed through the abrods module,
+which must be on PYTHONPATH), over the rods whose centre is in the trap
+triangle (at rest or not, so eta's N0 is at most this count):
+
+  n_in              rods with their centre in the triangle
+  count_fraction    n_in a / A_t (eta if every one of them were at rest)
+  inside_fraction   the part of their outlines inside the triangle, / A_t
+  all_inside_fraction  the same over every rod, whatever its centre, / A_t
+  overlap_fraction  the area the counted rods share pairwise, / (n_in a)
+  covered_fraction  all_inside_fraction less the pairwise overlap of the
+                    counted rods, / A_t: an estimate of the triangle's
+                    covered share (triple overlaps are subtracted twice,
+                    overlaps with rods centred outside not at all)
+
+count_fraction - inside_fraction is the brim's part; overlap_fraction the
+compression. Outlines come from the checkpoint's scene (sim.rod_outlines);
+a rounded outline is refused.
+
+  PYTHONPATH=build bench/experiments/trap_packing.py DIR/*.end.ckpt [--out F.csv]
+  bench/experiments/trap_packing.py --table F.csv   (mean +- SE over seeds per point, markdown)
+"""
+import argparse
+import math
+import os
+import statistics
+import sys
+from collections import defaultdict
+
+import numpy as np
+
+from csv_out import write_rows
+
+
+def clip(poly, a, n):
+    """The part of the convex polygon poly (list of points) with n.(p - a) >= 0."""
+    out = []
+    for i in range(len(poly)):
+        p, q = poly[i], poly[(i + 1) % len(poly)]
+        dp, dq = float(np.dot(n, p - a)), float(np.dot(n, q - a))
+        if dp >= 0:
+            out.append(p)
+        if (dp >= 0) != (dq >= 0):
+            out.append(p + (q - p) * (dp / (dp - dq)))
+    return out
+
+
+def area(poly):
+    if len(poly) < 3:
+        return 0.0
+    x = np.array([p[0] for p in poly])
+    y = np.array([p[1] for p in poly])
+    return 0.5 * abs(float(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1))))
+
+
+def inward_normal(a, b):
+    """Of the edge a -> b of a counter-clockwise polygon."""
+    return np.array([-(b - a)[1], (b - a)[0]])
+
+
+def intersection(p, q):
+    """Area shared by two convex counter-clockwise polygons."""
+    c = p
+    for i in range(len(q)):
+        c = clip(c, q[i], inward_normal(q[i], q[(i + 1) % len(q)]))
+        if len(c) < 3:
+            return 0.0
+    return area(c)
+
+
+def placed(pieces, pos, angle):
+    c, s = math.cos(angle), math.sin(angle)
+    r = np.array([[c, -s], [s, c]])
+    return [list(np.asarray(p) @ r.T + pos) for p in pieces]
+
+
+def trap_triangle(t):
+    ax = np.array(t["axis"])
+    h = t["half_angle"]
+    apex = np.array(t["apex"])
+
+    def turned(a):
+        return np.array([math.cos(a) * ax[0] - math.sin(a) * ax[1], math.sin(a) * ax[0] + math.cos(a) * ax[1]])
+
+    return [apex, apex + t["arm"] * turned(-h), apex + t["arm"] * turned(h)]  # counter-clockwise
+
+
+def packing(sim):
+    t = sim.trap
+    if t is None:
+        raise ValueError("the scene has no trap")
+    outlines = sim.rod_outlines
+    if any(rounding > 0 for _, rounding in outlines):
+        raise ValueError("a rounded outline: its overlaps are not polygon clips")
+    tri = trap_triangle(t)
+    edges = [(tri[i], inward_normal(tri[i], tri[(i + 1) % 3])) for i in range(3)]
+    pos, ang, species = np.asarray(sim.positions), np.asarray(sim.angles), np.asarray(sim.species)
+    areas = sim.rod_areas
+    counted, counted_area, inside_counted, inside_all = [], 0.0, 0.0, 0.0
+    for i in range(len(pos)):
+        rod = placed(outlines[species[i]][0], pos[i], ang[i])
+        inner = 0.0
+        for piece in rod:
+            for a, n in edges:
+                piece = clip(piece, a, n)
+            inner += area(piece)
+        inside_all += inner
+        if all(np.dot(n, pos[i] - a) >= 0 for a, n in edges):
+            counted.append(rod)
+            counted_area += areas[species[i]]
+            inside_counted += inner
+    centres = np.array([np.mean(np.vstack(r), axis=0) for r in counted]).reshape(-1, 2)
+    reach = 2 * max(np.max(np.hypot(*np.vstack(p).T)) for p, _ in outlines)
+    shared = 0.0
+    for i in range(len(counted)):
+        near = np.flatnonzero(np.hypot(*(centres[i + 1:] - centres[i]).T) < reach) + i + 1
+        for j in near:
+            shared += sum(intersection(p, q) for p in counted[i] for q in counted[j])
+    a_t = t["area"]
+    return {
+        "n_in": len(counted),
+        "count_fraction": counted_area / a_t,
+        "inside_fraction": inside_counted / a_t,
+        "all_inside_fraction": inside_all / a_t,
+        "overlap_fraction": shared / counted_area if counted_area else 0.0,
+        "covered_fraction": (inside_all - shared) / a_t,
+    }
+
+
+TABLE_COLUMNS = ["count_fraction", "inside_fraction", "overlap_fraction", "covered_fraction"]
+
+
+def point_of(checkpoint):
+    """The checkpoint's workdir and point, its seed and suffix left out."""
+    workdir, name = checkpoint.split("/", 1)
+    name = name.split(".end.ckpt")[0].split(".ckpt")[0]
+    return workdir, ", ".join(kv for kv in name.split(",") if not kv.startswith("seed="))
+
+
+def table(path):
+    import csv
+    groups = defaultdict(list)
+    with open(path, newline="") as f:
+        for r in csv.DictReader(f):
+            groups[point_of(r["checkpoint"])].append(r)
+    print("| workdir | point | runs | " + " | ".join(TABLE_COLUMNS) + " |")
+    print("| --- | --- | --- |" + " --- |" * len(TABLE_COLUMNS))
+    for (workdir, point), rows in sorted(groups.items(), key=lambda g: (g[0][0], float(g[1][0]["trap_theta_deg"]), g[0][1])):
+        cells = []
+        for c in TABLE_COLUMNS:
+            x = [float(r[c]) for r in rows]
+            se = statistics.stdev(x) / math.sqrt(len(x)) if len(x) > 1 else float("nan")
+            cells.append(f"{statistics.fmean(x):.3f} ± {se:.3f}")
+        print(f"| {workdir} | {point} | {len(rows)} | " + " | ".join(cells) + " |")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("checkpoint", nargs="*")
+    ap.add_argument("--out", help="CSV to write [stdout]")
+    ap.add_argument("--table", metavar="CSV", help="print the CSV's means per point instead")
+    args = ap.parse_args()
+    if args.table:
+        if args.checkpoint:
+            sys.exit("trap_packing: --table reads a CSV; give no checkpoints with it")
+        if not os.path.isfile(args.table):
+            sys.exit(f"trap_packing: --table {args.table}: no such file")
+        table(args.table)
+        return
+    if not args.checkpoint:
+        sys.exit("trap_packing: give checkpoints, or --table CSV")
+    try:
+        import abrods
+    except ImportError:
+        sys.exit("trap_packing: the abrods module is not on PYTHONPATH (build it; PYTHONPATH=build)")
+    rows = []
+    for path in args.checkpoint:
+        if not os.path.isfile(path):
+            sys.exit(f"trap_packing: {path}: no such checkpoint")
+        try:
+            sim = abrods.resume(path)
+            row = packing(sim)
+        except (ValueError, RuntimeError) as e:
+            sys.exit(f"trap_packing: {path}: {e}")
+        rows.append({"checkpoint": os.path.join(os.path.basename(os.path.dirname(path)), os.path.basename(path)),
+                     "time_s": round(sim.time, 6), "trap_theta_deg": round(math.degrees(2 * sim.trap["half_angle"]), 6),
+                     **{k: (round(v, 6) if isinstance(v, float) else v) for k, v in row.items()}})
+    write_rows(args.out, rows)
+
+
+if __name__ == "__main__":
+    main()

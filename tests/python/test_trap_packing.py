@@ -1,0 +1,87 @@
+"""bench/experiments/trap_packing.py on poses set by hand, where the trapped
+area, the brim's share and the overlap are known in closed form."""
+import math
+import os
+import sys
+
+import numpy as np
+import pytest
+
+import abrods
+
+sys.path.insert(0, os.path.join(os.environ.get("ABRODS_SOURCE", "."), "bench", "experiments"))
+import trap_packing  # noqa: E402
+
+L, W, T = 0.45, 0.11, 0.035  # the tapered rod: length, blunt and tip widths (cm)
+
+
+def width_at(x):
+    """Width of the tapered rod at x along its axis from the blunt end."""
+    return W + (T - W) * x / L
+
+
+def posed(n, poses):
+    """A 60 degree trap with the first rods at `poses` (x, y, angle) and the
+    rest in a row along the box's far edge, outside the trap."""
+    sim = abrods.Simulation(abrods.Scene(trap_theta=60, count=n, tau="inf", v=0, tip_width=T))
+    t = sim.trap
+    pos = np.column_stack([np.linspace(0.3, 8.3, n), np.full(n, 8.4)])
+    ang = np.zeros(n)
+    for k, (x, y, a) in enumerate(poses):
+        pos[k], ang[k] = (x, y), a
+    sim.positions, sim.angles = pos, ang
+    return sim, t
+
+
+def inside_point(t, along):
+    """A point on the trap's axis, `along` cm from the apex."""
+    return np.array(t["apex"]) + along * np.array(t["axis"])
+
+
+def test_two_rods_on_one_pose_share_their_whole_area():
+    sim, t = posed(20, [])
+    c = inside_point(t, 2.5)
+    sim, t = posed(20, [(c[0], c[1], 0.0), (c[0], c[1], 0.0)])
+    r = trap_packing.packing(sim)
+    a = sim.rod_areas[0]
+    assert r["n_in"] == 2
+    assert r["count_fraction"] == pytest.approx(2 * a / t["area"], rel=1e-9)
+    assert r["inside_fraction"] == pytest.approx(r["count_fraction"], rel=1e-5)
+    assert r["overlap_fraction"] == pytest.approx(0.5, rel=1e-5)
+    assert r["covered_fraction"] == pytest.approx(a / t["area"], rel=1e-4)
+
+
+def test_a_rod_centred_on_the_brim_counts_whole_and_lies_half_out():
+    sim, t = posed(20, [])
+    brim = t["arm"] * math.cos(t["half_angle"])
+    xc = L * (W + 2 * T) / (3 * (W + T))  # the centroid's distance from the blunt end
+    c = inside_point(t, brim - 1e-6)
+    # pointing out of the trap: the blunt part, up to the centroid, is inside
+    sim, t = posed(20, [(c[0], c[1], math.atan2(t["axis"][1], t["axis"][0]))])
+    r = trap_packing.packing(sim)
+    rear = xc * (W + width_at(xc)) / 2
+    assert r["n_in"] == 1
+    assert r["count_fraction"] == pytest.approx(sim.rod_areas[0] / t["area"], rel=1e-9)
+    assert r["inside_fraction"] == pytest.approx(rear / t["area"], rel=1e-4)
+    assert r["all_inside_fraction"] == pytest.approx(r["inside_fraction"], rel=1e-9)
+    assert r["overlap_fraction"] == 0
+
+
+def test_a_rod_outside_with_its_tip_inside_adds_to_the_covered_area_only():
+    sim, t = posed(20, [])
+    brim = t["arm"] * math.cos(t["half_angle"])
+    xc = L * (W + 2 * T) / (3 * (W + T))
+    c = inside_point(t, brim + 0.1)  # centre outside, pointing in: 0.1 cm less than the nose inside
+    sim, t = posed(20, [(c[0], c[1], math.atan2(-t["axis"][1], -t["axis"][0]))])
+    r = trap_packing.packing(sim)
+    nose = L - xc - 0.1
+    tip_part = nose * (width_at(L - nose) + T) / 2
+    assert r["n_in"] == 0 and r["count_fraction"] == 0
+    assert r["all_inside_fraction"] == pytest.approx(tip_part / t["area"], rel=1e-3)
+
+
+def test_refuses_a_scene_without_trap_and_a_rounded_outline():
+    with pytest.raises(ValueError, match="no trap"):
+        trap_packing.packing(abrods.Simulation(abrods.Scene(trap_enabled=False, count=5)))
+    with pytest.raises(ValueError, match="rounded"):
+        trap_packing.packing(abrods.Simulation(abrods.Scene(count=20, shape="rounded")))
