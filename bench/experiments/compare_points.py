@@ -18,7 +18,7 @@ import math
 import os
 import sys
 
-from stationarity import params_of
+from stationarity import only_values, point_kept, point_of
 from summarize_points import stat
 
 
@@ -41,9 +41,8 @@ def runs_of(workdir, only, t0, t1, column, need=None):
     for path in sorted(glob.glob(os.path.join(workdir, "*.ts.csv.gz"))):
         if not os.path.exists(path[:-len(".ts.csv.gz")] + ".csv"):
             continue  # a run under way: its series is not final
-        p = params_of(path)
-        p.pop("seed", None)
-        if any(p.get(k) not in vs for k, vs in only.items()):
+        p = point_of(path)
+        if not point_kept(p, only):
             continue
         m = window_mean(path, t0, t1, column)
         if need is not None and window_mean(path, *need, column) is None:
@@ -68,10 +67,7 @@ def main():
                          "to compare a run's early and late eta, seed by seed)")
     ap.add_argument("--column", default="eta[1]")
     a = ap.parse_args()
-    only = {}
-    for item in a.only:
-        k, _, v = item.partition("=")
-        only[k] = set(v.split(","))
+    only = only_values(a.only, "compare_points")
     t0, t1 = a.window
     w2 = tuple(a.other_window) if a.other_window else (t0, t1)
     need = w2 if a.other_window else None

@@ -24,7 +24,7 @@ import gzip
 import os
 import sys
 
-from stationarity import params_of
+from stationarity import only_values, point_kept, point_of
 
 
 def main():
@@ -47,12 +47,7 @@ def main():
     a = ap.parse_args()
     if a.by_eta is not None and not 0 < a.by_eta <= 1:
         sys.exit(f"overlap_tails: --by-eta {a.by_eta}: give a band width 0 < W <= 1")
-    only = {}
-    for item in a.only:
-        k, sep, v = item.partition("=")
-        if not sep or not k or not v:
-            sys.exit(f"overlap_tails: --only {item!r}: give KEY=V1,V2")
-        only[k] = set(v.split(","))
+    only = only_values(a.only, "overlap_tails")
     groups = {}
     for d in a.workdir:
         files = sorted(glob.glob(os.path.join(d, "*.ts.csv.gz")))
@@ -60,9 +55,8 @@ def main():
             print(f"overlap_tails: {d}: no *.ts.csv.gz", file=sys.stderr)
             return 2
         for path in files:
-            p = params_of(path)
-            p.pop("seed", None)
-            if any(p.get(k) not in vs for k, vs in only.items()):
+            p = point_of(path)
+            if not point_kept(p, only):
                 continue
             work = os.path.basename(os.path.normpath(d))
             point = f"{a.by}={p.get(a.by, '')}" if a.by else ", ".join(f"{k}={v}" for k, v in p.items())

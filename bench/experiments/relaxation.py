@@ -47,7 +47,7 @@ import numpy as np
 from compare_points import series_of
 from csv_out import write_rows
 from plug_events import order
-from stationarity import params_of
+from stationarity import only_values, point_kept, point_of
 from summarize_points import stat
 
 
@@ -229,10 +229,7 @@ def main():
     ap.add_argument("--plot", metavar="PNG",
                     help="each point's mean eta(t) over its runs (band: SE over runs) and its fit")
     a = ap.parse_args()
-    only = {}
-    for o in a.only:
-        k, _, vs = o.partition("=")
-        only[k] = vs.split(",")
+    only = only_values(a.only, "relaxation")
     rows, curves = [], []
     for d in a.workdir:
         name = os.path.basename(os.path.normpath(d))
@@ -242,9 +239,8 @@ def main():
             # series is replaced atomically then: either is a finished run.
             if not os.path.exists(path[:-len(".ts.csv.gz")] + ".csv"):
                 continue  # under way for the first time: no series yet worth reading
-            p = params_of(path)
-            p.pop("seed", None)
-            if any(p.get(k) not in vs for k, vs in only.items()):
+            p = point_of(path)
+            if not point_kept(p, only):
                 continue
             if not read_series(path, a.column):
                 print(f"relaxation: {path}: no samples, left out", file=sys.stderr)

@@ -54,6 +54,30 @@ def params_of(name):
     return dict(kv.split("=", 1) for kv in base.split(","))
 
 
+def only_values(items, tool):
+    """The --only KEY=V1,V2 options (repeatable) as {key: {values}}; exits,
+    naming the tool and the option, on one that is not KEY=V1,V2."""
+    only = {}
+    for item in items:
+        k, sep, v = item.partition("=")
+        if not sep or not k or not v or "" in v.split(","):
+            sys.exit(f"{tool}: --only {item!r}: give KEY=V1,V2")
+        only[k] = set(v.split(","))
+    return only
+
+
+def point_of(path):
+    """The parameters of the run at path (a time series), its seed left out."""
+    p = params_of(path)
+    p.pop("seed", None)
+    return p
+
+
+def point_kept(point, only):
+    """Whether a point (point_of) has the values --only asks for."""
+    return all(point.get(k) in vs for k, vs in only.items())
+
+
 def by_point(rows, path, z_max):
     """Seeds pooled: the paired last-minus-middle difference over independent runs."""
     groups = {}

@@ -179,6 +179,17 @@ class ComparePoints(unittest.TestCase):
                        "1000", "1800")
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("| trap.theta=100 | 0.420 ± 0.006 (3) | 0.920 ± 0.006 (3) | +0.500 | no", p.stdout)
+            # --only keeps the points asked for, and refuses what is not KEY=V1,V2 (the
+            # check stationarity.only_values shares with relaxation.py and overlap_tails.py).
+            p = script("compare_points.py", a, b, "--window", "600", "900", "--only", "trap.theta=120,130")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("| trap.theta=120 |", p.stdout)
+            self.assertNotIn("| trap.theta=100 |", p.stdout)
+            for bad in ("trap.theta", "trap.theta=", "=120", "trap.theta=120,"):
+                for tool, args in (("compare_points.py", (a, b, "--window", "600", "900")),
+                                   ("relaxation.py", (a,))):
+                    assert_refused(self, f"{tool[:-3]}: --only {bad!r}: give KEY=V1,V2", tool,
+                                   *args, "--only", bad)
 
 
 class Stationarity(unittest.TestCase):
