@@ -61,6 +61,9 @@ const std::vector<Flag>& all_flags() {
           "rk4imp bsimp msadams msbdf)"),
       str("csv", "", "fit: CSV with header param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg"),
       sw("fit-alpha", "fit: fit alpha as well as D_eff"),
+      num("level", "", "0.6827", 0, 1, true, true,
+          "fit: confidence level of the thetac_lo/hi bounds (abrods-thetac writes 0.95): "
+          "sigma = half-width / z, z the normal quantile (1 at 0.6827)"),
       str("format", "text", "output format: text, csv or json"),
   };
   return flags;

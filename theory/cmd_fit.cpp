@@ -1,5 +1,9 @@
 // thetac-predict fit: D_eff (and alpha) from simulated thresholds.
+#include <gsl/gsl_cdf.h>
+
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -31,6 +35,10 @@ Report run_fit(const Args& a) {
       throw UsageError("--csv: " + path + ": " + e.what());
     }
   }
+  // The bounds are a two-sided interval at --level: its half-width is z sigma.
+  const double level = a.get("level");
+  const double z = gsl_cdf_ugaussian_Pinv(0.5 + 0.5 * level);
+  for (auto& pt : data.points) pt.sigma_deg /= z;
   Params p = params_from(a);
   const NoiseModel nm{a.get("noise-coef"), a.get("noise-power")};
   const bool fit_alpha = a.has("fit-alpha");
@@ -45,8 +53,11 @@ Report run_fit(const Args& a) {
   r.add("alpha_err", f.alpha_err, "(1 sigma)", 3);
   r.add("chi2", f.chi2);
   r.add("dof", f.dof);
-  r.add_text("errors", f.weighted ? "from thetac_lo/hi (half-width = 1 sigma)"
-                                  : "no bounds given: scaled by the residual scatter");
+  std::ostringstream errors;
+  errors << std::setprecision(4) << "from thetac_lo/hi, a " << 100 * level
+         << " % interval (sigma = half-width / " << z << ")";
+  r.add_text("errors",
+             f.weighted ? errors.str() : "no bounds given: scaled by the residual scatter");
   r.add("skipped_rows", data.skipped, "(no measured threshold)");
   // A joint fit's rows say which sweep each belongs to: param_index counts
   // along the param scalar's list (0 = its first name).

@@ -6,7 +6,8 @@
 // param is the swept parameter of the row (tau in s, v in cm/s, phi, or noise), the others
 // taken from Params: rows of different params make a joint fit of several sweeps (one D_eff
 // and alpha for all of them). lo/hi bound the threshold (e.g. the last trapping and first
-// non-trapping angle); their half-difference is the standard error. Rows with an empty
+// non-trapping angle); their half-difference is read as the standard error (sigma_deg;
+// `thetac-predict fit --level` rescales it when the bounds are a wider interval). Rows with an empty
 // thetac_deg are skipped. Optional columns phi, v and tau give a row its own values of
 // those parameters (where a row's conditions differ in more than its swept one, e.g. the
 // bulk area fraction at each threshold of a v sweep); an empty cell keeps the flags'.

@@ -37,6 +37,8 @@ check supply trap --theta 50 --supply 0.05
 check r0 trap --theta 50 --r0 100
 check B energy --theta 50 --B -1
 check K energy --theta 50 --K 0
+check level fit --csv a.csv --level 1
+check level fit --csv a.csv --level 0
 check csv fit --csv /nonexistent/file.csv
 check csv fit
 check csv fit --csv "a.csv,,b.csv"

@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
 
 #include "cli.h"
 #include "commands.h"
@@ -17,7 +20,7 @@ Args parse(const std::string& cmd, std::vector<const char*> argv) {
 }
 
 std::string run(const std::string& cmd, std::vector<const char*> argv, Format f) {
-  const Args a = parse(cmd, argv);
+  const Args a = parse(cmd, std::move(argv));
   for (const auto& c : commands())
     if (c.name == cmd) {
       std::ostringstream o;
@@ -78,4 +81,35 @@ TEST(Cli, HelpListsEveryFlagWithDefault) {
       for (const auto& n : c.flags) used = used || n == f.name;
     EXPECT_TRUE(used) << "--" << f.name << " belongs to no subcommand";
   }
+}
+
+namespace {
+double field(const std::string& text, const std::string& name) {
+  const auto at = text.find("  " + name + " ");
+  if (at == std::string::npos) return NAN;
+  return std::stod(text.substr(text.find('=', at) + 1));
+}
+}  // namespace
+
+// abrods-thetac's bounds are a 95 % interval: --level 0.95 reads their
+// half-width as 1.96 sigma, which leaves the best fit where it was and
+// multiplies chi^2 by 1.96^2.
+TEST(Cli, FitLevelRescalesTheBounds) {
+  const std::string path = testing::TempDir() + "fit_level.csv";
+  {
+    std::ofstream f(path);
+    f << "param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg\n"
+      << "tau,0.04,36,34,38\ntau,0.16,55,53,57\ntau,0.64,90,88,92\n";
+  }
+  const std::string one = run("fit", {"--csv", path.c_str()}, Format::kText);
+  const std::string wide = run("fit", {"--csv", path.c_str(), "--level", "0.95"}, Format::kText);
+  const double z = 1.959963985;
+  EXPECT_NEAR(field(wide, "deff"), field(one, "deff"), 1e-6 * field(one, "deff"));
+  // Tolerances: the report's printed digits (chi2 6, deff_err 3) and the
+  // solver's stopping tolerance.
+  EXPECT_NEAR(field(wide, "chi2") / field(one, "chi2"), z * z, 1e-3 * z * z);
+  EXPECT_NEAR(field(one, "deff_err") / field(wide, "deff_err"), z, 5e-3 * z);
+  EXPECT_NE(wide.find("a 95 % interval (sigma = half-width / 1.96)"), std::string::npos) << wide;
+  EXPECT_THROW(parse("fit", {"--csv", path.c_str(), "--level", "1"}), UsageError);
+  EXPECT_THROW(parse("fit", {"--csv", path.c_str(), "--level", "0"}), UsageError);
 }
