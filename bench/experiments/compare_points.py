@@ -10,23 +10,13 @@ Only points both sweeps hold are compared, each over the seeds it has.
       docs/data/sweeps/kick_strong_sweep035_19l.d --only epsilon=0.7,0.8 --window 600 900
 """
 import argparse
-import csv
-import functools
 import glob
-import gzip
 import math
 import os
 import sys
 
-from stationarity import only_values, point_kept, point_of
+from stationarity import only_values, point_kept, point_of, series_of
 from summarize_points import stat
-
-
-@functools.lru_cache(maxsize=None)
-def series_of(path, column):
-    """A run's (time, value) samples, read once however many windows and sweeps ask."""
-    with gzip.open(path, "rt") as f:
-        return tuple((float(r["time[s]"]), float(r[column])) for r in csv.DictReader(f))
 
 
 def window_mean(path, t0, t1, column):

@@ -44,10 +44,9 @@ import sys
 
 import numpy as np
 
-from compare_points import series_of
 from csv_out import write_rows
 from plug_events import order
-from stationarity import only_values, point_kept, point_of
+from stationarity import only_values, point_kept, point_of, series_of
 from summarize_points import stat
 
 

@@ -22,6 +22,7 @@ error bar the point's result carries ("drift within error").
 """
 import argparse
 import csv
+import functools
 import glob
 import gzip
 import math
@@ -47,6 +48,13 @@ RESULT_COLUMNS = ("duration_s", "mid_mean", "mid_se", "last_mean", "last_se", "z
 # Columns a per-point row adds to its point.
 POINT_COLUMNS = ("runs", "mid_mean", "last_mean", "last_se", "diff_mean", "diff_se", "z",
                  "stationary", "drift_within_error")
+
+
+@functools.lru_cache(maxsize=None)
+def series_of(path, column):
+    """A run's (time, value) samples, read once however many windows and sweeps ask."""
+    with gzip.open(path, "rt") as f:
+        return tuple((float(r["time[s]"]), float(r[column])) for r in csv.DictReader(f))
 
 
 def params_of(name):
@@ -139,10 +147,11 @@ def main():
                   file=sys.stderr)
             continue
         for path in files:
-            with gzip.open(path, "rt") as f:
-                series = list(csv.DictReader(f))
-            t = [float(r["time[s]"]) for r in series]
-            x = [float(r[a.column]) for r in series]
+            samples = series_of(path, a.column)
+            if not samples:
+                print(f"stationarity: {path}: no samples, left out", file=sys.stderr)
+                continue
+            t, x = zip(*samples)
             end = t[-1]
             mid = [xi for ti, xi in zip(t, x) if end / 3 < ti <= 2 * end / 3]
             last = [xi for ti, xi in zip(t, x) if ti > 2 * end / 3]
