@@ -142,7 +142,10 @@ def blocks(out):
                                   if os.path.exists(t)), "--tau", L_TAU], True,
                                f"{out}/thetac_fit_rows.csv"),
         "LFITTABLE": (["build/theory/thetac-predict", "fit", "--csv", f"{out}/thetac_fit_rows.csv", "--fit-alpha",
-                       "--tau", L_TAU, "--v", "0.34"], False),
+                       "--tau", L_TAU, "--v", "0.34", "--level", "0.95"], False),
+        **{f"LFIT{alpha}TABLE": (["build/theory/thetac-predict", "fit", "--csv", f"{out}/thetac_fit_rows.csv",
+                                  "--alpha", alpha, "--tau", L_TAU, "--v", "0.34", "--level", "0.95"], False)
+           for alpha in ("2", "3")},
         "IKTABLE": (["scripts/abrods-thetac", f"{out}/kick_friction_events.csv", "--param",
                      "epsilon", "--eta-column", "filled_fraction_last_two_thirds", "--trapped-min", "0.5"], True),
     }

@@ -12,10 +12,9 @@ triangle (at rest or not, so eta's N0 is at most this count):
   inside_fraction   the part of their outlines inside the triangle, / A_t
   all_inside_fraction  the same over every rod, whatever its centre, / A_t
   overlap_fraction  the area the counted rods share pairwise, / (n_in a)
-  covered_fraction  all_inside_fraction less the pairwise overlap of the
-                    counted rods, / A_t: an estimate of the triangle's
-                    covered share (triple overlaps are subtracted twice,
-                    overlaps with rods centred outside not at all)
+  covered_fraction  the triangle's share covered by any rod: the union of
+                    all outlines, rasterised on a grid of --pixel cm
+                    (0.002 unless given: a rod's tip is ~17 pixels wide)
 
 count_fraction - inside_fraction is the brim's part; overlap_fraction the
 compression. Outlines come from the checkpoint's scene (sim.rod_outlines);
@@ -89,7 +88,34 @@ def trap_triangle(t):
     return [apex, apex + t["arm"] * turned(-h), apex + t["arm"] * turned(h)]  # counter-clockwise
 
 
-def packing(sim):
+def covered_share(tri, rods, pixel):
+    """The share of the triangle tri inside any of rods (lists of convex
+    counter-clockwise pieces): pixel centres tested against every piece."""
+    lo, hi = np.min(tri, axis=0), np.max(tri, axis=0)
+    nx, ny = (np.ceil((hi - lo) / pixel)).astype(int)
+    xs, ys = lo[0] + (np.arange(nx) + 0.5) * pixel, lo[1] + (np.arange(ny) + 0.5) * pixel
+
+    def inside(poly, gx, gy):
+        ok = np.ones((len(gy), len(gx)), bool)
+        for i in range(len(poly)):
+            a, b = poly[i], poly[(i + 1) % len(poly)]
+            n = inward_normal(a, b)
+            ok &= (n[0] * (gx[None, :] - a[0]) + n[1] * (gy[:, None] - a[1])) >= 0
+        return ok
+
+    covered = np.zeros((ny, nx), bool)
+    for rod in rods:
+        for piece in rod:
+            p = np.asarray(piece)
+            i0, j0 = np.maximum(np.floor((p.min(axis=0) - lo) / pixel).astype(int), 0)
+            i1, j1 = np.minimum(np.ceil((p.max(axis=0) - lo) / pixel).astype(int), (nx, ny))
+            if i0 < i1 and j0 < j1:
+                covered[j0:j1, i0:i1] |= inside(piece, xs[i0:i1], ys[j0:j1])
+    in_tri = inside(tri, xs, ys)
+    return np.count_nonzero(covered & in_tri) / np.count_nonzero(in_tri)
+
+
+def packing(sim, pixel=0.002):
     t = sim.trap
     if t is None:
         raise ValueError("the scene has no trap")
@@ -100,9 +126,10 @@ def packing(sim):
     edges = [(tri[i], inward_normal(tri[i], tri[(i + 1) % 3])) for i in range(3)]
     pos, ang, species = np.asarray(sim.positions), np.asarray(sim.angles), np.asarray(sim.species)
     areas = sim.rod_areas
-    counted, counted_area, inside_counted, inside_all = [], 0.0, 0.0, 0.0
+    counted, centres, counted_area, inside_counted, inside_all, rods = [], [], 0.0, 0.0, 0.0, []
     for i in range(len(pos)):
         rod = placed(outlines[species[i]][0], pos[i], ang[i])
+        rods.append(rod)
         inner = 0.0
         for piece in rod:
             for a, n in edges:
@@ -111,9 +138,12 @@ def packing(sim):
         inside_all += inner
         if all(np.dot(n, pos[i] - a) >= 0 for a, n in edges):
             counted.append(rod)
+            centres.append(pos[i])
             counted_area += areas[species[i]]
             inside_counted += inner
-    centres = np.array([np.mean(np.vstack(r), axis=0) for r in counted]).reshape(-1, 2)
+    # Outlines are about the centroid (the rod's position): two rods farther apart
+    # than the sum of their radii share nothing.
+    centres = np.array(centres).reshape(-1, 2)
     reach = 2 * max(np.max(np.hypot(*np.vstack(p).T)) for p, _ in outlines)
     shared = 0.0
     for i in range(len(counted)):
@@ -127,7 +157,7 @@ def packing(sim):
         "inside_fraction": inside_counted / a_t,
         "all_inside_fraction": inside_all / a_t,
         "overlap_fraction": shared / counted_area if counted_area else 0.0,
-        "covered_fraction": (inside_all - shared) / a_t,
+        "covered_fraction": covered_share(tri, rods, pixel),
     }
 
 
@@ -163,6 +193,7 @@ def main():
     ap.add_argument("checkpoint", nargs="*")
     ap.add_argument("--out", help="CSV to write [stdout]")
     ap.add_argument("--table", metavar="CSV", help="print the CSV's means per point instead")
+    ap.add_argument("--pixel", type=float, default=0.002, help="raster spacing of covered_fraction [0.002 cm]")
     args = ap.parse_args()
     if args.table:
         if args.checkpoint:
@@ -173,6 +204,8 @@ def main():
         return
     if not args.checkpoint:
         sys.exit("trap_packing: give checkpoints, or --table CSV")
+    if not 0 < args.pixel <= 0.01:
+        sys.exit(f"trap_packing: --pixel {args.pixel}: give 0 < pixel <= 0.01 cm (a rod's tip is 0.035 cm)")
     try:
         import abrods
     except ImportError:
@@ -183,7 +216,7 @@ def main():
             sys.exit(f"trap_packing: {path}: no such checkpoint")
         try:
             sim = abrods.resume(path)
-            row = packing(sim)
+            row = packing(sim, args.pixel)
         except (ValueError, RuntimeError) as e:
             sys.exit(f"trap_packing: {path}: {e}")
         rows.append({"checkpoint": os.path.join(os.path.basename(os.path.dirname(path)), os.path.basename(path)),

@@ -48,7 +48,23 @@ def test_two_rods_on_one_pose_share_their_whole_area():
     assert r["count_fraction"] == pytest.approx(2 * a / t["area"], rel=1e-9)
     assert r["inside_fraction"] == pytest.approx(r["count_fraction"], rel=1e-5)
     assert r["overlap_fraction"] == pytest.approx(0.5, rel=1e-5)
-    assert r["covered_fraction"] == pytest.approx(a / t["area"], rel=1e-4)
+    # the union, rasterised at 0.002 cm: a rod's edge cuts pixels, so a few per mille
+    assert r["covered_fraction"] == pytest.approx(a / t["area"], rel=5e-3)
+
+
+def test_tips_that_meet_share_their_overlap():
+    # Two rods nose to nose, their tips overlapping by d: their centroids are
+    # nearly two nose lengths apart, the farthest pair that can touch.
+    sim, t = posed(20, [])
+    xc = L * (W + 2 * T) / (3 * (W + T))
+    d = 0.02
+    a, b = inside_point(t, 2.0), inside_point(t, 2.0 + 2 * (L - xc) - d)
+    heading = math.atan2(t["axis"][1], t["axis"][0])
+    sim, t = posed(20, [(a[0], a[1], heading), (b[0], b[1], heading + math.pi)])
+    r = trap_packing.packing(sim)
+    shared = d * T + (W - T) / L * d * d / 4  # the two tips' common part
+    assert r["n_in"] == 2
+    assert r["overlap_fraction"] == pytest.approx(shared / (2 * sim.rod_areas[0]), rel=1e-3)
 
 
 def test_a_rod_centred_on_the_brim_counts_whole_and_lies_half_out():
@@ -65,6 +81,8 @@ def test_a_rod_centred_on_the_brim_counts_whole_and_lies_half_out():
     assert r["inside_fraction"] == pytest.approx(rear / t["area"], rel=1e-4)
     assert r["all_inside_fraction"] == pytest.approx(r["inside_fraction"], rel=1e-9)
     assert r["overlap_fraction"] == 0
+    # the brim runs along the raster's columns: the cut is off by up to a pixel across the rod
+    assert r["covered_fraction"] == pytest.approx(rear / t["area"], abs=0.002 * W / t["area"])
 
 
 def test_a_rod_outside_with_its_tip_inside_adds_to_the_covered_area_only():
