@@ -210,7 +210,8 @@ def main():
             if not pat.search(new):
                 sys.exit(f"fill_tables: {path} has no block {name} (<!-- {name} --> ... "
                          f"<!-- /{name} -->)")
-            body = render(name, table)
+            # A command that names the file it reads (thetac-predict fit) names the scratch copy.
+            body = render(name, table).replace(scratch, SW) if check else render(name, table)
             new = pat.sub(lambda m: m.group(1) + body + "\n" + m.group(3), new)
     if check:
         if new != text:
