@@ -68,6 +68,9 @@ def blocks(out):
     commands write (and the ones later blocks read back) go to `out`: the
     committed docs/data/sweeps, or a scratch directory for --check."""
     L_STARTED = started([d for dirs in L_DIRS.values() for d in dirs])
+    # (l)'s fits: abrods-thetac's bounds are 95 % intervals.
+    l_fit = ["build/theory/thetac-predict", "fit", "--csv", f"{out}/thetac_fit_rows.csv", "--tau", L_TAU,
+             "--v", "0.34", "--level", "0.95"]
     return {
         "HPTABLE": (["scripts/abrods-thetac", *runs(f"{SW}/conv_default.d")], True),
         "IPTABLE": (["scripts/abrods-thetac", *runs(f"{SW}/kick_friction_19l.d"), "--param",
@@ -141,11 +144,8 @@ def blocks(out):
                                 *(t for t in (f"{out}/thetac_{k}_19l_table.csv" for k in L_DIRS)
                                   if os.path.exists(t)), "--tau", L_TAU], True,
                                f"{out}/thetac_fit_rows.csv"),
-        "LFITTABLE": (["build/theory/thetac-predict", "fit", "--csv", f"{out}/thetac_fit_rows.csv", "--fit-alpha",
-                       "--tau", L_TAU, "--v", "0.34", "--level", "0.95"], False),
-        **{f"LFIT{alpha}TABLE": (["build/theory/thetac-predict", "fit", "--csv", f"{out}/thetac_fit_rows.csv",
-                                  "--alpha", alpha, "--tau", L_TAU, "--v", "0.34", "--level", "0.95"], False)
-           for alpha in ("2", "3")},
+        "LFITTABLE": ([*l_fit, "--fit-alpha"], False),
+        **{f"LFIT{alpha}TABLE": ([*l_fit, "--alpha", alpha], False) for alpha in ("2", "3")},
         "IKTABLE": (["scripts/abrods-thetac", f"{out}/kick_friction_events.csv", "--param",
                      "epsilon", "--eta-column", "filled_fraction_last_two_thirds", "--trapped-min", "0.5"], True),
     }
@@ -167,7 +167,6 @@ FIGURES = [
     [PY, f"{EXP}/thetac_eps_plot.py", f"{SW}/thetac_kick_strong.csv", f"{SW}/thetac_eps07.csv", "--range", "60", "140",
      "--out", "docs/figures/thetac_epsilon.png"],
 ]
-# Blocks whose command reads what an earlier block's command writes.
 
 
 def render(name, table):
@@ -211,7 +210,7 @@ def main():
                 sys.exit(f"fill_tables: {path} has no block {name} (<!-- {name} --> ... "
                          f"<!-- /{name} -->)")
             # A command that names the file it reads (thetac-predict fit) names the scratch copy.
-            body = render(name, table).replace(scratch, SW) if check else render(name, table)
+            body = render(name, table).replace(scratch, SW)
             new = pat.sub(lambda m: m.group(1) + body + "\n" + m.group(3), new)
     if check:
         if new != text:

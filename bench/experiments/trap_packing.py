@@ -24,6 +24,7 @@ a rounded outline is refused.
   bench/experiments/trap_packing.py --table F.csv   (mean +- SE over seeds per point, markdown)
 """
 import argparse
+import csv
 import math
 import os
 import statistics
@@ -33,6 +34,8 @@ from collections import defaultdict
 import numpy as np
 
 from csv_out import write_rows
+
+PIXEL = 0.002  # cm: the raster of covered_fraction; a rod's tip (0.035 cm) is ~17 pixels
 
 
 def clip(poly, a, n):
@@ -115,7 +118,7 @@ def covered_share(tri, rods, pixel):
     return np.count_nonzero(covered & in_tri) / np.count_nonzero(in_tri)
 
 
-def packing(sim, pixel=0.002):
+def packing(sim, pixel=PIXEL):
     t = sim.trap
     if t is None:
         raise ValueError("the scene has no trap")
@@ -164,7 +167,7 @@ def packing(sim, pixel=0.002):
 TABLE_COLUMNS = ["count_fraction", "inside_fraction", "overlap_fraction", "covered_fraction"]
 
 
-def point_of(checkpoint):
+def checkpoint_point(checkpoint):
     """The checkpoint's workdir and point, its seed and suffix left out."""
     workdir, name = checkpoint.split("/", 1)
     name = name.split(".end.ckpt")[0].split(".ckpt")[0]
@@ -172,11 +175,10 @@ def point_of(checkpoint):
 
 
 def table(path):
-    import csv
     groups = defaultdict(list)
     with open(path, newline="") as f:
         for r in csv.DictReader(f):
-            groups[point_of(r["checkpoint"])].append(r)
+            groups[checkpoint_point(r["checkpoint"])].append(r)
     print("| workdir | point | runs | " + " | ".join(TABLE_COLUMNS) + " |")
     print("| --- | --- | --- |" + " --- |" * len(TABLE_COLUMNS))
     for (workdir, point), rows in sorted(groups.items(), key=lambda g: (g[0][0], float(g[1][0]["trap_theta_deg"]), g[0][1])):
@@ -193,7 +195,7 @@ def main():
     ap.add_argument("checkpoint", nargs="*")
     ap.add_argument("--out", help="CSV to write [stdout]")
     ap.add_argument("--table", metavar="CSV", help="print the CSV's means per point instead")
-    ap.add_argument("--pixel", type=float, default=0.002, help="raster spacing of covered_fraction [0.002 cm]")
+    ap.add_argument("--pixel", type=float, default=PIXEL, help=f"raster spacing of covered_fraction [{PIXEL} cm]")
     args = ap.parse_args()
     if args.table:
         if args.checkpoint:
