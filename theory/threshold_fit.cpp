@@ -167,13 +167,17 @@ struct FitData {
 };
 
 // Parameters: x0 = ln D_eff (keeps D_eff positive, and the fit well scaled over decades),
-// x1 = alpha when fitted.
+// x1 = ln(1 + alpha) when fitted. The model needs 1 + alpha > 0; with alpha itself as the
+// parameter a Gauss-Newton step from far off can cross alpha = -1, every trial step then
+// leaves the model's domain and the trust region never moves. In ln(1 + alpha) no step can.
+double alpha_of(double x1) { return std::expm1(x1); }
+
 int residuals(const gsl_vector* x, void* params, gsl_vector* f) {
   const auto* fd = static_cast<const FitData*>(params);
   Params q = fd->p;
   q.deff = std::exp(gsl_vector_get(x, 0));
-  if (fd->fit_alpha) q.alpha = gsl_vector_get(x, 1);
-  if (!(q.alpha > -0.99) || !std::isfinite(q.deff)) return GSL_EDOM;
+  if (fd->fit_alpha) q.alpha = alpha_of(gsl_vector_get(x, 1));
+  if (!(q.alpha > -1.0) || !std::isfinite(q.alpha) || !std::isfinite(q.deff)) return GSL_EDOM;
   const auto& pts = fd->data->points;
   for (size_t i = 0; i < pts.size(); ++i) {
     const double s = pts[i].sigma_deg > 0 ? pts[i].sigma_deg : 1.0;
@@ -207,7 +211,10 @@ FitResult fit_thresholds(const ThresholdData& data, const Params& p, bool fit_al
       gsl_multifit_nlinear_alloc(gsl_multifit_nlinear_trust, &fp, n, k);
   gsl_vector* x = gsl_vector_alloc(k);
   gsl_vector_set(x, 0, std::log(p.deff));
-  if (fit_alpha) gsl_vector_set(x, 1, p.alpha);
+  if (fit_alpha) {
+    if (!(p.alpha > -1.0)) throw std::runtime_error("the starting alpha must be above -1");
+    gsl_vector_set(x, 1, std::log1p(p.alpha));
+  }
   gsl_multifit_nlinear_init(x, &fdf, w);
   int info = 0;
   const int status =
@@ -231,8 +238,9 @@ FitResult fit_thresholds(const ThresholdData& data, const Params& p, bool fit_al
   const gsl_vector* best = gsl_multifit_nlinear_position(w);
   r.deff = std::exp(gsl_vector_get(best, 0));
   r.deff_err = r.deff * scale * std::sqrt(gsl_matrix_get(cov, 0, 0));
-  r.alpha = fit_alpha ? gsl_vector_get(best, 1) : p.alpha;
-  r.alpha_err = fit_alpha ? scale * std::sqrt(gsl_matrix_get(cov, 1, 1)) : 0.0;
+  r.alpha = fit_alpha ? alpha_of(gsl_vector_get(best, 1)) : p.alpha;
+  // d alpha / d x1 = 1 + alpha: the error to first order, as for D_eff through ln D_eff.
+  r.alpha_err = fit_alpha ? (1.0 + r.alpha) * scale * std::sqrt(gsl_matrix_get(cov, 1, 1)) : 0.0;
   r.iterations = static_cast<int>(gsl_multifit_nlinear_niter(w));
   gsl_matrix_free(cov);
   gsl_vector_free(x);

@@ -44,6 +44,9 @@ L_TAU = "0.216"  # the free rod's persistence at epsilon = 0.7 (docs/data/noise/
 # A block whose inputs do not exist yet prints one of these, and is shown as not begun.
 NOT_YET = [r"^\w+: no runs", r"need at least \d+ measured thresholds", r"^thetac_fit_rows: no rows",
            r"needs at least two angles"]
+# A fit that the data do not pin (thetac-predict fit's refusals) is shown as such, not as a crash:
+# with few thresholds it is a state of the data, as NOT_YET is.
+FIT_FAILED = [r"the fit did not converge", r"ran off to", r"do not constrain"]
 
 
 def started(dirs):
@@ -175,10 +178,11 @@ def render(name, table):
         return "_No run of this sweep has finished yet._"
     cmd, with_stderr, *keep = block
     p = subprocess.run(cmd, capture_output=True, text=True)
-    if p.returncode != 0 and any(re.search(pat, p.stderr, re.M) for pat in NOT_YET):
-        if keep and os.path.exists(keep[0]):
-            os.remove(keep[0])  # an earlier state's table is not this one's
-        return "_Not yet: " + p.stderr.strip().splitlines()[-1] + "_"
+    for label, pats in (("Not yet", NOT_YET), ("Fit failed", FIT_FAILED)):
+        if p.returncode != 0 and any(re.search(pat, p.stderr, re.M) for pat in pats):
+            if keep and os.path.exists(keep[0]):
+                os.remove(keep[0])  # an earlier state's table is not this one's
+            return f"_{label}: " + p.stderr.strip().splitlines()[-1] + "_"
     if p.returncode != 0:
         sys.exit(f"fill_tables: {name}: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr}")
     if keep:

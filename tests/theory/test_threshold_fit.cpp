@@ -182,3 +182,17 @@ TEST(ThresholdFit, FlatThresholdsDoNotPassForAnExponent) {
   // With alpha fixed the same data still give a D_eff.
   EXPECT_GT(fit_thresholds(d, Params{}, false, {}).deff, 0.0);
 }
+
+TEST(ThresholdFit, FindsASmallAlphaFarFromTheStart) {
+  // Thresholds that rise steeply with phi (alpha = 0.5): from the default start
+  // (alpha = 2) the first Gauss-Newton step overshoots to alpha < -1, outside the
+  // model. The fit must still walk to the optimum rather than stall at the start.
+  const double deff = 1e-3, alpha = 0.5, sigma = 0.5;
+  for (unsigned long seed = 1; seed <= 5; ++seed) {
+    std::istringstream in(synthetic("phi", {0.05, 0.076, 0.08, 0.13}, deff, alpha, sigma, seed));
+    const FitResult f = fit_thresholds(read_thresholds(in), Params{}, true, {});
+    EXPECT_NEAR(f.alpha, alpha, 5 * f.alpha_err) << seed;
+    EXPECT_NEAR(f.deff, deff, 5 * f.deff_err) << seed;
+    EXPECT_GT(f.alpha, -1.0) << seed;
+  }
+}
