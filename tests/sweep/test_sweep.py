@@ -274,6 +274,33 @@ class ShardsMerge(unittest.TestCase):
             self.assertEqual(p.returncode, 2)
             self.assertIn("--checkpoint-every", p.stderr)
 
+    def test_flags_name_each_runs_own_input(self):
+        with tempfile.TemporaryDirectory() as d:
+            # One placement file per run, told apart by its rod count.
+            count = {("40", "1"): 2, ("40", "2"): 3, ("100", "1"): 4, ("100", "2"): 5}
+            for (theta, seed), n in count.items():
+                with open(os.path.join(d, f"theta={theta},seed={seed}.csv"), "w") as f:
+                    f.write("species,x,y,angle\n" + "".join(f"A,1.0,{1.0 + k},0\n" for k in range(n)))
+            base = ["--grid", "trap.theta=40,100", "--seeds", "2", "--binary", BINARY, "--quiet",
+                    "--workdir", os.path.join(d, "w"), "--out", os.path.join(d, "o.csv")]
+            template = os.path.join(d, "theta={trap.theta},seed={seed}.csv")
+            p = run(SWEEP, *base, "--", "--duration", "1", "--dt", "0.02", "--placement", "file",
+                    "--placement-file", template)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            got = {(r["trap.theta"], r["seed"]): int(r["rods"]) for r in rows(os.path.join(d, "o.csv"))}
+            self.assertEqual(got, count)
+            # Recorded as written, so the same sweep again reuses its runs.
+            with open(os.path.join(d, "w", "flags.txt")) as f:
+                self.assertIn("placement-file=" + template, f.read())
+            # A name that is neither a grid key nor seed is refused before anything runs.
+            p = run(SWEEP, *base, "--", "--duration", "1", "--placement-file", "{tau}.csv")
+            self.assertEqual(p.returncode, 2)
+            self.assertIn("{tau}, which is neither a --grid key (trap.theta) nor seed", p.stderr)
+            # Without --duration the scene's own cannot be read through a template.
+            p = run(SWEEP, *base, "--", "--placement", "file", "--placement-file", template)
+            self.assertEqual(p.returncode, 2)
+            self.assertIn("give --duration", p.stderr)
+
     def test_status_counts_what_is_finished_and_left(self):
         with tempfile.TemporaryDirectory() as d:
             work = os.path.join(d, "w")
