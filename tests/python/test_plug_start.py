@@ -1,0 +1,92 @@
+"""bench/experiments/plug_start.py: a filled trap carried into another box.
+The plug keeps its poses relative to the trap, the bulk keeps clear of it,
+the rod count is the target's, and abrods starts from the file with the plug
+in the trap."""
+import csv
+import math
+import os
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import abrods
+
+SOURCE = os.environ.get("ABRODS_SOURCE", ".")
+sys.path.insert(0, os.path.join(SOURCE, "bench", "experiments"))
+import plug_start  # noqa: E402
+import trap_packing  # noqa: E402
+
+BINARY = os.environ.get("ABRODS_BIN", os.path.join(SOURCE, "build", "src", "abrods"))
+KEYS = {"trap_theta": 80, "count": 60, "tau": "inf", "v": 0}
+
+
+@pytest.fixture
+def source(tmp_path):
+    """A checkpoint whose first 12 rods sit in its trap, in two rows along the axis."""
+    sim = abrods.Simulation(abrods.Scene(box_side=8.685, **KEYS))
+    t = sim.trap
+    pos, ang = np.array(sim.positions), np.array(sim.angles)
+    axis = np.array(t["axis"])
+    side = np.array([-axis[1], axis[0]])
+    heading = math.atan2(axis[1], axis[0])
+    for k in range(12):
+        pos[k] = np.array(t["apex"]) + (1.2 + 0.4 * (k // 2)) * axis + (0.15 if k % 2 else -0.15) * side
+        ang[k] = heading + math.pi + 0.01 * k  # pointed end toward the apex
+    sim.positions, sim.angles = pos, ang
+    path = str(tmp_path / "source.ckpt")
+    sim.checkpoint(path)
+    return abrods.resume(path), path
+
+
+def relative(t, p):
+    axis = np.array(t["axis"])
+    d = np.asarray(p) - np.array(t["apex"])
+    return np.array([np.dot(d, axis), axis[0] * d[1] - axis[1] * d[0]])
+
+
+def test_the_plug_keeps_its_poses_and_the_bulk_keeps_clear(source):
+    src, _ = source
+    target = abrods.Simulation(abrods.Scene(box_side=12.285, seed=5, **KEYS))
+    rows, plug = plug_start.plug_placement(src, target, margin=0.9)
+    assert plug == 12
+    assert len(rows) == target.rod_count
+    ts, tt = src.trap, target.trap
+    turn = math.atan2(tt["axis"][1], tt["axis"][0]) - math.atan2(ts["axis"][1], ts["axis"][0])
+    for k in range(12):
+        p = (float(rows[k]["x"]), float(rows[k]["y"]))
+        assert relative(tt, p) == pytest.approx(relative(ts, src.positions[k]), abs=1e-7)
+        d = math.remainder(float(rows[k]["angle"]) - src.angles[k] - turn, 2 * math.pi)
+        assert d == pytest.approx(0.0, abs=1e-7)
+    tri = trap_packing.trap_triangle(tt)
+    for r in rows[12:]:
+        assert plug_start.distance_to_triangle(np.array([float(r["x"]), float(r["y"])]), tri) >= 0.9
+
+
+def test_another_trap_or_too_large_a_margin_is_refused(source):
+    src, _ = source
+    other = abrods.Simulation(abrods.Scene(box_side=12.285, **dict(KEYS, trap_theta=100)))
+    with pytest.raises(ValueError, match="differs from the target's in half_angle"):
+        plug_start.plug_placement(src, other, margin=0.9)
+    target = abrods.Simulation(abrods.Scene(box_side=12.285, **KEYS))
+    with pytest.raises(ValueError, match="give a smaller --margin"):
+        plug_start.plug_placement(src, target, margin=6.0)
+
+
+def test_abrods_starts_with_the_plug_in_its_trap(source, tmp_path):
+    _, ckpt = source
+    out, series = tmp_path / "plug.csv", tmp_path / "ts.csv"
+    keys = [f"{k}={v}" for k, v in dict(KEYS, box_side=12.285).items()]
+    p = subprocess.run([sys.executable, os.path.join(SOURCE, "bench", "experiments", "plug_start.py"),
+                        ckpt, *keys, "--out", str(out)], capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    assert "12 of 60 rods in the trap" in p.stdout
+    p = subprocess.run([BINARY, "--quiet", "--box.side", "12.285", "--trap.theta", "80", "--tau", "inf",
+                        "--v", "0", "--placement", "file", "--placement-file", str(out), "--duration", "1",
+                        "--output.sample-every", "0.5", "--output.timeseries", str(series)],
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    with open(series) as f:
+        first = next(csv.DictReader(f))
+    assert int(first["n_trap_A[rods]"]) == 12
