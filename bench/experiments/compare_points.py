@@ -52,17 +52,19 @@ def main():
     ap.add_argument("--window", nargs=2, type=float, metavar=("T0", "T1"), required=True,
                     help="the time window (s] of each run to average")
     ap.add_argument("--other-window", nargs=2, type=float, metavar=("T0", "T1"),
-                    help="average the other sweep over this window instead; both sweeps then "
-                         "keep only runs with samples in both windows (give one workdir twice "
-                         "to compare a run's early and late eta, seed by seed)")
+                    help="average the other sweep over this window instead (runs of other "
+                         "lengths: each sweep over its own last third); one workdir given twice "
+                         "keeps only runs with samples in both windows, to compare each run's "
+                         "early and late eta, seed by seed")
     ap.add_argument("--column", default="eta[1]")
     a = ap.parse_args()
     only = only_values(a.only, "compare_points")
     t0, t1 = a.window
     w2 = tuple(a.other_window) if a.other_window else (t0, t1)
-    need = w2 if a.other_window else None
-    ref = runs_of(a.reference, only, t0, t1, a.column, need)
-    oth = runs_of(a.other, only, *w2, a.column, (t0, t1) if a.other_window else None)
+    # Seed by seed only within one workdir: two sweeps' runs may differ in length.
+    paired = bool(a.other_window) and os.path.realpath(a.reference) == os.path.realpath(a.other)
+    ref = runs_of(a.reference, only, t0, t1, a.column, w2 if paired else None)
+    oth = runs_of(a.other, only, *w2, a.column, (t0, t1) if paired else None)
     common = sorted(set(ref) & set(oth), key=lambda k: [(n, float(v)) for n, v in k])
     if not common:
         print("compare_points: no point is in both sweeps yet", file=sys.stderr)

@@ -40,6 +40,11 @@ I2_BELOW = [f"{STRONG[0]}/epsilon=0.7,trap.theta={t},seed={s}.csv" for t in (60,
 L_DIRS = {"box": [f"{SW}/thetac_box12.285_19l.d", f"{SW}/thetac_box17.55_19l.d"],
           "fill": [f"{SW}/thetac_fill_19l.d"], "mu": [f"{SW}/thetac_mu_19l.d"]}
 L_PARAM = {"box": "box.side", "fill": "fill", "mu": "contact.rod-trap-friction"}
+# The box family from a full trap (l_plug_start.sh, 2700 s), by box side: its workdir, and the
+# family's runs from empty with their length (2700 s x the box's area / the paper's).
+L_PLUG = {side: (f"{SW}/thetac_box{side}_plug_19l.d", f"{SW}/thetac_box{side}_19l.d",
+                 round(2700 * (float(side) / 8.685) ** 2)) for side in ("12.285", "17.55")}
+L_PLUG_END = 2700
 L_TAU = "0.216"  # the free rod's persistence at epsilon = 0.7 (docs/data/noise/kick_mapping.csv)
 # A block whose inputs do not exist yet prints one of these, and is shown as not begun.
 NOT_YET = [r"^\w+: no runs", r"need at least \d+ measured thresholds", r"^thetac_fit_rows: no rows",
@@ -70,7 +75,8 @@ def blocks(out):
     a file its output is also kept in (a table a figure draws); the CSVs the
     commands write (and the ones later blocks read back) go to `out`: the
     committed docs/data/sweeps, or a scratch directory for --check."""
-    L_STARTED = started([d for dirs in L_DIRS.values() for d in dirs])
+    L_STARTED = started([d for dirs in L_DIRS.values() for d in dirs] + [p for p, _, _ in L_PLUG.values()])
+    plugs = started([p for p, _, _ in L_PLUG.values()])
     # (l)'s fits: abrods-thetac's bounds are 95 % intervals.
     l_fit = ["build/theory/thetac-predict", "fit", "--csv", f"{out}/thetac_fit_rows.csv", "--tau", L_TAU,
              "--v", "0.34", "--level", "0.95"]
@@ -138,6 +144,14 @@ def blocks(out):
         "LBTABLE": l_table("box", out),
         "LFTABLE": l_table("fill", out),
         "LMTABLE": l_table("mu", out),
+        "LPTABLE": (["scripts/abrods-thetac", *(f for d in plugs for f in runs(d)), "--param", "box.side",
+                     "--skip-short-groups"], True) if plugs else None,
+        # Each side's runs from empty against its runs from full, each over its last third.
+        **{f"LPX{side.split('.')[0]}TABLE": ([PY, f"{EXP}/compare_points.py", empty, full, "--window",
+                                               str(round(end * 2 / 3)), str(end), "--other-window",
+                                               str(L_PLUG_END * 2 // 3), str(L_PLUG_END)], False)
+           if os.path.isdir(full) and os.path.isdir(empty) else None
+           for side, (full, empty, end) in L_PLUG.items()},
         "LETABLE": ([PY, f"{EXP}/plug_events.py", *L_STARTED], True) if L_STARTED else None,
         "LSTABLE": ([PY, f"{EXP}/stationarity.py", *L_STARTED, "--out", f"{out}/thetac_l_stationarity.csv",
                      "--by-point", f"{out}/thetac_l_stationarity_points.csv"], True) if L_STARTED else None,

@@ -16,8 +16,12 @@
 #      runs: their rows are compared with kick_friction_strong_19l.csv);
 #   2. one placement per point and seed (plugs_box<side>_19l/, committed, so
 #      the runs can be made again without the checkpoints);
-#   3. the runs, as the box family's (length scaled with the box's area).
-# SIDES (default 12.285), THETAS (default 80,100,120) pick the points.
+#   3. the runs, with the box family's flags and seeds, DURATION long (2700 s
+#      unless given): a full trap need not fill, only empty, and above
+#      theta_c the paper's box empties a plug within minutes (escapes per
+#      filled hour, LETABLE). A longer DURATION extends the runs from their
+#      end checkpoints.
+# SIDES (default 12.285 17.55), THETAS (default 80,100,120) pick the points.
 # Resumable; shard k holds seed k+1 of every point.
 source "$(dirname "$0")/common.sh"
 cd "$ROOT"  # the placement template is recorded in the workdir: a path relative to the tree
@@ -27,7 +31,7 @@ sharded_sweep plug_sources_19l 4 --timeseries --checkpoint-every 300 --keep-chec
   --grid epsilon=0.7 --grid "trap.theta=$thetas" --seeds 4 -- --tau inf --kick-persistence friction \
   --duration 2700 --output.sample-every 2 --output.average-last 0.3333333333 --output.overlaps true
 noise=(--tau inf --kick-persistence friction --epsilon 0.7)
-for side in ${SIDES:-12.285}; do
+for side in ${SIDES:-12.285 17.55}; do
   plugs="$data/plugs_box${side}_19l"
   if [ -z "${STATUS:-}" ]; then
     mkdir -p "$plugs"
@@ -40,9 +44,8 @@ for side in ${SIDES:-12.285}; do
       done
     done
   fi
-  duration=$(awk -v s="$side" 'BEGIN { printf "%d", 2700 * (s / 8.685)^2 + 0.5 }')
   sharded_sweep "thetac_box${side}_plug_19l" 4 --timeseries --checkpoint-every 300 --keep-checkpoints \
     --grid "trap.theta=$thetas" --grid "box.side=$side" --seeds 4 \
-    -- --duration "$duration" --output.sample-every 2 --output.average-last 0.3333333333 "${noise[@]}" \
+    -- --duration "${DURATION:-2700}" --output.sample-every 2 --output.average-last 0.3333333333 "${noise[@]}" \
     --placement file --placement-file "$plugs/theta={trap.theta},seed={seed}.csv"
 done

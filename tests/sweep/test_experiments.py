@@ -179,6 +179,12 @@ class ComparePoints(unittest.TestCase):
                        "1000", "1800")
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("| trap.theta=100 | 0.420 ± 0.006 (3) | 0.920 ± 0.006 (3) | +0.500 | no", p.stdout)
+            # Two sweeps of other lengths, each over its own window: b's 900 s runs are
+            # not dropped for having no samples in a's later window.
+            p = script("compare_points.py", a, b, "--window", "1000", "1800", "--other-window",
+                       "600", "900")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("| trap.theta=100 | 0.920 ± 0.006 (3) | 0.420 ± 0.006 (3) | -0.500 | no", p.stdout)
             # --only keeps the points asked for, and refuses what is not KEY=V1,V2 (the
             # check stationarity.only_values shares with relaxation.py and overlap_tails.py).
             p = script("compare_points.py", a, b, "--window", "600", "900", "--only", "trap.theta=120,130")
