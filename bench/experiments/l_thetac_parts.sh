@@ -28,7 +28,8 @@
 # moves it by a factor ~0.6-0.7, hence the wide angle range. Fit D_eff and
 # alpha to all families at once: bench/experiments/thetac_fit_rows.py turns
 # the tables into rows with phi at each threshold, then `thetac-predict fit
-# --fit-alpha`. FAMILIES (default "box fill mu v") picks the families to run.
+# --fit-alpha`. FAMILIES (default "box fill mu v") picks the families to run,
+# SIDES (e.g. "12.285") the box family's sides.
 # Resumable; shard k holds seed k+1 of every point.
 # The box, fill and friction families each pass through the paper's box at
 # fill 1.2 and friction 0.03: at the default NOISE, DURATION and THETAS that
@@ -66,6 +67,7 @@ for family in ${FAMILIES:-box fill mu v}; do
     box)
       sides=(8.685 12.285 17.55)
       [ -z "$reuse" ] || sides=(12.285 17.55)
+      [ -z "${SIDES:-}" ] || read -r -a sides <<< "$SIDES"
       for side in "${sides[@]}"; do
         sharded_sweep "thetac_box${side}_19l" 4 "${common[@]}" --grid "box.side=$side" \
           -- --duration "$(scaled "$(awk -v s="$side" 'BEGIN { print (s / 8.685)^2 }')")" "${out[@]}"
