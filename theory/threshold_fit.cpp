@@ -156,8 +156,12 @@ double model_thetac_deg(const Params& p, const ThresholdPoint& pt, const NoiseMo
 
 namespace {
 
-// Beyond this the exponent is no longer the theory's (2 with dislocations, 3 without).
+// Beyond these the exponent is no longer the theory's (2 with dislocations, 3 without).
+// Below the lower one theta_c would scale as the supply to a power above 10; near
+// alpha = -1 the fit's sigma(alpha) = (1 + alpha) sigma(ln(1 + alpha)) shrinks to nothing,
+// so a fit heading there must not pass for a sharp measurement.
 constexpr double kMaxFittedAlpha = 20.0;
+constexpr double kMinFittedAlpha = -0.9;
 
 struct FitData {
   const ThresholdData* data;
@@ -253,6 +257,10 @@ FitResult fit_thresholds(const ThresholdData& data, const Params& p, bool fit_al
         "alpha ran off to " + std::to_string(r.alpha) +
         ": the thresholds do not constrain alpha (theta_c hardly changes with " + data.param_name +
         "); fix it with --alpha");
+  if (fit_alpha && !(r.alpha > kMinFittedAlpha))
+    throw std::runtime_error("alpha ran off to " + std::to_string(r.alpha) +
+                             ": theta_c changes with " + data.param_name +
+                             " far faster than the theory allows; fix it with --alpha");
   if (!(r.deff > 0.0 && std::isfinite(r.deff) && std::isfinite(r.deff_err)))
     throw std::runtime_error("D_eff ran off to " + std::to_string(r.deff) +
                              ": the thresholds do not constrain it");

@@ -40,11 +40,10 @@ I2_BELOW = [f"{STRONG[0]}/epsilon=0.7,trap.theta={t},seed={s}.csv" for t in (60,
 L_DIRS = {"box": [f"{SW}/thetac_box12.285_19l.d", f"{SW}/thetac_box17.55_19l.d"],
           "fill": [f"{SW}/thetac_fill_19l.d"], "mu": [f"{SW}/thetac_mu_19l.d"]}
 L_PARAM = {"box": "box.side", "fill": "fill", "mu": "contact.rod-trap-friction"}
-# The box family from a full trap (l_plug_start.sh, 2700 s), by box side: its workdir, and the
-# family's runs from empty with their length (2700 s x the box's area / the paper's).
-L_PLUG = {side: (f"{SW}/thetac_box{side}_plug_19l.d", f"{SW}/thetac_box{side}_19l.d",
-                 round(2700 * (float(side) / 8.685) ** 2)) for side in ("12.285", "17.55")}
-L_PLUG_END = 2700
+# The box family from a full trap (l_plug_start.sh), by box side: its workdir and the family's
+# runs from empty.
+L_PLUG = {side: (f"{SW}/thetac_box{side}_plug_19l.d", f"{SW}/thetac_box{side}_19l.d")
+          for side in ("12.285", "17.55")}
 L_TAU = "0.216"  # the free rod's persistence at epsilon = 0.7 (docs/data/noise/kick_mapping.csv)
 # A block whose inputs do not exist yet prints one of these, and is shown as not begun.
 NOT_YET = [r"^\w+: no runs", r"need at least \d+ measured thresholds", r"^thetac_fit_rows: no rows",
@@ -65,6 +64,24 @@ def l_table(family, out):
              L_PARAM[family], "--skip-short-groups"], True, f"{out}/thetac_{family}_19l_table.csv")
 
 
+def run_length(workdir):
+    """The longest of a workdir's finished runs (s), from their summaries."""
+    def length(path):
+        with open(path) as f:
+            return float(next(csv.DictReader(f))["time_s"])
+    return max(length(f) for f in runs(workdir))
+
+
+def last_third(workdir):
+    end = run_length(workdir)
+    return [f"{end * 2 / 3:g}", f"{end:g}"]
+
+
+def both_sides(full, empty):
+    """Whether the runs from full and from empty both have finished runs."""
+    return all(os.path.isdir(d) and runs(d) for d in (full, empty))
+
+
 def runs(workdir):
     """A workdir's per-run summaries (NAME.csv), which abrods-thetac pools."""
     return sorted(glob.glob(f"{workdir}/*.csv"))
@@ -75,8 +92,8 @@ def blocks(out):
     a file its output is also kept in (a table a figure draws); the CSVs the
     commands write (and the ones later blocks read back) go to `out`: the
     committed docs/data/sweeps, or a scratch directory for --check."""
-    L_STARTED = started([d for dirs in L_DIRS.values() for d in dirs] + [p for p, _, _ in L_PLUG.values()])
-    plugs = started([p for p, _, _ in L_PLUG.values()])
+    L_STARTED = started([d for dirs in L_DIRS.values() for d in dirs] + [p for p, _ in L_PLUG.values()])
+    plugs = started([p for p, _ in L_PLUG.values()])
     # (l)'s fits: abrods-thetac's bounds are 95 % intervals.
     l_fit = ["build/theory/thetac-predict", "fit", "--csv", f"{out}/thetac_fit_rows.csv", "--tau", L_TAU,
              "--v", "0.34", "--level", "0.95"]
@@ -146,12 +163,12 @@ def blocks(out):
         "LMTABLE": l_table("mu", out),
         "LPTABLE": (["scripts/abrods-thetac", *(f for d in plugs for f in runs(d)), "--param", "box.side",
                      "--skip-short-groups"], True) if plugs else None,
-        # Each side's runs from empty against its runs from full, each over its last third.
+        # Each side's runs from empty against its runs from full, each over the last third of
+        # its runs' length (runs extended since are read at their new length).
         **{f"LPX{side.split('.')[0]}TABLE": ([PY, f"{EXP}/compare_points.py", empty, full, "--window",
-                                               str(round(end * 2 / 3)), str(end), "--other-window",
-                                               str(L_PLUG_END * 2 // 3), str(L_PLUG_END)], False)
-           if os.path.isdir(full) and os.path.isdir(empty) else None
-           for side, (full, empty, end) in L_PLUG.items()},
+                                               *last_third(empty), "--other-window", *last_third(full)],
+                                              False) if both_sides(full, empty) else None
+           for side, (full, empty) in L_PLUG.items()},
         "LETABLE": ([PY, f"{EXP}/plug_events.py", *L_STARTED], True) if L_STARTED else None,
         "LSTABLE": ([PY, f"{EXP}/stationarity.py", *L_STARTED, "--out", f"{out}/thetac_l_stationarity.csv",
                      "--by-point", f"{out}/thetac_l_stationarity_points.csv"], True) if L_STARTED else None,
@@ -192,7 +209,8 @@ def render(name, table):
         return "_No run of this sweep has finished yet._"
     cmd, with_stderr, *keep = block
     p = subprocess.run(cmd, capture_output=True, text=True)
-    for label, pats in (("Not yet", NOT_YET), ("Fit failed", FIT_FAILED)):
+    fit = os.path.basename(cmd[0]) == "thetac-predict"  # only the fit's refusals are "Fit failed"
+    for label, pats in (("Not yet", NOT_YET), ("Fit failed", FIT_FAILED if fit else [])):
         if p.returncode != 0 and any(re.search(pat, p.stderr, re.M) for pat in pats):
             if keep and os.path.exists(keep[0]):
                 os.remove(keep[0])  # an earlier state's table is not this one's
@@ -235,7 +253,10 @@ def main():
             print("fill_tables: docs/experiments.md differs from its commands' output", file=sys.stderr)
             return 1
         return 0
-    for cmd in FIGURES:
+    # The box family from both sides, once its runs from full exist.
+    both = [[PY, f"{EXP}/relaxation.py", empty, full, "--plot", f"docs/figures/eta_t_box{side}_both_sides.png"]
+            for side, (full, empty) in L_PLUG.items() if both_sides(full, empty)]
+    for cmd in FIGURES + both:
         p = subprocess.run(cmd, capture_output=True, text=True)
         if p.returncode != 0:
             sys.exit(f"fill_tables: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr}")

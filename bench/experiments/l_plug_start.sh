@@ -21,11 +21,15 @@
 #      theta_c the paper's box empties a plug within minutes (escapes per
 #      filled hour, LETABLE). A longer DURATION extends the runs from their
 #      end checkpoints.
-# SIDES (default 12.285 17.55), THETAS (default 80,100,120) pick the points.
+# SIDES (default 12.285 17.55), THETAS (a comma list, default 80,100,120) pick the points.
 # Resumable; shard k holds seed k+1 of every point.
 source "$(dirname "$0")/common.sh"
 cd "$ROOT"  # the placement template is recorded in the workdir: a path relative to the tree
 thetas="${THETAS:-80,100,120}"
+case $thetas in
+  *:*) echo "l_plug_start.sh: THETAS=$thetas: give a comma list of angles (one placement each)" >&2
+       exit 2 ;;
+esac
 data=docs/data/sweeps
 sharded_sweep plug_sources_19l 4 --timeseries --checkpoint-every 300 --keep-checkpoints \
   --grid epsilon=0.7 --grid "trap.theta=$thetas" --seeds 4 -- --tau inf --kick-persistence friction \

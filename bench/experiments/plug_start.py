@@ -30,18 +30,18 @@ import sys
 import numpy as np
 
 from csv_out import write_rows
-from trap_packing import trap_triangle
+from trap_packing import inward_normal, trap_triangle
 
 
 def frame(t):
-    """The trap's apex and the rotation taking its axis to +x."""
+    """The trap's apex and its axis' angle from +x."""
     ax = np.array(t["axis"])
     return np.array(t["apex"]), math.atan2(ax[1], ax[0])
 
 
 def in_triangle(p, tri):
-    s = [np.cross(tri[(i + 1) % 3] - tri[i], p - tri[i]) for i in range(3)]
-    return all(x >= 0 for x in s) or all(x <= 0 for x in s)
+    """p inside the counter-clockwise triangle tri (trap_triangle's)."""
+    return all(np.dot(inward_normal(tri[i], tri[(i + 1) % 3]), p - tri[i]) >= 0 for i in range(3))
 
 
 def distance_to_triangle(p, tri):

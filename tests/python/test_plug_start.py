@@ -64,6 +64,42 @@ def test_the_plug_keeps_its_poses_and_the_bulk_keeps_clear(source):
         assert plug_start.distance_to_triangle(np.array([float(r["x"]), float(r["y"])]), tri) >= 0.9
 
 
+class Posed:
+    """What plug_placement reads of a simulation, posed by hand: a trap with any
+    apex and axis (abrods' traps all open along +x), two species."""
+
+    def __init__(self, apex, heading, positions, angles, species):
+        self.trap = {"apex": apex, "axis": (math.cos(heading), math.sin(heading)),
+                     "half_angle": math.radians(40), "arm": 4.5, "area": 10.0}
+        self.positions, self.angles = np.array(positions, float), np.array(angles, float)
+        self.species = np.array(species)
+        self.species_names = ["A", "B"]
+        self.rod_count = len(species)
+
+
+def test_a_plug_turned_and_moved_with_its_trap_keeps_its_poses_and_species():
+    # Source trap at (1, 2) opening along 30 deg; target at (5, 5) along 120 deg.
+    s_head, t_head = math.radians(30), math.radians(120)
+    along = [(1.0, 0.2), (2.0, -0.3), (3.0, 0.0)]
+    src_pos = [(1 + a * math.cos(s_head) - b * math.sin(s_head), 2 + a * math.sin(s_head) + b * math.cos(s_head))
+               for a, b in along] + [(9.0, 9.0)]
+    src = Posed((1.0, 2.0), s_head, src_pos, [0.1, 0.2, 0.3, 0.4], [0, 1, 0, 1])
+    # The target's own placement: two A and two B far from its trap, one B near it.
+    tgt = Posed((5.0, 5.0), t_head, [(20, 20), (21, 20), (5.1, 5.5), (22, 20), (23, 20)],
+                [0, 0, 0, 0, 0], [0, 0, 1, 1, 1])
+    rows, plug = plug_start.plug_placement(src, tgt, margin=0.5)
+    assert plug == 3
+    turn = t_head - s_head
+    for (a, b), r in zip(along, rows):
+        want = (5 + a * math.cos(t_head) - b * math.sin(t_head), 5 + a * math.sin(t_head) + b * math.cos(t_head))
+        assert (float(r["x"]), float(r["y"])) == pytest.approx(want, abs=1e-7)
+    assert [float(r["angle"]) for r in rows[:3]] == pytest.approx([0.1 + turn, 0.2 + turn, 0.3 + turn], abs=1e-7)
+    # The plug took two A and one B; the bulk makes up the target's 2 A and 3 B from
+    # its own rods clear of the trap: the B at (5.1, 5.5) is inside it and left out.
+    assert [r["species"] for r in rows] == ["A", "B", "A", "B", "B"]
+    assert [(float(r["x"]), float(r["y"])) for r in rows[3:]] == [(22, 20), (23, 20)]
+
+
 def test_another_trap_or_too_large_a_margin_is_refused(source):
     src, _ = source
     other = abrods.Simulation(abrods.Scene(box_side=12.285, **dict(KEYS, trap_theta=100)))

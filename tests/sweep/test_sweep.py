@@ -292,6 +292,11 @@ class ShardsMerge(unittest.TestCase):
             # Recorded as written, so the same sweep again reuses its runs.
             with open(os.path.join(d, "w", "flags.txt")) as f:
                 self.assertIn("placement-file=" + template, f.read())
+            # A dry run lists each run's flags filled in.
+            p = run(SWEEP, *base, "--dry-run", "--", "--duration", "1", "--placement-file", template)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("--trap.theta 100 --seed 2 --duration 1 --placement-file "
+                          + os.path.join(d, "theta=100,seed=2.csv"), p.stdout)
             # A name that is neither a grid key nor seed is refused before anything runs.
             p = run(SWEEP, *base, "--", "--duration", "1", "--placement-file", "{tau}.csv")
             self.assertEqual(p.returncode, 2)

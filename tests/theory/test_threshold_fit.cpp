@@ -192,7 +192,21 @@ TEST(ThresholdFit, FindsASmallAlphaFarFromTheStart) {
     std::istringstream in(synthetic("phi", {0.05, 0.076, 0.08, 0.13}, deff, alpha, sigma, seed));
     const FitResult f = fit_thresholds(read_thresholds(in), Params{}, true, {});
     EXPECT_NEAR(f.alpha, alpha, 5 * f.alpha_err) << seed;
+    EXPECT_NEAR(f.alpha, alpha, 0.3) << seed;  // a fit stalled at the start would be 2
     EXPECT_NEAR(f.deff, deff, 5 * f.deff_err) << seed;
-    EXPECT_GT(f.alpha, -1.0) << seed;
+    EXPECT_GT(f.iterations, 1) << seed;
+  }
+}
+
+TEST(ThresholdFit, AnExponentNearMinusOneIsRefused) {
+  // theta_c ~ phi^20 (alpha = -0.95): sigma(alpha) shrinks with 1 + alpha, so the fit
+  // would look sharp; it is no exponent of the theory, and is refused as run off.
+  std::istringstream in(synthetic("phi", {0.1, 0.1005, 0.101, 0.1015}, 1.8e-3, -0.95, 0.5, 1));
+  try {
+    fit_thresholds(read_thresholds(in), Params{}, true, {});
+    FAIL() << "alpha near -1 was reported";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("far faster than the theory allows"), std::string::npos)
+        << e.what();
   }
 }
