@@ -41,9 +41,9 @@ L_DIRS = {"box": [f"{SW}/thetac_box12.285_19l.d", f"{SW}/thetac_box17.55_19l.d"]
           "fill": [f"{SW}/thetac_fill_19l.d"], "mu": [f"{SW}/thetac_mu_19l.d"]}
 L_PARAM = {"box": "box.side", "fill": "fill", "mu": "contact.rod-trap-friction"}
 # The box family from a full trap (l_plug_start.sh), by box side: its workdir and the family's
-# runs from empty.
-L_PLUG = {side: (f"{SW}/thetac_box{side}_plug_19l.d", f"{SW}/thetac_box{side}_19l.d")
-          for side in ("12.285", "17.55")}
+# runs from empty (the paper's box has them under other keys, (i2) and (i3): none to pair).
+L_PLUG = {side: (f"{SW}/thetac_box{side}_plug_19l.d", f"{SW}/thetac_box{side}_19l.d" if side != "8.685" else None)
+          for side in ("8.685", "12.285", "17.55")}
 L_TAU = "0.216"  # the free rod's persistence at epsilon = 0.7 (docs/data/noise/kick_mapping.csv)
 # A block whose inputs do not exist yet prints one of these, and is shown as not begun.
 NOT_YET = [r"^\w+: no runs", r"need at least \d+ measured thresholds", r"^thetac_fit_rows: no rows",
@@ -79,7 +79,7 @@ def last_third(workdir):
 
 def both_sides(full, empty):
     """Whether the runs from full and from empty both have finished runs."""
-    return all(os.path.isdir(d) and runs(d) for d in (full, empty))
+    return all(d and os.path.isdir(d) and runs(d) for d in (full, empty))
 
 
 def runs(workdir):
@@ -168,7 +168,7 @@ def blocks(out):
         **{f"LPX{side.split('.')[0]}TABLE": ([PY, f"{EXP}/compare_points.py", empty, full, "--window",
                                                *last_third(empty), "--other-window", *last_third(full)],
                                               False) if both_sides(full, empty) else None
-           for side, (full, empty) in L_PLUG.items()},
+           for side, (full, empty) in L_PLUG.items() if empty},
         "LETABLE": ([PY, f"{EXP}/plug_events.py", *L_STARTED], True) if L_STARTED else None,
         "LSTABLE": ([PY, f"{EXP}/stationarity.py", *L_STARTED, "--out", f"{out}/thetac_l_stationarity.csv",
                      "--by-point", f"{out}/thetac_l_stationarity_points.csv"], True) if L_STARTED else None,
