@@ -4,16 +4,20 @@
 # from an empty trap are still filling at their end (relaxation.py: T of
 # 3000-7000 s in the 12.285 cm box, longer than the runs), so an empty trap
 # at the end does not yet say the angle is above theta_c. Here the same
-# points start with the trap full: the plug of (i2)'s epsilon = 0.7 run at
-# the same angle and seed in the paper's box (filled at 80-120 deg, eta ~0.85;
-# the same rod count, as fill 1.2 fixes it by the trap), carried into the
-# larger box by plug_start.py, the bulk rods the target's own random
-# placement clear of the trap. Above theta_c a full trap empties; below it
-# stays full: with the runs from empty this brackets theta_c from both sides,
-# and where both end at the same eta the point is stationary.
-#   1. the sources: (i2)'s flags at epsilon = 0.7, 2700 s, end checkpoints
-#      kept (plug_sources_19l.d; with the a21c0cc build these are (i2)'s own
-#      runs: their rows are compared with kick_friction_strong_19l.csv);
+# points start with the trap full, carried from a filled run at the same
+# angle in the paper's box by plug_start.py (the bulk rods the target's own
+# random placement, clear of the trap). Above theta_c a full trap empties;
+# below it stays full: with the runs from empty this brackets theta_c from
+# both sides, and where both end at the same eta the point is stationary.
+#   1. the sources, made again here (their checkpoints are not kept):
+#      80-120 deg: (i2)'s epsilon = 0.7 runs, 2700 s, end checkpoints kept
+#        (plug_sources_19l.d; on the a21c0cc build these are (i2)'s own runs,
+#        row for row); fill 1.2 gives the same rod count in every box;
+#      140 deg: the paper's box fills there only with more rods: the fill 2.4
+#        run of seed 4 ((l)'s fill family: of its 4 seeds the one full from
+#        1200 s on, eta 0.84-0.96), its states at 1800, 2100, 2400 and 2700 s
+#        standing for seeds 1-4 (plug_sources_140_19l/; one run's states
+#        300 s apart, so less independent than four runs);
 #   2. one placement per point and seed (plugs_box<side>_19l/, committed, so
 #      the runs can be made again without the checkpoints);
 #   3. the runs, with the box family's flags and seeds, DURATION long (2700 s
@@ -21,19 +25,57 @@
 #      theta_c the paper's box empties a plug within minutes (escapes per
 #      filled hour, LETABLE). A longer DURATION extends the runs from their
 #      end checkpoints.
-# SIDES (default 12.285 17.55), THETAS (a comma list, default 80,100,120) pick the points.
+# SIDES (default 12.285 17.55; 8.685 is the paper's box) and THETAS (a comma
+# list of 80, 100, 120 and 140; all four unless given) pick the points.
 # Resumable; shard k holds seed k+1 of every point.
 source "$(dirname "$0")/common.sh"
 cd "$ROOT"  # the placement template is recorded in the workdir: a path relative to the tree
-thetas="${THETAS:-80,100,120}"
-case $thetas in
-  *:*) echo "l_plug_start.sh: THETAS=$thetas: give a comma list of angles (one placement each)" >&2
-       exit 2 ;;
-esac
+thetas="${THETAS:-80,100,120,140}"
 data=docs/data/sweeps
-sharded_sweep plug_sources_19l 4 --timeseries --checkpoint-every 300 --keep-checkpoints \
-  --grid epsilon=0.7 --grid "trap.theta=$thetas" --seeds 4 -- --tau inf --kick-persistence friction \
-  --duration 2700 --output.sample-every 2 --output.average-last 0.3333333333 --output.overlaps true
+i2_thetas=()
+for theta in ${thetas//,/ }; do
+  case $theta in
+    80 | 100 | 120) i2_thetas+=("$theta") ;;
+    140) ;;
+    *) echo "l_plug_start.sh: THETAS=$thetas: give a comma list of 80, 100, 120 and 140" \
+         "(the angles with a full trap to start from)" >&2
+       exit 2 ;;
+  esac
+done
+if [ ${#i2_thetas[@]} -gt 0 ]; then
+  sharded_sweep plug_sources_19l 4 --timeseries --checkpoint-every 300 --keep-checkpoints \
+    --grid epsilon=0.7 --grid "trap.theta=$(IFS=,; echo "${i2_thetas[*]}")" --seeds 4 -- --tau inf \
+    --kick-persistence friction --duration 2700 --output.sample-every 2 \
+    --output.average-last 0.3333333333 --output.overlaps true
+fi
+src140="$data/plug_sources_140_19l"
+# The fill family's flags (l_thetac_parts.sh) and checkpoint cadence, so that each state is
+# that run's: a resumed run continues exactly (docs/model.md "Checkpoints").
+if [[ ",$thetas," == *,140,* ]] && [ -z "${STATUS:-}" ] && [ ! -f "$src140/t2700.ckpt" ]; then
+  mkdir -p "$src140"
+  "$BINARY" --quiet --seed 4 --tau inf --kick-persistence friction --epsilon 0.7 \
+    --output.sample-every 2 --output.average-last 0.3333333333 --trap.theta 140 --fill 2.4 \
+    --duration 1800 --output.checkpoint "$src140/t1800.ckpt" --output.checkpoint-every 300 \
+    --output.timeseries ""
+  prev=1800
+  for t in 2100 2400 2700; do
+    cp "$src140/t$prev.ckpt" "$src140/t$t.ckpt"
+    # The series of the whole run, kept at its end only (the checkpoints carry it).
+    series=""
+    [ "$t" != 2700 ] || series="$src140/t2700.ts.csv"
+    "$BINARY" --quiet --resume "$src140/t$t.ckpt" --output.checkpoint "$src140/t$t.ckpt" --duration "$t" \
+      --output.timeseries "$series"
+    prev=$t
+  done
+fi
+# source THETA SEED: the checkpoint whose plug the run THETA, SEED starts from.
+source_of() {
+  if [ "$1" = 140 ]; then
+    echo "$src140/t$((1500 + 300 * $2)).ckpt"
+  else
+    echo "$data/plug_sources_19l.d/epsilon=0.7,trap.theta=$1,seed=$2.end.ckpt"
+  fi
+}
 noise=(--tau inf --kick-persistence friction --epsilon 0.7)
 for side in ${SIDES:-12.285 17.55}; do
   plugs="$data/plugs_box${side}_19l"
@@ -43,8 +85,7 @@ for side in ${SIDES:-12.285 17.55}; do
       for seed in 1 2 3 4; do
         f="$plugs/theta=$theta,seed=$seed.csv"
         [ -f "$f" ] || PYTHONPATH="$ROOT/build" $PY bench/experiments/plug_start.py \
-          "$data/plug_sources_19l.d/epsilon=0.7,trap.theta=$theta,seed=$seed.end.ckpt" \
-          box_side="$side" trap_theta="$theta" seed="$seed" --out "$f"
+          "$(source_of "$theta" "$seed")" box_side="$side" trap_theta="$theta" seed="$seed" --out "$f"
       done
     done
   fi
