@@ -30,18 +30,13 @@ import sys
 import numpy as np
 
 from csv_out import write_rows
-from trap_packing import inward_normal, trap_triangle
+from trap_packing import in_triangle, reach, trap_triangle
 
 
 def frame(t):
     """The trap's apex and its axis' angle from +x."""
     ax = np.array(t["axis"])
     return np.array(t["apex"]), math.atan2(ax[1], ax[0])
-
-
-def in_triangle(p, tri):
-    """p inside the counter-clockwise triangle tri (trap_triangle's)."""
-    return all(np.dot(inward_normal(tri[i], tri[(i + 1) % 3]), p - tri[i]) >= 0 for i in range(3))
 
 
 def distance_to_triangle(p, tri):
@@ -136,8 +131,7 @@ def main():
         target = abrods.Simulation(abrods.Scene(**dict(args.keys)))
         margin = args.margin
         if margin is None:
-            margin = 2 * max(max(float(np.max(np.hypot(*np.asarray(p).T))) for p in pieces) + rounding
-                             for pieces, rounding in target.rod_outlines)
+            margin = 2 * reach(target.rod_outlines)
         rows, plug = plug_placement(source, target, margin)
     except (ValueError, RuntimeError) as e:
         sys.exit(f"plug_start: {e}")

@@ -80,6 +80,12 @@ def placed(pieces, pos, angle):
     return [list(np.asarray(p) @ r.T + pos) for p in pieces]
 
 
+def reach(outlines):
+    """The farthest any rod of the species' outlines (sim.rod_outlines) reaches from its
+    centre: two rods whose centres are farther apart than twice this share nothing."""
+    return max(float(np.max(np.hypot(*np.vstack(pieces).T))) + rounding for pieces, rounding in outlines)
+
+
 def trap_triangle(t):
     ax = np.array(t["axis"])
     h = t["half_angle"]
@@ -89,6 +95,11 @@ def trap_triangle(t):
         return np.array([math.cos(a) * ax[0] - math.sin(a) * ax[1], math.sin(a) * ax[0] + math.cos(a) * ax[1]])
 
     return [apex, apex + t["arm"] * turned(-h), apex + t["arm"] * turned(h)]  # counter-clockwise
+
+
+def in_triangle(p, tri):
+    """p inside the counter-clockwise triangle tri (trap_triangle's)."""
+    return all(np.dot(inward_normal(tri[i], tri[(i + 1) % 3]), p - tri[i]) >= 0 for i in range(3))
 
 
 def covered_share(tri, rods, pixel):
@@ -139,7 +150,7 @@ def packing(sim, pixel=PIXEL):
                 piece = clip(piece, a, n)
             inner += area(piece)
         inside_all += inner
-        if all(np.dot(n, pos[i] - a) >= 0 for a, n in edges):
+        if in_triangle(pos[i], tri):
             counted.append(rod)
             centres.append(pos[i])
             counted_area += areas[species[i]]
@@ -147,10 +158,10 @@ def packing(sim, pixel=PIXEL):
     # Outlines are about the centroid (the rod's position): two rods farther apart
     # than the sum of their radii share nothing.
     centres = np.array(centres).reshape(-1, 2)
-    reach = 2 * max(np.max(np.hypot(*np.vstack(p).T)) for p, _ in outlines)
+    apart = 2 * reach(outlines)  # rounding is 0 here (refused above)
     shared = 0.0
     for i in range(len(counted)):
-        near = np.flatnonzero(np.hypot(*(centres[i + 1:] - centres[i]).T) < reach) + i + 1
+        near = np.flatnonzero(np.hypot(*(centres[i + 1:] - centres[i]).T) < apart) + i + 1
         for j in near:
             shared += sum(intersection(p, q) for p in counted[i] for q in counted[j])
     a_t = t["area"]
