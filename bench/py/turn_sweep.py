@@ -19,6 +19,7 @@ import csv
 import io
 import os
 import re
+import resource
 
 from common import median, run, say
 from report_util import load, table
@@ -44,12 +45,14 @@ def one(ctx, scene, sweep):
         flags = flags + ["--engine.part-substeps", part]
     ts = ctx.tmp(f"turn_sweep_{scene}_{sweep.replace(' ', '_')}.csv")
     ld = f"{os.getloadavg()[0]:.2f}"
-    c0 = os.times()
+    # getrusage, not os.times: os.times counts in clock ticks (10 ms), and a quick run of
+    # ~10 ms then reads 0 s of CPU.
+    c0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     text = run([ctx.bin("abrods"), "-q", *flags, "--duration", str(duration), "--engine.turn-sweep", limit,
                 "--output.overlaps", "true", "--output.sample-every", "1" if duration > 1 else "0.2",
                 "--output.timeseries", ts, "--threads", "1"], ctx.log)
-    c1 = os.times()
-    cpu = (c1.children_user + c1.children_system) - (c0.children_user + c0.children_system)
+    c1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (c1.ru_utime + c1.ru_stime) - (c0.ru_utime + c0.ru_stime)
     rows = list(csv.DictReader(io.StringIO(open(ts).read())))
     late = [r for r in rows if float(r["time[s]"]) >= duration / 3] or rows
     rods = int(text.split("abrods: ")[1].split(" rods")[0])
