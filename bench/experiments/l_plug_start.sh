@@ -27,6 +27,11 @@
 #      end checkpoints.
 # SIDES (default 12.285 17.55; 8.685 is the paper's box) and THETAS (a comma
 # list of 80, 100, 120 and 140; all four unless given) pick the points.
+# RADII (cm, default "inf": the whole plug) cuts each plug to its rods within
+# that distance of the apex (plug_start.py --radius), for the plug-size test:
+# does dN/dt depend on the plug's size, as the theory's 1/r balance says it
+# does not (plug_growth.py)? A radius R has its own placements and workdir,
+# plugs_box<side>_r<R>_19l/ and thetac_box<side>_plug_r<R>_19l.d.
 # Resumable; shard k holds seed k+1 of every point.
 source "$(dirname "$0")/common.sh"
 cd "$ROOT"  # the placement template is recorded in the workdir: a path relative to the tree
@@ -42,9 +47,11 @@ for theta in ${thetas//,/ }; do
        exit 2 ;;
   esac
 done
+# All three sources, whichever are asked for: their CSV (committed) keeps every row, and
+# finished sources are reused, not run again.
 if [ ${#i2_thetas[@]} -gt 0 ]; then
   sharded_sweep plug_sources_19l 4 --timeseries --checkpoint-every 300 --keep-checkpoints \
-    --grid epsilon=0.7 --grid "trap.theta=$(IFS=,; echo "${i2_thetas[*]}")" --seeds 4 -- --tau inf \
+    --grid epsilon=0.7 --grid "trap.theta=80,100,120" --seeds 4 -- --tau inf \
     --kick-persistence friction --duration 2700 --output.sample-every 2 \
     --output.average-last 0.3333333333 --output.overlaps true
 fi
@@ -78,19 +85,23 @@ source_of() {
 }
 noise=(--tau inf --kick-persistence friction --epsilon 0.7)
 for side in ${SIDES:-12.285 17.55}; do
-  plugs="$data/plugs_box${side}_19l"
-  if [ -z "${STATUS:-}" ]; then
-    mkdir -p "$plugs"
-    for theta in ${thetas//,/ }; do
-      for seed in 1 2 3 4; do
-        f="$plugs/theta=$theta,seed=$seed.csv"
-        [ -f "$f" ] || PYTHONPATH="$ROOT/build" $PY bench/experiments/plug_start.py \
-          "$(source_of "$theta" "$seed")" box_side="$side" trap_theta="$theta" seed="$seed" --out "$f"
+  for radius in ${RADII:-inf}; do
+    tag="" cut=()
+    [ "$radius" = inf ] || { tag="_r$radius"; cut=(--radius "$radius"); }
+    plugs="$data/plugs_box${side}${tag}_19l"
+    if [ -z "${STATUS:-}" ]; then
+      mkdir -p "$plugs"
+      for theta in ${thetas//,/ }; do
+        for seed in 1 2 3 4; do
+          f="$plugs/theta=$theta,seed=$seed.csv"
+          [ -f "$f" ] || PYTHONPATH="$ROOT/build" $PY bench/experiments/plug_start.py \
+            "$(source_of "$theta" "$seed")" box_side="$side" trap_theta="$theta" seed="$seed" "${cut[@]}" --out "$f"
+        done
       done
-    done
-  fi
-  sharded_sweep "thetac_box${side}_plug_19l" 4 --timeseries --checkpoint-every 300 --keep-checkpoints \
-    --grid "trap.theta=$thetas" --grid "box.side=$side" --seeds 4 \
-    -- --duration "${DURATION:-2700}" --output.sample-every 2 --output.average-last 0.3333333333 "${noise[@]}" \
-    --placement file --placement-file "$plugs/theta={trap.theta},seed={seed}.csv"
+    fi
+    sharded_sweep "thetac_box${side}_plug${tag}_19l" 4 --timeseries --checkpoint-every 300 --keep-checkpoints \
+      --grid "trap.theta=$thetas" --grid "box.side=$side" --seeds 4 \
+      -- --duration "${DURATION:-2700}" --output.sample-every 2 --output.average-last 0.3333333333 "${noise[@]}" \
+      --placement file --placement-file "$plugs/theta={trap.theta},seed={seed}.csv"
+  done
 done

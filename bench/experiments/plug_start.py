@@ -16,8 +16,15 @@ twice a rod's farthest reach from its centre, so that none touches the
 plug), in placement order: the file holds as many
 rods as the target scene has, so the run's rod count is the target's.
 
+--radius R carries only the plug rods whose centre lies within R cm of the
+apex: a smaller plug of the same packing and order, cut from the full one,
+for runs that ask how a plug's growth depends on its size (the theory's
+dr/dt = (phi v^2 tau / theta - D_eff theta^alpha) / r makes d(r^2)/dt, so
+dN/dt, the same for every size r; plug_growth.py). The rest of the trap is
+left empty and the rods not carried join the bulk.
+
   PYTHONPATH=build bench/experiments/plug_start.py SOURCE.end.ckpt --out P.csv \\
-      box_side=12.285 trap_theta=100 seed=3 [--margin CM]
+      box_side=12.285 trap_theta=100 seed=3 [--margin CM] [--radius CM]
 
 It prints the plug's size: rods carried over, and their count fraction
 n a / A_t (eta if all were at rest).
@@ -50,9 +57,10 @@ def distance_to_triangle(p, tri):
     return min(d)
 
 
-def plug_placement(source, target, margin):
+def plug_placement(source, target, margin, radius=math.inf):
     """The rows species,x,y,angle of the target's rods with the source's plug
-    in its trap, and the number of plug rods."""
+    (its rods within radius of the apex) in its trap, and the number of plug
+    rods."""
     ts, tt = source.trap, target.trap
     if ts is None or tt is None:
         raise ValueError("the source and the target must both have a trap")
@@ -70,7 +78,7 @@ def plug_placement(source, target, margin):
     rows = []
     sp, pos, ang = np.asarray(source.species), np.asarray(source.positions), np.asarray(source.angles)
     for i in range(len(pos)):
-        if in_triangle(pos[i], tri_s):
+        if in_triangle(pos[i], tri_s) and math.hypot(*(pos[i] - a0)) <= radius:
             p = rot @ (pos[i] - a0) + a1
             rows.append({"species": names[sp[i]], "x": f"{p[0]:.9g}", "y": f"{p[1]:.9g}",
                          "angle": f"{math.remainder(ang[i] + turn, 2 * math.pi):.9g}"})
@@ -117,11 +125,15 @@ def main():
     ap.add_argument("--out", required=True, help="placement CSV to write")
     ap.add_argument("--margin", type=float, help="least distance of a bulk rod's centre from the "
                     "trap [twice a rod's reach]")
+    ap.add_argument("--radius", type=float, default=math.inf, help="carry only the plug rods whose "
+                    "centre lies within this many cm of the apex [all]")
     args = ap.parse_args()
     if not os.path.isfile(args.source):
         sys.exit(f"plug_start: {args.source}: no such checkpoint")
     if args.margin is not None and not 0 <= args.margin <= 10:
         sys.exit(f"plug_start: --margin {args.margin}: give 0 <= margin <= 10 cm")
+    if not 0 < args.radius <= math.inf:
+        sys.exit(f"plug_start: --radius {args.radius}: give a radius > 0 cm")
     try:
         import abrods
     except ImportError:
@@ -132,7 +144,7 @@ def main():
         margin = args.margin
         if margin is None:
             margin = 2 * reach(target.rod_outlines)
-        rows, plug = plug_placement(source, target, margin)
+        rows, plug = plug_placement(source, target, margin, args.radius)
     except (ValueError, RuntimeError) as e:
         sys.exit(f"plug_start: {e}")
     write_rows(args.out, rows)

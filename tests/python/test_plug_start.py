@@ -64,6 +64,19 @@ def test_the_plug_keeps_its_poses_and_the_bulk_keeps_clear(source):
         assert plug_start.distance_to_triangle(np.array([float(r["x"]), float(r["y"])]), tri) >= 0.9
 
 
+def test_a_radius_carries_only_the_rods_near_the_apex(source):
+    src, _ = source
+    target = abrods.Simulation(abrods.Scene(box_side=12.285, seed=5, **KEYS))
+    # The fixture's rows lie 1.2, 1.6, 2.0, ... cm along the axis, 0.15 cm off it.
+    rows, plug = plug_start.plug_placement(src, target, margin=0.9, radius=2.05)
+    assert plug == 6
+    assert len(rows) == target.rod_count
+    for r in rows[:plug]:
+        assert relative(target.trap, (float(r["x"]), float(r["y"])))[0] <= 2.0 + 1e-7
+    full, _ = plug_start.plug_placement(src, target, margin=0.9)
+    assert rows[:plug] == full[:plug]
+
+
 class Posed:
     """What plug_placement reads of a simulation, posed by hand: a trap with any
     apex and axis (abrods' traps all open along +x), two species."""
@@ -108,6 +121,17 @@ def test_another_trap_or_too_large_a_margin_is_refused(source):
     target = abrods.Simulation(abrods.Scene(box_side=12.285, **KEYS))
     with pytest.raises(ValueError, match="give a smaller --margin"):
         plug_start.plug_placement(src, target, margin=6.0)
+
+
+@pytest.mark.parametrize("radius", ["0", "-1", "nan"])
+def test_a_radius_that_is_not_positive_is_refused(source, tmp_path, radius):
+    _, ckpt = source
+    p = subprocess.run([sys.executable, os.path.join(SOURCE, "bench", "experiments", "plug_start.py"),
+                        ckpt, "trap_theta=80", "--out", str(tmp_path / "p.csv"), "--radius", radius],
+                       capture_output=True, text=True)
+    assert p.returncode != 0
+    assert f"--radius {float(radius)}: give a radius > 0 cm" in p.stderr
+    assert not (tmp_path / "p.csv").exists()
 
 
 def test_abrods_starts_with_the_plug_in_its_trap(source, tmp_path):

@@ -409,6 +409,41 @@ class ReferenceRows(unittest.TestCase):
                            "--out", out)
 
 
+class PlugGrowth(unittest.TestCase):
+    def test_rate_start_and_end_per_point_and_radius(self):
+        with tempfile.TemporaryDirectory() as d:
+            small, empty = os.path.join(d, "r1.5.d"), os.path.join(d, "r0.d")
+            t = [0, 500, 1000, 1500]
+            # n_trap = rods + 5: from 20 rods in the trap, growing by 4, 5 and 6 rods per 500 s
+            # over the window; after it, whatever it does is not read.
+            for seed, step in ((1, 4), (2, 5), (3, 6)):
+                rods = [15 + step * k for k in range(3)] + [0]
+                write_series(small, f"trap.theta=100,seed={seed}", t, [PER_ROD * x for x in rods])
+            # From empty at 120 deg: one run stays at 3 rods, one drains from 9 to 1.
+            write_series(empty, "trap.theta=120,seed=1", t, [PER_ROD * x for x in (-2, -2, -2, -2)])
+            write_series(empty, "trap.theta=120,seed=2", t, [PER_ROD * x for x in (4, 0, -4, -4)])
+            p = script("plug_growth.py", small, empty, "--radius", f"{small}=1.5", "--radius",
+                       f"{empty}=0", "--window", "1000")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            rows = list(csv.DictReader(p.stdout.splitlines()))
+            self.assertEqual([(r["trap.theta"], r["plug_radius_cm"], r["runs"]) for r in rows],
+                             [("100", "1.5", "3"), ("120", "0", "2")])
+            a, b = rows
+            self.assertAlmostEqual(float(a["n0_mean"]), 20)
+            self.assertAlmostEqual(float(a["rate_per_ks_mean"]), 10)  # (8 + 10 + 12) / 3 rods per ks
+            self.assertAlmostEqual(float(a["rate_per_ks_se"]), 2 / math.sqrt(3), places=2)
+            self.assertAlmostEqual(float(a["n_end_mean"]), 30)  # the last fifth: t = 1000 s
+            self.assertEqual((a["grew"], a["emptied"]), ("3", "0"))
+            self.assertAlmostEqual(float(b["rate_per_ks_mean"]), -4)  # (0 - 8) / 2
+            self.assertEqual((b["grew"], b["emptied"]), ("0", "2"))  # 3 and 1 rods: below 5
+            assert_refused(self, "no --radius", "plug_growth.py", small, "--radius", f"{empty}=0")
+            assert_refused(self, "before the window's 2000 s", "plug_growth.py", small, "--radius",
+                           f"{small}=1.5", "--window", "2000")
+            assert_refused(self, "give WORKDIR=CM", "plug_growth.py", small, "--radius", f"{small}=-1")
+            assert_refused(self, "--window 0.0: give a window > 0 s", "plug_growth.py", small,
+                           "--radius", f"{small}=1", "--window", "0")
+
+
 class ThetacFitRows(unittest.TestCase):
     def test_phi_at_each_threshold_friction_left_out_shared_point_once(self):
         with tempfile.TemporaryDirectory() as d:
