@@ -2,6 +2,7 @@
 import csv
 import math
 import os
+import resource
 import subprocess
 import sys
 
@@ -11,6 +12,13 @@ ROD_AREA_CM2 = 0.032625  # tapered type-A rod: 0.45 cm x (0.11 + 0.035) / 2
 def side_for(n, phi):
     """Periodic/square box side (cm) for n rods at area fraction phi."""
     return math.sqrt(n * ROD_AREA_CM2 / phi)
+
+
+def children_cpu():
+    """CPU seconds (user + system) of this process's finished children. From getrusage,
+    not os.times: os.times counts clock ticks (10 ms), so a quick run reads 0 s."""
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
 
 
 def run(cmd, log=None):

@@ -7,6 +7,8 @@ import multiprocessing as mp
 import os
 import time
 
+from common import children_cpu
+
 OUT = os.path.join(os.path.dirname(__file__), "..", "..", "docs", "data", "bench", "port_cores_free.csv")
 
 
@@ -18,14 +20,13 @@ def burn(t):
 
 if __name__ == "__main__":
     load = os.getloadavg()[0]
-    t0, c0 = time.time(), os.times()
+    t0, c0 = time.time(), children_cpu()
     ps = [mp.Process(target=burn, args=(3.0,)) for _ in range(2)]
     for p in ps:
         p.start()
     for p in ps:
         p.join()
-    c1, wall = os.times(), time.time() - t0
-    cpu = (c1.children_user + c1.children_system) - (c0.children_user + c0.children_system)
+    cpu, wall = children_cpu() - c0, time.time() - t0
     new = not os.path.exists(OUT)
     with open(OUT, "a", newline="") as f:
         w = csv.writer(f)

@@ -15,16 +15,15 @@ import os
 import subprocess
 import time
 
-from common import read_csv, say, summary_wall
+from common import children_cpu, read_csv, say, summary_wall
 
 
 def long_run(ctx):
     dur = "20" if ctx.quick else "900"
-    c0 = os.times()
+    c0 = children_cpu()
     text = ctx.run_abrods(["--trap.theta", "115", "--duration", dur,
                            "--output.timeseries", ctx.tmp("eta115.csv")])
-    c1 = os.times()
-    cpu = (c1.children_user + c1.children_system) - (c0.children_user + c0.children_system)
+    cpu = children_cpu() - c0
     wall = summary_wall(text)
     rods = int(text.split("abrods: ")[1].split(" rods")[0])
     steps = round(float(dur) / 0.01)
@@ -43,11 +42,9 @@ def xargs(ctx, jobs, procs, dur):
     cmd = (f"xargs -P{procs} -L1 sh -c '{ctx.bin('abrods')} -q --trap.theta $0 --seed $1 "
            f"--duration {dur} >/dev/null'")
     ctx.log.append(f"printf '{lines.replace(chr(10), ' / ')}' | {cmd}")
-    c0, t0 = os.times(), time.monotonic()
+    c0, t0 = children_cpu(), time.monotonic()
     subprocess.run(cmd, shell=True, input=lines, text=True, check=True)
-    c1 = os.times()
-    cpu = (c1.children_user + c1.children_system) - (c0.children_user + c0.children_system)
-    return time.monotonic() - t0, cpu
+    return time.monotonic() - t0, children_cpu() - c0
 
 
 def sweep(ctx):

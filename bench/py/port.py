@@ -17,7 +17,7 @@ port_wp       work-precision grid on the filled default trap (dt, substeps,
 import os
 import time
 
-from common import csv_rows, median, read_csv, run, say, side_for, write_csv
+from common import children_cpu, csv_rows, read_csv, run, say, side_for, write_csv
 
 
 def load1():
@@ -36,11 +36,10 @@ def step_row(ctx, exe, flags, warm, meas):
     """One bench-step run -> its CSV row (dict) plus the load before it and
     the process's whole CPU and wall time (placement and warm-up included)."""
     ld = load1()
-    c0, t0 = os.times(), time.monotonic()
+    c0, t0 = children_cpu(), time.monotonic()
     row = csv_rows(run([exe, *flags, "--bench.header", "1", "--bench.warmup", str(warm),
                         "--bench.measure", str(meas)], ctx.log))[0]
-    c1 = os.times()
-    row["process_cpu_s"] = f"{(c1.children_user + c1.children_system) - (c0.children_user + c0.children_system):.2f}"
+    row["process_cpu_s"] = f"{children_cpu() - c0:.2f}"
     row["process_wall_s"] = f"{time.monotonic() - t0:.2f}"
     row["load1_before"] = ld
     return row
@@ -57,10 +56,9 @@ def summary_overlaps(text):
 
 def abrods_run(ctx, exe, flags):
     ld = load1()
-    c0 = os.times()
+    c0 = children_cpu()
     text = run([exe, *flags], ctx.log)
-    c1 = os.times()
-    cpu = (c1.children_user + c1.children_system) - (c0.children_user + c0.children_system)
+    cpu = children_cpu() - c0
     p90, mx, eta = summary_overlaps(text)
     return {"p90": p90, "max": mx, "eta": eta, "cpu": cpu, "load": ld}
 

@@ -6,7 +6,7 @@ import os
 import platform
 import subprocess
 
-from report_util import load, table, spread_note, absent_note, pick
+from report_util import load, table, spread_note
 import report_baseline
 import report_port
 import turn_sweep

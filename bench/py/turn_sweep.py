@@ -19,9 +19,8 @@ import csv
 import io
 import os
 import re
-import resource
 
-from common import median, run, say
+from common import children_cpu, median, run, say
 from report_util import load, table
 
 SCENES = {
@@ -45,14 +44,11 @@ def one(ctx, scene, sweep):
         flags = flags + ["--engine.part-substeps", part]
     ts = ctx.tmp(f"turn_sweep_{scene}_{sweep.replace(' ', '_')}.csv")
     ld = f"{os.getloadavg()[0]:.2f}"
-    # getrusage, not os.times: os.times counts in clock ticks (10 ms), and a quick run of
-    # ~10 ms then reads 0 s of CPU.
-    c0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    c0 = children_cpu()
     text = run([ctx.bin("abrods"), "-q", *flags, "--duration", str(duration), "--engine.turn-sweep", limit,
                 "--output.overlaps", "true", "--output.sample-every", "1" if duration > 1 else "0.2",
                 "--output.timeseries", ts, "--threads", "1"], ctx.log)
-    c1 = resource.getrusage(resource.RUSAGE_CHILDREN)
-    cpu = (c1.ru_utime + c1.ru_stime) - (c0.ru_utime + c0.ru_stime)
+    cpu = children_cpu() - c0
     rows = list(csv.DictReader(io.StringIO(open(ts).read())))
     late = [r for r in rows if float(r["time[s]"]) >= duration / 3] or rows
     rods = int(text.split("abrods: ")[1].split(" rods")[0])
