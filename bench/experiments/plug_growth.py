@@ -33,7 +33,7 @@ import os
 import sys
 
 from csv_out import write_rows
-from stationarity import point_of, series_of
+from stationarity import only_values, point_kept, point_of, series_of
 from summarize_points import stat
 
 COLUMN = "n_trap_A[rods]"
@@ -62,17 +62,29 @@ def run_growth(samples, window):
     return inside[0][1], slope(inside), sum(tail) / len(tail)
 
 
-def point_rows(workdir, radius, window, empty):
+def point_rows(workdir, radius, a, curves):
+    """The rows of a workdir's points; each point's runs' series go into curves."""
     runs = {}
-    for path in sorted(glob.glob(os.path.join(workdir, "*.ts.csv.gz"))):
+    paths = sorted(glob.glob(os.path.join(workdir, "*.ts.csv.gz")))
+    if not paths:
+        raise ValueError(f"{workdir}: no time series (*.ts.csv.gz): run the sweep with --timeseries")
+    for path in paths:
         point = point_of(path)
+        if not point_kept(point, a.only):
+            continue
+        if a.by:
+            missing = [k for k in a.by if k not in point]
+            if missing:
+                raise ValueError(f"{path}: no key {', '.join(missing)} (--by)")
+            point = {k: point[k] for k in a.by}
+        samples = series_of(path, COLUMN)
         try:
-            g = run_growth(series_of(path, COLUMN), window)
+            g = run_growth(samples, a.window)
         except ValueError as e:
             raise ValueError(f"{path}: {e}") from None
-        runs.setdefault(tuple(sorted(point.items())), []).append(g)
-    if not runs:
-        raise ValueError(f"{workdir}: no time series (*.ts.csv.gz): run the sweep with --timeseries")
+        key = tuple(sorted(point.items()))
+        runs.setdefault(key, []).append(g)
+        curves.setdefault((key, radius), []).append(samples)
     rows = []
     for key, gs in sorted(runs.items()):
         row = dict(key)
@@ -81,10 +93,34 @@ def point_rows(workdir, radius, window, empty):
                     "n0_se": f"{n0[1]:.3g}", "rate_per_ks_mean": f"{1000 * rate[0]:.4g}",
                     "rate_per_ks_se": f"{1000 * rate[1]:.3g}", "n_end_mean": f"{end[0]:.4g}",
                     "n_end_se": f"{end[1]:.3g}",
-                    "grew": sum(g[2] > g[0] for g in gs), "emptied": sum(g[2] < empty for g in gs),
-                    "window_s": f"{window:g}"})
+                    "grew": sum(g[2] > g[0] for g in gs), "emptied": sum(g[2] < a.empty for g in gs),
+                    "window_s": f"{a.window:g}"})
         rows.append(row)
     return rows
+
+
+def plot(path, curves, window):
+    """The seeds' mean N(t) over the window, one panel per point, one line per radius."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    points = sorted({k for k, _ in curves}, key=lambda k: [float(v) for _, v in k])
+    fig, axes = plt.subplots(1, len(points), figsize=(4.5 * len(points), 4), squeeze=False, sharey=True)
+    for ax, key in zip(axes[0], points):
+        for (k, radius), series in sorted(curves.items(), key=lambda c: c[0][1]):
+            if k != key:
+                continue
+            grid = [t for t, _ in series[0] if t <= window * (1 + 1e-9)]
+            byt = [dict(s) for s in series]
+            mean = [sum(d.get(t, float("nan")) for d in byt) / len(byt) for t in grid]
+            ax.plot(grid, mean, lw=1, label=f"r = {radius:g} cm ({len(series)} runs)")
+        ax.set_title(", ".join(f"{k} = {v}" for k, v in key))
+        ax.set_xlabel("t [s]")
+        ax.legend(fontsize=7)
+    axes[0][0].set_ylabel("rods in the trap, seeds' mean")
+    fig.tight_layout()
+    fig.savefig(path + ".tmp.png", dpi=110)
+    os.replace(path + ".tmp.png", path)
 
 
 def radius_value(text):
@@ -105,25 +141,35 @@ def main():
                     help="the plug radius of a workdir's runs (0: from empty; inf: a whole plug)")
     ap.add_argument("--window", type=float, default=900.0, help="seconds from the start [900]")
     ap.add_argument("--empty", type=float, default=5.0, help="rods below which a trap ends empty [5]")
+    ap.add_argument("--only", action="append", default=[], metavar="KEY=V1,V2",
+                    help="keep only the points with these values (repeatable)")
+    ap.add_argument("--by", help="comma-separated keys that make a point [all swept keys]")
     ap.add_argument("--out", help="CSV to write [stdout]")
+    ap.add_argument("--plot", metavar="PNG", help="the seeds' mean N(t) per point and radius")
     a = ap.parse_args()
+    a.only = only_values(a.only, "plug_growth")
+    a.by = [k for k in (a.by or "").split(",") if k]
     if not 0 < a.window < math.inf:
         sys.exit(f"plug_growth: --window {a.window}: give a window > 0 s")
     if not 0 <= a.empty < math.inf:
         sys.exit(f"plug_growth: --empty {a.empty}: give a count >= 0")
     radii = dict(a.radius)
-    rows = []
+    rows, curves = [], {}
     for w in a.workdir:
         w = os.path.normpath(w)
         if w not in radii:
             sys.exit(f"plug_growth: {w}: no --radius {w}=CM given")
         try:
-            rows += point_rows(w, radii[w], a.window, a.empty)
+            rows += point_rows(w, radii[w], a, curves)
         except ValueError as e:
             sys.exit(f"plug_growth: {e}")
+    if not rows:
+        sys.exit("plug_growth: no run of the workdirs has the points --only asks for")
     keys = sorted({k for r in rows for k in r} - set(FIELDS))
-    rows.sort(key=lambda r: tuple(float(r.get(k, "nan")) for k in keys) + (float(r["plug_radius_cm"]),))
+    rows.sort(key=lambda r: tuple((k not in r, float(r.get(k, 0))) for k in keys) + (float(r["plug_radius_cm"]),))
     write_rows(a.out, rows)
+    if a.plot:
+        plot(a.plot, curves, a.window)
     return 0
 
 

@@ -436,6 +436,14 @@ class PlugGrowth(unittest.TestCase):
             self.assertEqual((a["grew"], a["emptied"]), ("3", "0"))
             self.assertAlmostEqual(float(b["rate_per_ks_mean"]), -4)  # (0 - 8) / 2
             self.assertEqual((b["grew"], b["emptied"]), ("0", "2"))  # 3 and 1 rods: below 5
+            p = script("plug_growth.py", small, empty, "--radius", f"{small}=1.5", "--radius",
+                       f"{empty}=0", "--window", "1000", "--only", "trap.theta=120", "--by", "trap.theta",
+                       "--plot", os.path.join(d, "n_t.png"))
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertEqual([r["plug_radius_cm"] for r in csv.DictReader(p.stdout.splitlines())], ["0"])
+            self.assertTrue(os.path.getsize(os.path.join(d, "n_t.png")) > 0)
+            assert_refused(self, "no key box.side (--by)", "plug_growth.py", small, "--radius",
+                           f"{small}=1.5", "--by", "box.side")
             assert_refused(self, "no --radius", "plug_growth.py", small, "--radius", f"{empty}=0")
             assert_refused(self, "before the window's 2000 s", "plug_growth.py", small, "--radius",
                            f"{small}=1.5", "--window", "2000")
