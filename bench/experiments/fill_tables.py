@@ -44,6 +44,10 @@ L_PARAM = {"box": "box.side", "fill": "fill", "mu": "contact.rod-trap-friction"}
 # runs from empty (the paper's box has them under other keys, (i2) and (i3): none to pair).
 L_PLUG = {side: (f"{SW}/thetac_box{side}_plug_19l.d", f"{SW}/thetac_box{side}_19l.d" if side != "8.685" else None)
           for side in ("8.685", "12.285", "17.55")}
+# The plug-size test (l_plug_start.sh RADII): plugs cut to these radii (cm), by box side, with the
+# side's runs from empty (radius 0; the paper's box's are (i3)'s) and from a whole plug (inf).
+PLUG_RADII = ("1.5", "2.25", "3", "3.75")
+PLUG_SIZES = {"12.285": (f"{SW}/thetac_box12.285_19l.d", "100,120"), "8.685": (I3[0], "140")}
 L_TAU = "0.216"  # the free rod's persistence at epsilon = 0.7 (docs/data/noise/kick_mapping.csv)
 # A block whose inputs do not exist yet prints one of these, and is shown as not begun.
 NOT_YET = [r"^\w+: no runs", r"need at least \d+ measured thresholds", r"^thetac_fit_rows: no rows",
@@ -51,6 +55,18 @@ NOT_YET = [r"^\w+: no runs", r"need at least \d+ measured thresholds", r"^thetac
 # A fit that the data do not pin (thetac-predict fit's refusals) is shown as such, not as a crash:
 # with few thresholds it is a state of the data, as NOT_YET is.
 FIT_FAILED = [r"the fit did not converge", r"ran off to", r"do not constrain"]
+
+
+def plug_sizes(side, extra):
+    """plug_growth.py over a side's plugs of every size that has runs, or None."""
+    empty, thetas = PLUG_SIZES[side]
+    cut = {f"{SW}/thetac_box{side}_plug_r{r}_19l.d": r for r in PLUG_RADII}
+    dirs = {empty: "0", **cut, f"{SW}/thetac_box{side}_plug_19l.d": "inf"}
+    have = [d for d in dirs if glob.glob(f"{d}/*.ts.csv.gz")]
+    if not any(d in cut for d in have):
+        return None
+    return [PY, f"{EXP}/plug_growth.py", *have, *(f"--radius={d}={dirs[d]}" for d in have), "--only",
+            f"trap.theta={thetas}", "--by", "trap.theta", "--window", "1800", *extra]
 
 
 def started(dirs):
@@ -169,6 +185,9 @@ def blocks(out):
                                                *last_third(empty), "--other-window", *last_third(full)],
                                               False) if both_sides(full, empty) else None
            for side, (full, empty) in L_PLUG.items() if empty},
+        **{f"PG{side.split('.')[0]}TABLE": (cmd, True) if cmd else None
+           for side, cmd in ((side, plug_sizes(side, ["--out", f"{out}/plug_growth_box{side}.csv"]))
+                             for side in PLUG_SIZES)},
         "LETABLE": ([PY, f"{EXP}/plug_events.py", *L_STARTED], True) if L_STARTED else None,
         "LSTABLE": ([PY, f"{EXP}/stationarity.py", *L_STARTED, "--out", f"{out}/thetac_l_stationarity.csv",
                      "--by-point", f"{out}/thetac_l_stationarity_points.csv"], True) if L_STARTED else None,
@@ -256,7 +275,9 @@ def main():
     # The box family from both sides, once its runs from full exist.
     both = [[PY, f"{EXP}/relaxation.py", empty, full, "--plot", f"docs/figures/eta_t_box{side}_both_sides.png"]
             for side, (full, empty) in L_PLUG.items() if both_sides(full, empty)]
-    for cmd in FIGURES + both:
+    sizes = [c for c in (plug_sizes(side, ["--plot", f"docs/figures/plug_growth_box{side}.png"])
+                         for side in PLUG_SIZES) if c]
+    for cmd in FIGURES + both + sizes:
         p = subprocess.run(cmd, capture_output=True, text=True)
         if p.returncode != 0:
             sys.exit(f"fill_tables: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr}")

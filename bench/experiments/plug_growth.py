@@ -144,7 +144,7 @@ def main():
     ap.add_argument("--only", action="append", default=[], metavar="KEY=V1,V2",
                     help="keep only the points with these values (repeatable)")
     ap.add_argument("--by", help="comma-separated keys that make a point [all swept keys]")
-    ap.add_argument("--out", help="CSV to write [stdout]")
+    ap.add_argument("--out", help="CSV to write")
     ap.add_argument("--plot", metavar="PNG", help="the seeds' mean N(t) per point and radius")
     a = ap.parse_args()
     a.only = only_values(a.only, "plug_growth")
@@ -167,7 +167,18 @@ def main():
         sys.exit("plug_growth: no run of the workdirs has the points --only asks for")
     keys = sorted({k for r in rows for k in r} - set(FIELDS))
     rows.sort(key=lambda r: tuple((k not in r, float(r.get(k, 0))) for k in keys) + (float(r["plug_radius_cm"]),))
-    write_rows(a.out, rows)
+    if a.out:
+        write_rows(a.out, rows)
+    print("| point | plug radius (cm) | runs | N0 (± SE) | dN/dt (rods/ks, ± SE) | N_end (± SE) | grew | "
+          "ended empty |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    for r in rows:
+        point = ", ".join(f"{k}={r[k]}" for k in keys if k in r)
+        print(f"| {point} | {r['plug_radius_cm']} | {r['runs']} | {r['n0_mean']} ± {r['n0_se']} | "
+              f"{r['rate_per_ks_mean']} ± {r['rate_per_ks_se']} | {r['n_end_mean']} ± {r['n_end_se']} | "
+              f"{r['grew']}/{r['runs']} | {r['emptied']}/{r['runs']} |")
+    print(f"\n_N: rods in the trap; rate: least-squares slope over 0–{a.window:g} s; N_end: mean over "
+          f"its last fifth; ended empty: N_end < {a.empty:g}; ± the standard error over seeds._")
     if a.plot:
         plot(a.plot, curves, a.window)
     return 0

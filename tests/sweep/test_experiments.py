@@ -422,10 +422,12 @@ class PlugGrowth(unittest.TestCase):
             # From empty at 120 deg: one run stays at 3 rods, one drains from 9 to 1.
             write_series(empty, "trap.theta=120,seed=1", t, [PER_ROD * x for x in (-2, -2, -2, -2)])
             write_series(empty, "trap.theta=120,seed=2", t, [PER_ROD * x for x in (4, 0, -4, -4)])
+            out = os.path.join(d, "growth.csv")
             p = script("plug_growth.py", small, empty, "--radius", f"{small}=1.5", "--radius",
-                       f"{empty}=0", "--window", "1000")
+                       f"{empty}=0", "--window", "1000", "--out", out)
             self.assertEqual(p.returncode, 0, p.stderr)
-            rows = list(csv.DictReader(p.stdout.splitlines()))
+            self.assertIn("| trap.theta=100 | 1.5 | 3 | 20 ± 0 | 10 ± 1.15 | 30 ± 1.15 | 3/3 | 0/3 |", p.stdout)
+            rows = read(out)
             self.assertEqual([(r["trap.theta"], r["plug_radius_cm"], r["runs"]) for r in rows],
                              [("100", "1.5", "3"), ("120", "0", "2")])
             a, b = rows
@@ -438,9 +440,9 @@ class PlugGrowth(unittest.TestCase):
             self.assertEqual((b["grew"], b["emptied"]), ("0", "2"))  # 3 and 1 rods: below 5
             p = script("plug_growth.py", small, empty, "--radius", f"{small}=1.5", "--radius",
                        f"{empty}=0", "--window", "1000", "--only", "trap.theta=120", "--by", "trap.theta",
-                       "--plot", os.path.join(d, "n_t.png"))
+                       "--plot", os.path.join(d, "n_t.png"), "--out", out)
             self.assertEqual(p.returncode, 0, p.stderr)
-            self.assertEqual([r["plug_radius_cm"] for r in csv.DictReader(p.stdout.splitlines())], ["0"])
+            self.assertEqual([r["plug_radius_cm"] for r in read(out)], ["0"])
             self.assertTrue(os.path.getsize(os.path.join(d, "n_t.png")) > 0)
             assert_refused(self, "no key box.side (--by)", "plug_growth.py", small, "--radius",
                            f"{small}=1.5", "--by", "box.side")
