@@ -292,6 +292,30 @@ class ShardsMerge(unittest.TestCase):
             # Recorded as written, so the same sweep again reuses its runs.
             with open(os.path.join(d, "w", "flags.txt")) as f:
                 self.assertIn("placement-file=" + template, f.read())
+            # Each run's input is recorded by its content: the same files reuse the runs...
+            flags = ["--", "--duration", "1", "--dt", "0.02", "--placement", "file", "--placement-file", template]
+            with open(os.path.join(d, "w", "trap.theta=100,seed=2.inputs")) as f:
+                self.assertIn("placement-file=" + os.path.join(d, "theta=100,seed=2.csv") + " sha256=", f.read())
+            p = run(SWEEP, *base, *flags)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            # ...a file made again with other content refuses the run made from the old one...
+            with open(os.path.join(d, "theta=100,seed=2.csv"), "a") as f:
+                f.write("A,1.0,6.5,0\n")
+            p = run(SWEEP, *base, *flags)
+            self.assertEqual(p.returncode, 1)
+            self.assertIn("trap.theta=100,seed=2.csv was made from " + os.path.join(d, "theta=100,seed=2.csv"),
+                          p.stderr)
+            self.assertIn("which now has sha256", p.stderr)
+            p = run(SWEEP, *base, "--collect", *flags)
+            self.assertEqual(p.returncode, 2)
+            self.assertIn("a changed input is another run", p.stderr)
+            # ...and removing the run makes it again, from the new file.
+            for ext in (".csv", ".inputs"):
+                os.unlink(os.path.join(d, "w", "trap.theta=100,seed=2" + ext))
+            p = run(SWEEP, *base, *flags)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            got = {(r["trap.theta"], r["seed"]): int(r["rods"]) for r in rows(os.path.join(d, "o.csv"))}
+            self.assertEqual(got[("100", "2")], 6)
             # A dry run lists each run's flags filled in.
             p = run(SWEEP, *base, "--dry-run", "--", "--duration", "1", "--placement-file", template)
             self.assertEqual(p.returncode, 0, p.stderr)
