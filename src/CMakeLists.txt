@@ -54,6 +54,7 @@ add_library(abrods_core STATIC
   observables/snapshot_xyz.cpp
   observables/trajectory_gsd.cpp
   observables/trap_efficiency.cpp
+  observables/trap_flux.cpp
   observables/trap_order.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
 target_include_directories(abrods_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})

@@ -17,6 +17,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "engine/engine.h"
 #include "keys/catalog.h"
@@ -307,8 +308,19 @@ Scene resume_scene(const std::string& checkpoint, const std::vector<KeySetting>&
               << "; resumed with it " << k.before << ", as the run began\n";
     c.settings.push_back({k.key, k.before});
   }
+  const Scene before = build_scene(c.ini, c.source, c.settings);
   c.settings.insert(c.settings.end(), settings.begin(), settings.end());
   Scene sc = build_scene(c.ini, c.source, c.settings);
+  // The time series' columns are the checkpoint's: it holds their rows and the
+  // observables' memory, so the outputs that add columns cannot change.
+  const std::pair<const char*, bool OutputDef::*> columns[] = {
+      {"output.overlaps", &OutputDef::overlaps}, {"output.trap-flux", &OutputDef::trap_flux}};
+  for (const auto& [key, flag] : columns)
+    if (sc.output.*flag != before.output.*flag)
+      scene_fail("--resume " + checkpoint + ": --" + key + " " +
+                 (sc.output.*flag ? "true" : "false") + ": the run was made with " +
+                 (before.output.*flag ? "true" : "false") +
+                 ", and a resumed run keeps its time series' columns");
   sc.resume = checkpoint;
   return sc;
 }

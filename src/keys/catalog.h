@@ -40,6 +40,7 @@ KeyGroup gsd_keys();             // observables/trajectory_gsd.cpp
 KeyGroup png_keys();             // observables/png_frames.cpp
 KeyGroup checkpoint_keys();      // observables/checkpoint.cpp
 KeyGroup overlap_keys();         // observables/contact_overlap.cpp
+KeyGroup trap_flux_keys();       // observables/trap_flux.cpp
 KeyGroup report_keys();          // observables/report.cpp
 KeyGroup amount_keys();          // placement.cpp
 KeyGroup propulsion_keys();      // effects/propulsion.cpp

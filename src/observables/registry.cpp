@@ -2,6 +2,7 @@
 #include "observables/observable.h"
 #include "observables/observer.h"
 #include "observables/trap_efficiency.h"
+#include "observables/trap_flux.h"
 #include "observables/trap_order.h"
 #include "recorder.h"
 #include "sim.h"
@@ -22,6 +23,11 @@ std::vector<std::unique_ptr<Observable>> make_observables(const Sim& sim) {
   if (sim.trap()) out.push_back(make_trap_order());
   out.push_back(make_bulk_order());
   if (sim.scene().output.overlaps) out.push_back(make_contact_overlap());
+  if (sim.scene().output.trap_flux) {
+    if (!sim.trap())
+      throw SceneError("--output.trap-flux true: the scene has no trap (give --trap.theta)");
+    out.push_back(make_trap_flux());
+  }
   return out;
 }
 

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "run_binary.h"
 #include "scene_args.h"
@@ -39,13 +41,18 @@ TEST(TrapEfficiency, CountsRodsAtRestInsideTheTrapOnly) {
   EXPECT_NEAR(a, 4.5 * 0.725, 1e-9);
 }
 
-TEST(TrapEfficiency, MovingRodsInTheTrapAreNotAtRest) {
-  auto sc = scene_from({"--trap.theta", "60", "--tau", "inf", "--output.sample-every", "0.5"});
+// One rod in a 60 deg trap, 2 cm from the apex on the bisector, swimming out of
+// its mouth (L cos(30 deg) = 3.9 cm from the apex) at 0.34 cm/s.
+abrods::Scene one_rod_leaving(std::vector<std::string> flags) {
+  flags.insert(flags.end(), {"--trap.theta", "60", "--tau", "inf"});
+  auto sc = scene_from(flags);
   const double cx = 8.685 / 2, l = 4.5, half = M_PI / 6;
-  const double apex_x = cx - 0.5 * l * std::cos(half);
-  // One rod inside, swimming out of the trap's mouth at 0.34 cm/s.
-  sc.initial_rods = {InitialRod{0, apex_x + 2.0, cx, 0.0}};
-  Sim sim(sc);
+  sc.initial_rods = {InitialRod{0, cx - 0.5 * l * std::cos(half) + 2.0, cx, 0.0}};
+  return sc;
+}
+
+TEST(TrapEfficiency, MovingRodsInTheTrapAreNotAtRest) {
+  Sim sim(one_rod_leaving({"--output.sample-every", "0.5"}));
   sim.run_for(1.0);
   const auto& rec = sim.recorder();
   const auto& last = rec.rows().back();
@@ -53,6 +60,53 @@ TEST(TrapEfficiency, MovingRodsInTheTrapAreNotAtRest) {
   EXPECT_EQ(last[size_t(rec.column("n_rest_A"))], 0.0);
   EXPECT_EQ(last[size_t(rec.column("eta"))], 0.0);
   EXPECT_NEAR(last[size_t(rec.column("mean_speed"))], 0.34, 0.01);
+}
+
+TEST(TrapFlux, ARodSwimmingOutLeavesOnceAndNeverRests) {
+  // Out after ~5.6 s.
+  Sim sim(one_rod_leaving({"--output.sample-every", "1", "--output.trap-flux", "true"}));
+  sim.run_for(10.0);
+  const auto& rec = sim.recorder();
+  const auto entered = size_t(rec.column("entered_A")), left = size_t(rec.column("left_A"));
+  const auto joined = size_t(rec.column("joined_A")), released = size_t(rec.column("released_A"));
+  double sum_entered = 0, sum_left = 0, left_at = 0;
+  for (const auto& row : rec.rows()) {
+    sum_entered += row[entered];
+    sum_left += row[left];
+    if (row[left] > 0) left_at = row[0];
+  }
+  EXPECT_EQ(sum_entered, 0.0);
+  EXPECT_EQ(sum_left, 1.0);
+  EXPECT_GE(left_at, 5.0);
+  EXPECT_LE(left_at, 7.0);
+  EXPECT_EQ(rec.rows().front()[joined], -1.0);  // rest needs an interval: not measured
+  EXPECT_EQ(rec.rows().back()[joined] + rec.rows().back()[released], 0.0);
+}
+
+TEST(TrapFlux, BalancesTheTrapsAndThePlugsCountsSampleBySample) {
+  // Rods pouring into a narrow trap: between two samples the rods in the trap change by
+  // entered - left and those at rest in it by joined - released, exactly.
+  Sim sim(scene_from({"--trap.theta", "60", "--tau", "20", "--seed", "3", "--output.sample-every",
+                      "2", "--output.trap-flux", "true"}));
+  sim.run_for(120.0);
+  const auto& rec = sim.recorder();
+  const auto in = size_t(rec.column("n_trap_A")), rest = size_t(rec.column("n_rest_A"));
+  const auto entered = size_t(rec.column("entered_A")), left = size_t(rec.column("left_A"));
+  const auto joined = size_t(rec.column("joined_A")), released = size_t(rec.column("released_A"));
+  const auto& rows = rec.rows();
+  ASSERT_EQ(rows.size(), 60u);
+  double moved = 0, rested = 0;
+  for (size_t k = 1; k < rows.size(); ++k) {
+    EXPECT_EQ(rows[k][in] - rows[k - 1][in], rows[k][entered] - rows[k][left])
+        << "t " << rows[k][0];
+    EXPECT_EQ(rows[k][rest] - rows[k - 1][rest], rows[k][joined] - rows[k][released])
+        << "t " << rows[k][0];
+    moved += rows[k][entered];
+    rested += rows[k][joined];
+  }
+  EXPECT_GT(moved, 20.0);  // the check saw traffic, and a plug forming
+  EXPECT_GT(rows.back()[rest], 10.0);
+  EXPECT_GT(rested, 10.0);
 }
 
 TEST(Reproducibility, SameSeedSameRunOtherSeedOtherRun) {
