@@ -31,7 +31,11 @@
 # that distance of the apex (plug_start.py --radius), for the plug-size test:
 # does dN/dt depend on the plug's size, as the theory's 1/r balance says it
 # does not (plug_growth.py)? A radius R has its own placements and workdir,
-# plugs_box<side>_r<R>_19l/ and thetac_box<side>_plug_r<R>_19l.d.
+# plugs_box<side>_r<R>_19l/ and thetac_box<side>_plug_r<R>_19l.d. FLUX=1 adds
+# output.trap-flux (the rods entering, leaving, joining and leaving the plug
+# between samples: influx and expulsion apart) to the runs; it needs a build
+# with that key (after a21c0cc; the series it shares with a21c0cc's are the
+# same, docs/experiments.md).
 # Resumable; shard k holds seed k+1 of every point.
 source "$(dirname "$0")/common.sh"
 cd "$ROOT"  # the placement template is recorded in the workdir: a path relative to the tree
@@ -84,6 +88,7 @@ source_of() {
   fi
 }
 noise=(--tau inf --kick-persistence friction --epsilon 0.7)
+[ -z "${FLUX:-}" ] || noise+=(--output.trap-flux true)
 for side in ${SIDES:-12.285 17.55}; do
   for radius in ${RADII:-inf}; do
     tag="" cut=()
