@@ -18,7 +18,13 @@ rate its least-squares slope, N_end its mean over the window's last fifth.
 Per point (the run's swept keys, seed left out) and plug radius: the mean
 and standard error over seeds of each, and how many runs grew (N_end > N0)
 and how many ended with the trap empty (N_end below --empty rods, 5 unless
-given: a few rods pass through an empty trap). --radius WORKDIR=CM names
+given: a few rods pass through an empty trap). Runs made with
+output.trap-flux also give the plug's two fluxes apart: the rods that became
+(joined) and stopped being (released) at rest in the trap over the window,
+per ks, the influx onto the plug and its expulsion, each of which the
+theory's form also makes the same for every size (rods whose speed flickers
+about the rest speed count in both, so only their difference is the net
+growth of the plug). --radius WORKDIR=CM names
 each workdir's plug radius (0 for runs from an empty trap, inf for a whole
 plug); a workdir without one is refused. A run shorter than the window is
 refused: its rate would be over another span.
@@ -27,7 +33,9 @@ refused: its rate would be over another span.
       [--window 900] [--out F.csv]
 """
 import argparse
+import csv
 import glob
+import gzip
 import math
 import os
 import sys
@@ -37,8 +45,11 @@ from stationarity import only_values, point_kept, point_of, series_of
 from summarize_points import stat
 
 COLUMN = "n_trap_A[rods]"
+# With output.trap-flux: the rods that became and stopped being at rest in the trap per sample.
+JOINED, RELEASED = "joined_A[rods]", "released_A[rods]"
 FIELDS = ("plug_radius_cm", "runs", "n0_mean", "n0_se", "rate_per_ks_mean", "rate_per_ks_se",
-          "n_end_mean", "n_end_se", "grew", "emptied", "window_s")
+          "n_end_mean", "n_end_se", "grew", "emptied", "window_s", "joined_per_ks_mean",
+          "joined_per_ks_se", "released_per_ks_mean", "released_per_ks_se")
 
 
 def slope(samples):
@@ -48,6 +59,21 @@ def slope(samples):
     ym = sum(y for _, y in samples) / n
     stt = sum((t - tm) ** 2 for t, _ in samples)
     return sum((t - tm) * (y - ym) for t, y in samples) / stt
+
+
+def flux_of(path):
+    """A run's (time, joined, released) samples, or None without output.trap-flux."""
+    with gzip.open(path, "rt") as f:
+        reader = csv.DictReader(f)
+        if JOINED not in (reader.fieldnames or []):
+            return None
+        return [(float(r["time[s]"]), float(r[JOINED]), float(r[RELEASED])) for r in reader]
+
+
+def run_flux(samples, window):
+    """Rods joining and leaving the plug per s over [0, window] (samples not measured left out)."""
+    kept = [(j, r) for t, j, r in samples if t <= window * (1 + 1e-9) and j >= 0]
+    return sum(j for j, _ in kept) / window, sum(r for _, r in kept) / window
 
 
 def run_growth(samples, window):
@@ -82,6 +108,9 @@ def point_rows(workdir, radius, a, curves):
             g = run_growth(samples, a.window)
         except ValueError as e:
             raise ValueError(f"{path}: {e}") from None
+        flux = flux_of(path)
+        if flux is not None:
+            g = g + run_flux(flux, a.window)
         key = tuple(sorted(point.items()))
         runs.setdefault(key, []).append(g)
         curves.setdefault((key, radius), []).append(samples)
@@ -95,6 +124,12 @@ def point_rows(workdir, radius, a, curves):
                     "n_end_se": f"{end[1]:.3g}",
                     "grew": sum(g[2] > g[0] for g in gs), "emptied": sum(g[2] < a.empty for g in gs),
                     "window_s": f"{a.window:g}"})
+        if all(len(g) == 5 for g in gs):
+            joined, released = stat([g[3] for g in gs]), stat([g[4] for g in gs])
+            row.update({"joined_per_ks_mean": f"{1000 * joined[0]:.4g}",
+                        "joined_per_ks_se": f"{1000 * joined[1]:.3g}",
+                        "released_per_ks_mean": f"{1000 * released[0]:.4g}",
+                        "released_per_ks_se": f"{1000 * released[1]:.3g}"})
         rows.append(row)
     return rows
 
@@ -170,15 +205,20 @@ def main():
     if a.out:
         write_rows(a.out, rows)
     print("| point | plug radius (cm) | runs | N0 (± SE) | dN/dt (rods/ks, ± SE) | N_end (± SE) | grew | "
-          "ended empty |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+          "ended empty | joined (rods/ks, ± SE) | released (rods/ks, ± SE) |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+
+    def pm(r, k):
+        return f"{r[k + '_mean']} ± {r[k + '_se']}" if k + "_mean" in r else "-"
     for r in rows:
         point = ", ".join(f"{k}={r[k]}" for k in keys if k in r)
-        print(f"| {point} | {r['plug_radius_cm']} | {r['runs']} | {r['n0_mean']} ± {r['n0_se']} | "
-              f"{r['rate_per_ks_mean']} ± {r['rate_per_ks_se']} | {r['n_end_mean']} ± {r['n_end_se']} | "
-              f"{r['grew']}/{r['runs']} | {r['emptied']}/{r['runs']} |")
+        print(f"| {point} | {r['plug_radius_cm']} | {r['runs']} | {pm(r, 'n0')} | {pm(r, 'rate_per_ks')} | "
+              f"{pm(r, 'n_end')} | {r['grew']}/{r['runs']} | {r['emptied']}/{r['runs']} | "
+              f"{pm(r, 'joined_per_ks')} | {pm(r, 'released_per_ks')} |")
     print(f"\n_N: rods in the trap; rate: least-squares slope over 0–{a.window:g} s; N_end: mean over "
-          f"its last fifth; ended empty: N_end < {a.empty:g}; ± the standard error over seeds._")
+          f"its last fifth; ended empty: N_end < {a.empty:g}; joined, released: rods that became and "
+          f"stopped being at rest in the trap over the window, per ks (runs with output.trap-flux; "
+          f"'-' without); ± the standard error over seeds._")
     if a.plot:
         plot(a.plot, curves, a.window)
     return 0

@@ -444,6 +444,20 @@ class PlugGrowth(unittest.TestCase):
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertEqual([r["plug_radius_cm"] for r in read(out)], ["0"])
             self.assertTrue(os.path.getsize(os.path.join(d, "n_t.png")) > 0)
+            # With output.trap-flux's columns, the plug's influx and expulsion per ks; a first
+            # sample's -1 (not measured) is left out.
+            flux = os.path.join(d, "flux.d")
+            os.makedirs(flux)
+            with gzip.open(os.path.join(flux, "trap.theta=100,seed=1.ts.csv.gz"), "wt", newline="") as f:
+                w = csv.writer(f)
+                w.writerow(["time[s]", "n_trap_A[rods]", "joined_A[rods]", "released_A[rods]"])
+                w.writerows([[0, 50, -1, -1], [500, 52, 7, 3], [1000, 54, 5, 1], [1500, 0, 99, 99]])
+            p = script("plug_growth.py", flux, "--radius", f"{flux}=2", "--window", "1000", "--out", out)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            (r,) = read(out)
+            self.assertAlmostEqual(float(r["joined_per_ks_mean"]), 12)  # (7 + 5) per 1000 s
+            self.assertAlmostEqual(float(r["released_per_ks_mean"]), 4)
+            self.assertIn("| 12 ± nan | 4 ± nan |", p.stdout)
             assert_refused(self, "no key box.side (--by)", "plug_growth.py", small, "--radius",
                            f"{small}=1.5", "--by", "box.side")
             assert_refused(self, "no --radius", "plug_growth.py", small, "--radius", f"{empty}=0")
