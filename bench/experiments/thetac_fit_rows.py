@@ -13,8 +13,14 @@ propagated into phi). Rows by the table's param:
   v                       param = v, value = v, phi column = phi at the threshold
   other (e.g. friction)   left out, and said: the theory has no such parameter
 
-Every row gets --tau (the persistence time of the runs' noise) in a tau
-column. Rows without a threshold ("no threshold in range") are left out and
+--estimator picks the threshold: plateau (thetac_deg, the default: where
+eta crosses halfway between the trapped and free plateaus) or half
+(thetac_half_deg: where half the seeds end filled, the all-or-nothing
+reading, with its binomial interval; for runs that start full, whose free
+side need not reach a plateau). A half threshold whose interval is open at
+one end (no angle where every run, or none, ended filled) is left out and
+said: the fit weighs rows by their intervals. Every row gets --tau (the
+persistence time of the runs' noise) in a tau column. Rows without a threshold ("no threshold in range") are left out and
 said (there is no phi at a threshold that was not seen). A threshold that two
 tables share (the families' common point at the defaults, e.g. box 8.685 cm
 and fill 1.2) gives the same phi and theta_c twice: it is kept once, and said,
@@ -45,8 +51,12 @@ def main():
     ap.add_argument("--box-side", type=float, default=8.685, help="box side where not swept (cm)")
     ap.add_argument("--fill", type=float, default=1.2, help="phi_r/F where not swept")
     ap.add_argument("--arm", type=float, default=4.5, help="trap arm L (cm)")
+    ap.add_argument("--estimator", choices=("plateau", "half"), default="plateau",
+                    help="the threshold: plateau (thetac_deg) or half (thetac_half_deg) [plateau]")
     ap.add_argument("--out", help="CSV to write (default: stdout)")
     a = ap.parse_args()
+    col = "thetac_deg" if a.estimator == "plateau" else "thetac_half_deg"
+    lo_col, hi_col = col.replace("_deg", "_lo_deg"), col.replace("_deg", "_hi_deg")
     if not (a.tau > 0 and a.box_side > 0 and a.fill > 0 and a.arm > 0):
         sys.exit("thetac_fit_rows: --tau, --box-side, --fill and --arm must be positive")
     out = []
@@ -58,7 +68,7 @@ def main():
         with open(path) as f:
             for r in csv.DictReader(f):
                 p, value = r["param"], r["value"]
-                th = r["thetac_deg"]
+                th = r.get(col, "")
                 side, fill = a.box_side, a.fill
                 if p == "box.side":
                     side = float(value)
@@ -72,6 +82,10 @@ def main():
                     print(f"thetac_fit_rows: {name}: {p}={value}: no threshold in range, left out",
                           file=sys.stderr)
                     continue
+                if not (r.get(lo_col) and r.get(hi_col)):
+                    print(f"thetac_fit_rows: {name}: {p}={value}: the threshold's interval is open "
+                          "at one end, left out", file=sys.stderr)
+                    continue
                 phi = f"{phi_at(float(th), fill, side, a.arm):.6g}"
                 key = (phi, value if p == "v" else "", th)
                 if key in seen:
@@ -81,8 +95,7 @@ def main():
                 seen[key] = f"{os.path.basename(path)}:{p}={value}"
                 row = {"param": "v" if p == "v" else "phi",
                        "value": value if p == "v" else phi,
-                       "thetac_deg": th, "thetac_lo_deg": r.get("thetac_lo_deg", ""),
-                       "thetac_hi_deg": r.get("thetac_hi_deg", ""),
+                       "thetac_deg": th, "thetac_lo_deg": r[lo_col], "thetac_hi_deg": r[hi_col],
                        "phi": phi if p == "v" else "", "tau": f"{a.tau:g}",
                        "source": f"{os.path.basename(path)}:{p}={value}"}
                 out.append(row)

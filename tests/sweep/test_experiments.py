@@ -506,6 +506,25 @@ class ThetacFitRows(unittest.TestCase):
                            os.path.join(d, "nothing.csv"), "--tau", "0.2")
             assert_refused(self, "must be positive", "thetac_fit_rows.py", paths[0], "--tau", "0")
 
+    def test_the_half_filled_threshold_and_an_open_interval_left_out(self):
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "box_plug.csv")
+            with open(path, "w") as f:
+                f.write("param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg,eta_trapped,eta_free,seeds,"
+                        "thetac_half_deg,thetac_half_lo_deg,thetac_half_hi_deg,note\n"
+                        "box.side,12.285,,,,0.8,0.2,4,133,120,,no threshold in range\n"
+                        "box.side,17.55,,,,0.8,0.2,4,131,121,139,no threshold in range\n")
+            p = script("thetac_fit_rows.py", path, "--tau", "0.216", "--estimator", "half")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            rows = list(csv.DictReader(p.stdout.splitlines()))
+            self.assertEqual([(r["source"], r["thetac_deg"], r["thetac_lo_deg"], r["thetac_hi_deg"])
+                              for r in rows], [("box_plug.csv:box.side=17.55", "131", "121", "139")])
+            self.assertIn("box.side=12.285: the threshold's interval is open at one end", p.stderr)
+            want = 1.2 * 4.5 ** 2 * math.sin(math.radians(131)) / 2 / 17.55 ** 2
+            self.assertAlmostEqual(float(rows[0]["value"]), want, places=5)
+            # The plateau estimator has none of them.
+            assert_refused(self, "no rows", "thetac_fit_rows.py", path, "--tau", "0.216")
+
 
 if __name__ == "__main__":
     unittest.main()
