@@ -20,6 +20,7 @@ import re
 import subprocess
 import sys
 import tempfile
+from concurrent.futures import ThreadPoolExecutor
 
 PY = "/usr/bin/python3"
 EXP = "bench/experiments"
@@ -178,7 +179,13 @@ def blocks(out):
         "LFTABLE": l_table("fill", out),
         "LMTABLE": l_table("mu", out),
         "LPTABLE": (["scripts/abrods-thetac", *(f for d in plugs for f in runs(d)), "--param", "box.side",
-                     "--skip-short-groups"], True) if plugs else None,
+                     "--skip-short-groups"], True, f"{out}/thetac_box_plug_19l_table.csv") if plugs else None,
+        # The thresholds from full, as the theory's rows: where half the runs stay filled.
+        "LPROWSTABLE": lambda: ([PY, f"{EXP}/thetac_fit_rows.py", f"{out}/thetac_box_plug_19l_table.csv",
+                                 "--tau", L_TAU, "--estimator", "half"], True, f"{out}/thetac_fit_rows_plug.csv")
+        if os.path.exists(f"{out}/thetac_box_plug_19l_table.csv") else None,
+        "LPFITTABLE": lambda: ([*l_fit[:3], f"{out}/thetac_fit_rows_plug.csv", *l_fit[4:], "--fit-alpha"],
+                               False) if os.path.exists(f"{out}/thetac_fit_rows_plug.csv") else None,
         # Each side's runs from empty against its runs from full, each over the last third of
         # its runs' length (runs extended since are read at their new length).
         **{f"LPX{side.split('.')[0]}TABLE": ([PY, f"{EXP}/compare_points.py", empty, full, "--window",
@@ -222,12 +229,27 @@ FIGURES = [
 ]
 
 
-def render(name, table):
+def written(block):
+    """The files a block's command writes: its --out and --by-point, and the file its output is kept in."""
+    cmd, _, *keep = block
+    return {cmd[k + 1] for k in range(len(cmd) - 1) if cmd[k] in ("--out", "--by-point")} | set(keep)
+
+
+def independent(table):
+    """The blocks that read no file another block writes (and are not evaluated late): their
+    commands can run at once, before the others, which run after in the document's order."""
+    blocks = {n: b for n, b in table.items() if b is not None and not callable(b)}
+    outputs = {n: written(b) for n, b in blocks.items()}
+    return [n for n, (cmd, *_) in blocks.items()
+            if not any(arg in outputs[m] for m in outputs if m != n for arg in cmd)]
+
+
+def render(name, table, done=None):
     block = table[name]() if callable(table[name]) else table[name]
     if block is None:
         return "_No run of this sweep has finished yet._"
     cmd, with_stderr, *keep = block
-    p = subprocess.run(cmd, capture_output=True, text=True)
+    p = done[name] if done and name in done else subprocess.run(cmd, capture_output=True, text=True)
     fit = os.path.basename(cmd[0]) == "thetac-predict"  # only the fit's refusals are "Fit failed"
     for label, pats in (("Not yet", NOT_YET), ("Fit failed", FIT_FAILED if fit else [])):
         if p.returncode != 0 and any(re.search(pat, p.stderr, re.M) for pat in pats):
@@ -259,13 +281,19 @@ def main():
     new = text
     with tempfile.TemporaryDirectory() as scratch:
         table = blocks(scratch if check else SW)
+        # The blocks that depend on no other run first, two at a time (the tools are single-threaded).
+        first = independent(table)
+        with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+            futures = {n: pool.submit(subprocess.run, table[n][0], capture_output=True, text=True)
+                       for n in first}
+            done = {n: f.result() for n, f in futures.items()}
         for name in table:  # in order: a block that reads a CSV comes after the one writing it
             pat = re.compile(rf"(<!-- {name} -->\n)(.*?)(<!-- /{name} -->)", re.S)
             if not pat.search(new):
                 sys.exit(f"fill_tables: {path} has no block {name} (<!-- {name} --> ... "
                          f"<!-- /{name} -->)")
             # A command that names the file it reads (thetac-predict fit) names the scratch copy.
-            body = render(name, table).replace(scratch, SW)
+            body = render(name, table, done).replace(scratch, SW)
             new = pat.sub(lambda m: m.group(1) + body + "\n" + m.group(3), new)
     if check:
         if new != text:
