@@ -28,11 +28,21 @@ sharded_sweep() {
     "$SWEEP" --status --workdir "$DATA/$name.d" --out "$DATA/$name.csv" "$@"
     return
   fi
-  local parts=()
-  for ((k = 0; k < shards; k++)); do
-    "$SWEEP" --binary "$BINARY" --jobs "$JOBS" --workdir "$DATA/$name.d" --shard "$k/$shards" \
-      --out "$DATA/$name.part$k.csv" "$@"
-    parts+=("$DATA/$name.part$k.csv")
+  # A shard with fewer runs than JOBS (one point: one run a shard) would leave cores idle, so
+  # shards then run side by side, as many as fill JOBS; shards touch disjoint runs.
+  local parts=() per together=1 jobs k j pids
+  per=$("$SWEEP" --dry-run --shard "0/$shards" --out /dev/null "$@" | wc -l)
+  if [ "$per" -ge 1 ] && [ "$per" -lt "$JOBS" ]; then together=$((JOBS / per)); fi
+  jobs=$((JOBS / together))
+  for ((k = 0; k < shards; k += together)); do
+    pids=()
+    for ((j = k; j < k + together && j < shards; j++)); do
+      "$SWEEP" --binary "$BINARY" --jobs "$jobs" --workdir "$DATA/$name.d" --shard "$j/$shards" \
+        --out "$DATA/$name.part$j.csv" "$@" &
+      pids+=($!)
+      parts+=("$DATA/$name.part$j.csv")
+    done
+    for j in "${pids[@]}"; do wait "$j"; done
   done
   "$SWEEP" --merge "${parts[@]}" --out "$DATA/$name.csv"
   rm -f "${parts[@]}"
