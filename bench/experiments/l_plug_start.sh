@@ -32,7 +32,7 @@
 # does dN/dt depend on the plug's size, as the theory's 1/r balance says it
 # does not (plug_growth.py)? A radius R has its own placements and workdir,
 # plugs_box<side>_r<R>_19l/ and thetac_box<side>_plug_r<R>_19l.d. FLUX=1 adds
-# output.trap-flux (the rods entering, leaving, joining and leaving the plug
+# output.trap-flux (the rods entering and leaving the trap, joining and quitting the plug
 # between samples: influx and expulsion apart) to the runs; it needs a build
 # with that key (after a21c0cc; the series it shares with a21c0cc's are the
 # same, docs/experiments.md).
