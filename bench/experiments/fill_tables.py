@@ -237,11 +237,16 @@ def written(block):
 
 def independent(table):
     """The blocks that read no file another block writes (and are not evaluated late): their
-    commands can run at once, before the others, which run after in the document's order."""
-    blocks = {n: b for n, b in table.items() if b is not None and not callable(b)}
-    outputs = {n: written(b) for n, b in blocks.items()}
-    return [n for n, (cmd, *_) in blocks.items()
-            if not any(arg in outputs[m] for m in outputs if m != n for arg in cmd)]
+    commands can run at once, before the others, which run after in the document's order. A
+    late block's outputs are those of the command it would give now (its files' paths do not
+    depend on what exists)."""
+    outputs = {}
+    for n, b in table.items():
+        b = b() if callable(b) else b
+        if b is not None:
+            outputs[n] = written(b)
+    return [n for n, b in table.items() if b is not None and not callable(b)
+            if not any(arg in outputs[m] for m in outputs if m != n for arg in b[0])]
 
 
 def render(name, table, done=None):
