@@ -41,7 +41,7 @@ import os
 import sys
 
 from csv_out import write_rows
-from stationarity import only_values, point_kept, point_of, series_of
+from stationarity import only_values, point_kept, point_of
 from summarize_points import stat
 
 COLUMN = "n_trap_A[rods]"
@@ -61,13 +61,15 @@ def slope(samples):
     return sum((t - tm) * (y - ym) for t, y in samples) / stt
 
 
-def flux_of(path):
-    """A run's (time, joined, released) samples, or None without output.trap-flux."""
+def series(path):
+    """A run's (time, N) samples and, with output.trap-flux, its (time, joined, released)
+    samples (else None), in one read of its series."""
     with gzip.open(path, "rt") as f:
         reader = csv.DictReader(f)
-        if JOINED not in (reader.fieldnames or []):
-            return None
-        return [(float(r["time[s]"]), float(r[JOINED]), float(r[RELEASED])) for r in reader]
+        flux = JOINED in (reader.fieldnames or [])
+        rows = [(float(r["time[s]"]), float(r[COLUMN]), float(r[JOINED]) if flux else 0.0,
+                 float(r[RELEASED]) if flux else 0.0) for r in reader]
+    return [(t, n) for t, n, _, _ in rows], ([(t, j, r) for t, _, j, r in rows] if flux else None)
 
 
 def run_flux(samples, window):
@@ -103,12 +105,11 @@ def point_rows(workdir, radius, a, curves):
             if missing:
                 raise ValueError(f"{path}: no key {', '.join(missing)} (--by)")
             point = {k: point[k] for k in a.by}
-        samples = series_of(path, COLUMN)
+        samples, flux = series(path)
         try:
             g = run_growth(samples, a.window)
         except ValueError as e:
             raise ValueError(f"{path}: {e}") from None
-        flux = flux_of(path)
         if flux is not None:
             g = g + run_flux(flux, a.window)
         key = tuple(sorted(point.items()))
