@@ -30,7 +30,7 @@ sharded_sweep() {
   fi
   # A shard with fewer runs than JOBS (one point: one run a shard) would leave cores idle, so
   # shards then run side by side, as many as fill JOBS; shards touch disjoint runs.
-  local parts=() per together=1 jobs k j pids
+  local parts=() per together=1 jobs k j pid pids
   per=$("$SWEEP" --dry-run --shard "0/$shards" --out /dev/null "$@" | wc -l)
   if [ "$per" -ge 1 ] && [ "$per" -lt "$JOBS" ]; then together=$((JOBS / per)); fi
   jobs=$((JOBS / together))
@@ -42,7 +42,7 @@ sharded_sweep() {
       pids+=($!)
       parts+=("$DATA/$name.part$j.csv")
     done
-    for j in "${pids[@]}"; do wait "$j"; done
+    for pid in "${pids[@]}"; do wait "$pid"; done
   done
   "$SWEEP" --merge "${parts[@]}" --out "$DATA/$name.csv"
   rm -f "${parts[@]}"
