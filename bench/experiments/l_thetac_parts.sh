@@ -29,7 +29,8 @@
 # alpha to all families at once: bench/experiments/thetac_fit_rows.py turns
 # the tables into rows with phi at each threshold, then `thetac-predict fit
 # --fit-alpha`. FAMILIES (default "box fill mu v") picks the families to run,
-# SIDES (e.g. "12.285") the box family's sides.
+# SIDES (e.g. "12.285") the box family's sides, SPEEDS (default "0.17 0.34 0.68", in that
+# order) the v family's speeds: the slow speed costs ~4x the other two together.
 # Resumable; shard k holds seed k+1 of every point.
 # The box, fill and friction families each pass through the paper's box at
 # fill 1.2 and friction 0.03: at the default NOISE, DURATION and THETAS that
@@ -88,7 +89,7 @@ for family in ${FAMILIES:-box fill mu v}; do
       [ -z "$reuse" ] || tables+=("$(reference mu contact.rod-trap-friction=0.03)")
       "$THETAC" "${tables[@]}" --param contact.rod-trap-friction --out "$DATA/thetac_mu_19l_table.csv" ;;
     v)
-      for v in 0.17 0.34 0.68; do
+      for v in ${SPEEDS:-0.17 0.34 0.68}; do
         sharded_sweep "thetac_v${v}_19l" 4 "${common[@]}" --grid "v=$v" \
           -- --duration "$(scaled "$(awk -v v="$v" 'BEGIN { print (0.34 / v)^2 }')")" "${out[@]}" --dt 0.01
       done
