@@ -55,6 +55,7 @@ add_library(abrods_core STATIC
   observables/trajectory_gsd.cpp
   observables/trap_efficiency.cpp
   observables/trap_flux.cpp
+  observables/plug_exchange.cpp
   observables/trap_order.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
 target_include_directories(abrods_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})

@@ -314,7 +314,9 @@ Scene resume_scene(const std::string& checkpoint, const std::vector<KeySetting>&
   // The time series' columns are the checkpoint's: it holds their rows and the
   // observables' memory, so the outputs that add columns cannot change.
   const std::pair<const char*, bool OutputDef::*> columns[] = {
-      {"output.overlaps", &OutputDef::overlaps}, {"output.trap-flux", &OutputDef::trap_flux}};
+      {"output.overlaps", &OutputDef::overlaps},
+      {"output.trap-flux", &OutputDef::trap_flux},
+      {"output.plug-exchange", &OutputDef::plug_exchange}};
   for (const auto& [key, flag] : columns)
     if (sc.output.*flag != before.output.*flag)
       scene_fail("--resume " + checkpoint + ": --" + key + " " +

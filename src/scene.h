@@ -85,6 +85,7 @@ struct OutputDef {
   double checkpoint_every{};  // s; 0 = only when interrupted
   bool overlaps{};            // contact overlaps as time-series columns
   bool trap_flux{};           // rods into and out of the trap and its plug, per sample
+  bool plug_exchange{};       // the plug's held rods, arrivals and escapes, per sample
   bool report{};              // print the report at the end
   bool quiet = false;         // -q: no progress display
 };

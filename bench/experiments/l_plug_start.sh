@@ -35,7 +35,9 @@
 # output.trap-flux (the rods entering and leaving the trap, joining and quitting the plug
 # between samples: influx and expulsion apart) to the runs; it needs a build
 # with that key (after a21c0cc; the series it shares with a21c0cc's are the
-# same, docs/experiments.md).
+# same, docs/experiments.md). EXCHANGE=1 adds output.plug-exchange (each rod's visit to the
+# plug counted once: arrivals on it and escapes from it without the rest-speed flicker that
+# dominates joined and released); it needs a build with that key (after 35b070a).
 # Resumable; shard k holds seed k+1 of every point.
 source "$(dirname "$0")/common.sh"
 cd "$ROOT"  # the placement template is recorded in the workdir: a path relative to the tree
@@ -89,6 +91,7 @@ source_of() {
 }
 noise=(--tau inf --kick-persistence friction --epsilon 0.7)
 [ -z "${FLUX:-}" ] || noise+=(--output.trap-flux true)
+[ -z "${EXCHANGE:-}" ] || noise+=(--output.plug-exchange true)
 for side in ${SIDES:-12.285 17.55}; do
   for radius in ${RADII:-inf}; do
     tag="" cut=()

@@ -24,7 +24,10 @@ output.trap-flux also give the plug's two fluxes apart: the rods that became
 per ks, the influx onto the plug and its expulsion, each of which the
 theory's form also makes the same for every size (rods whose speed flickers
 about the rest speed count in both, so only their difference is the net
-growth of the plug). --radius WORKDIR=CM names
+growth of the plug). Runs made with output.plug-exchange give them without
+that flicker: the rods that arrived on the plug (became held: at rest in
+the trap since they entered it) and that escaped it (held rods that left the
+trap) per ks; these columns are shown when a run has them. --radius WORKDIR=CM names
 each workdir's plug radius (0 for runs from an empty trap, inf for a whole
 plug); a workdir without one is refused. A run shorter than the window is
 refused: its rate would be over another span.
@@ -45,11 +48,13 @@ from stationarity import only_values, point_kept, point_of
 from summarize_points import stat
 
 COLUMN = "n_trap_A[rods]"
-# With output.trap-flux: the rods that became and stopped being at rest in the trap per sample.
-JOINED, RELEASED = "joined_A[rods]", "released_A[rods]"
+# Per sample, the rods that (output.trap-flux) became and stopped being at rest in the trap, and
+# (output.plug-exchange) arrived on and escaped from the plug: a name each, and its column.
+FLUXES = (("joined", "joined_A[rods]"), ("released", "released_A[rods]"),
+          ("arrived", "arrived_A[rods]"), ("escaped", "escaped_A[rods]"))
 FIELDS = ("plug_radius_cm", "runs", "n0_mean", "n0_se", "rate_per_ks_mean", "rate_per_ks_se",
-          "n_end_mean", "n_end_se", "grew", "emptied", "window_s", "joined_per_ks_mean",
-          "joined_per_ks_se", "released_per_ks_mean", "released_per_ks_se")
+          "n_end_mean", "n_end_se", "grew", "emptied", "window_s") + tuple(
+              f"{name}_per_ks_{s}" for name, _ in FLUXES for s in ("mean", "se"))
 
 
 def slope(samples):
@@ -62,20 +67,23 @@ def slope(samples):
 
 
 def series(path):
-    """A run's (time, N) samples and, with output.trap-flux, its (time, joined, released)
-    samples (else None), in one read of its series."""
+    """A run's (time, N) samples and, per flux of FLUXES its series has, that flux's (time,
+    rods) samples, in one read of its series."""
     with gzip.open(path, "rt") as f:
         reader = csv.DictReader(f)
-        flux = JOINED in (reader.fieldnames or [])
-        rows = [(float(r["time[s]"]), float(r[COLUMN]), float(r[JOINED]) if flux else 0.0,
-                 float(r[RELEASED]) if flux else 0.0) for r in reader]
-    return [(t, n) for t, n, _, _ in rows], ([(t, j, r) for t, _, j, r in rows] if flux else None)
+        have = [(name, c) for name, c in FLUXES if c in (reader.fieldnames or [])]
+        samples, fluxes = [], {name: [] for name, _ in have}
+        for r in reader:
+            t = float(r["time[s]"])
+            samples.append((t, float(r[COLUMN])))
+            for name, c in have:
+                fluxes[name].append((t, float(r[c])))
+    return samples, fluxes
 
 
 def run_flux(samples, window):
-    """Rods joining and leaving the plug per s over [0, window] (samples not measured left out)."""
-    kept = [(j, r) for t, j, r in samples if t <= window * (1 + 1e-9) and j >= 0]
-    return sum(j for j, _ in kept) / window, sum(r for _, r in kept) / window
+    """A flux's rods per s over [0, window] (samples not measured, -1, left out)."""
+    return sum(n for t, n in samples if t <= window * (1 + 1e-9) and n >= 0) / window
 
 
 def run_growth(samples, window):
@@ -105,19 +113,18 @@ def point_rows(workdir, radius, a, curves):
             if missing:
                 raise ValueError(f"{path}: no key {', '.join(missing)} (--by)")
             point = {k: point[k] for k in a.by}
-        samples, flux = series(path)
+        samples, fluxes = series(path)
         try:
             g = run_growth(samples, a.window)
         except ValueError as e:
             raise ValueError(f"{path}: {e}") from None
-        if flux is not None:
-            g = g + run_flux(flux, a.window)
         key = tuple(sorted(point.items()))
-        runs.setdefault(key, []).append(g)
+        runs.setdefault(key, []).append((g, {n: run_flux(f, a.window) for n, f in fluxes.items()}))
         curves.setdefault((key, radius), []).append(samples)
     rows = []
-    for key, gs in sorted(runs.items()):
+    for key, runs_here in sorted(runs.items()):
         row = dict(key)
+        gs = [g for g, _ in runs_here]
         n0, rate, end = (stat([g[i] for g in gs]) for i in range(3))
         row.update({"plug_radius_cm": f"{radius:g}", "runs": len(gs), "n0_mean": f"{n0[0]:.4g}",
                     "n0_se": f"{n0[1]:.3g}", "rate_per_ks_mean": f"{1000 * rate[0]:.4g}",
@@ -125,12 +132,10 @@ def point_rows(workdir, radius, a, curves):
                     "n_end_se": f"{end[1]:.3g}",
                     "grew": sum(g[2] > g[0] for g in gs), "emptied": sum(g[2] < a.empty for g in gs),
                     "window_s": f"{a.window:g}"})
-        if all(len(g) == 5 for g in gs):
-            joined, released = stat([g[3] for g in gs]), stat([g[4] for g in gs])
-            row.update({"joined_per_ks_mean": f"{1000 * joined[0]:.4g}",
-                        "joined_per_ks_se": f"{1000 * joined[1]:.3g}",
-                        "released_per_ks_mean": f"{1000 * released[0]:.4g}",
-                        "released_per_ks_se": f"{1000 * released[1]:.3g}"})
+        for name, _ in FLUXES:  # a point's flux when every one of its runs has it
+            if all(name in f for _, f in runs_here):
+                m, se = stat([f[name] for _, f in runs_here])
+                row.update({f"{name}_per_ks_mean": f"{1000 * m:.4g}", f"{name}_per_ks_se": f"{1000 * se:.3g}"})
         rows.append(row)
     return rows
 
@@ -205,9 +210,11 @@ def main():
     rows.sort(key=lambda r: tuple((k not in r, float(r.get(k, 0))) for k in keys) + (float(r["plug_radius_cm"]),))
     if a.out:
         write_rows(a.out, rows)
+    # joined and released always (a '-' without them), arrived and escaped where a run has them.
+    shown = [n for n, _ in FLUXES[:2]] + [n for n, _ in FLUXES[2:] if any(f"{n}_per_ks_mean" in r for r in rows)]
     print("| point | plug radius (cm) | runs | N0 (± SE) | dN/dt (rods/ks, ± SE) | N_end (± SE) | grew | "
-          "ended empty | joined (rods/ks, ± SE) | released (rods/ks, ± SE) |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+          "ended empty | " + "".join(f"{n} (rods/ks, ± SE) | " for n in shown).rstrip())
+    print("| --- " * (8 + len(shown)) + "|")
 
     def pm(r, k):
         return f"{r[k + '_mean']} ± {r[k + '_se']}" if k + "_mean" in r else "-"
@@ -215,11 +222,13 @@ def main():
         point = ", ".join(f"{k}={r[k]}" for k in keys if k in r)
         print(f"| {point} | {r['plug_radius_cm']} | {r['runs']} | {pm(r, 'n0')} | {pm(r, 'rate_per_ks')} | "
               f"{pm(r, 'n_end')} | {r['grew']}/{r['runs']} | {r['emptied']}/{r['runs']} | "
-              f"{pm(r, 'joined_per_ks')} | {pm(r, 'released_per_ks')} |")
+              + "".join(f"{pm(r, n + '_per_ks')} | " for n in shown).rstrip())
     print(f"\n_N: rods in the trap; rate: least-squares slope over 0–{a.window:g} s; N_end: mean over "
           f"its last fifth; ended empty: N_end < {a.empty:g}; joined, released: rods that became and "
           f"stopped being at rest in the trap over the window, per ks (runs with output.trap-flux; "
-          f"'-' without); ± the standard error over seeds._")
+          f"'-' without)" + ("; arrived, escaped: rods that came to rest on the plug and held rods that "
+                             "left the trap, per ks (output.plug-exchange)" if len(shown) > 2 else "")
+          + "; ± the standard error over seeds._")
     if a.plot:
         plot(a.plot, curves, a.window)
     return 0

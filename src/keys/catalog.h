@@ -41,6 +41,7 @@ KeyGroup png_keys();             // observables/png_frames.cpp
 KeyGroup checkpoint_keys();      // observables/checkpoint.cpp
 KeyGroup overlap_keys();         // observables/contact_overlap.cpp
 KeyGroup trap_flux_keys();       // observables/trap_flux.cpp
+KeyGroup plug_exchange_keys();   // observables/plug_exchange.cpp
 KeyGroup report_keys();          // observables/report.cpp
 KeyGroup amount_keys();          // placement.cpp
 KeyGroup propulsion_keys();      // effects/propulsion.cpp

@@ -1,6 +1,10 @@
+#include <string>
+#include <tuple>
+
 #include "observables/contact_overlap.h"
 #include "observables/observable.h"
 #include "observables/observer.h"
+#include "observables/plug_exchange.h"
 #include "observables/trap_efficiency.h"
 #include "observables/trap_flux.h"
 #include "observables/trap_order.h"
@@ -23,10 +27,16 @@ std::vector<std::unique_ptr<Observable>> make_observables(const Sim& sim) {
   if (sim.trap()) out.push_back(make_trap_order());
   out.push_back(make_bulk_order());
   if (sim.scene().output.overlaps) out.push_back(make_contact_overlap());
-  if (sim.scene().output.trap_flux) {
+  // The outputs that count rods against the trap.
+  const std::tuple<bool OutputDef::*, const char*, std::unique_ptr<Observable> (*)()> of_trap[] = {
+      {&OutputDef::trap_flux, "trap-flux", make_trap_flux},
+      {&OutputDef::plug_exchange, "plug-exchange", make_plug_exchange}};
+  for (const auto& [flag, key, make] : of_trap) {
+    if (!(sim.scene().output.*flag)) continue;
     if (!sim.trap())
-      throw SceneError("--output.trap-flux true: the scene has no trap (give --trap.theta)");
-    out.push_back(make_trap_flux());
+      throw SceneError(std::string("--output.") + key +
+                       " true: the scene has no trap (give --trap.theta)");
+    out.push_back(make());
   }
   return out;
 }

@@ -28,9 +28,9 @@ class TrapEfficiency : public Observable {
     const auto& rods = sim.rods();
     for (size_t i = 0; i < rods.size(); ++i) {
       if (!trap.contains(rods.position[i])) continue;
-      const double speed = track_.speed(sim, i, interval);
       in[size_t(rods.species[i])] += 1.0;
-      if (speed < trap.rest_speed) rest[size_t(rods.species[i])] += 1.0;
+      if (trap.at_rest(rods.position[i], track_.speed(sim, i, interval)))
+        rest[size_t(rods.species[i])] += 1.0;
     }
     double covered = 0.0;
     for (size_t s = 0; s < ns; ++s) covered += rest[s] * sim.species()[s].shape.area;

@@ -44,7 +44,7 @@ class TrapFlux : public Observable {
     for (size_t i = 0; i < rods.size(); ++i) {
       const auto s = size_t(rods.species[i]);
       const uint8_t in = trap.contains(rods.position[i]);
-      const uint8_t rest = in && track_.speed(sim, i, interval) < trap.rest_speed;
+      const uint8_t rest = trap.at_rest(rods.position[i], track_.speed(sim, i, interval));
       entered[s] += double(in && !inside_[i]);
       left[s] += double(!in && inside_[i]);
       joined[s] += double(rest && !resting_[i]);

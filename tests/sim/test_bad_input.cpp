@@ -40,6 +40,8 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"--trap.theta 180", "--trap.theta", "0 < theta < 180"},
         Case{"--trap.enabled false --count 10 --output.trap-flux true", "--output.trap-flux",
              "no trap"},
+        Case{"--trap.enabled false --count 10 --output.plug-exchange true",
+             "--output.plug-exchange", "no trap"},
         Case{"--trap.theta 200", "--trap.theta", "0 < theta < 180"},
         Case{"--trap.arm 6", "--trap.arm", "larger than the box"},
         Case{"--count 100000", "more rods than fit", "lower the count"},

@@ -51,7 +51,7 @@ const std::string kScene =
     "-q --dt 0.01 --trap.theta 100 --species A,B --A.count 120 --B.count 120 --tau 20 --A.epsilon "
     "0.3 "
     "--B.run-time 2 --B.tumble-time 0.3 --B.shuffle 0.05 --output.sample-every 0.7 "
-    "--output.checkpoint-every 6.3 --output.trap-flux true";
+    "--output.checkpoint-every 6.3 --output.trap-flux true --output.plug-exchange true";
 
 TEST(Checkpoint, ResumedRunIsBitIdentical) {
   const std::string whole = "ck_whole", part = "ck_part";
@@ -107,6 +107,11 @@ TEST(Checkpoint, BadResumesAreRefused) {
   r = run_abrods("--resume ck_ok.ckpt --duration 2 --output.trap-flux true");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("--output.trap-flux true: the run was made with false"), std::string::npos)
+      << r.out;
+  r = run_abrods("--resume ck_ok.ckpt --duration 2 --output.plug-exchange true");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("--output.plug-exchange true: the run was made with false"),
+            std::string::npos)
       << r.out;
   r = run_abrods("--resume ck_ok.ckpt --duration 0.5");
   EXPECT_EQ(r.code, 2);

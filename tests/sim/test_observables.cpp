@@ -109,6 +109,71 @@ TEST(TrapFlux, BalancesTheTrapsAndThePlugsCountsSampleBySample) {
   EXPECT_GT(rested, 10.0);
 }
 
+// held(t) - held(t - dt) = arrived - escaped, n_rest <= held <= n_trap, and,
+// from the second sample on, an arrival is a rod that joined (became at rest)
+// and an escape one that left the trap: so arrived <= joined, escaped <= left.
+void expect_plug_exchange_balances(const abrods::Recorder& rec, double* arrivals, double* escapes) {
+  const auto in = size_t(rec.column("n_trap_A")), rest = size_t(rec.column("n_rest_A"));
+  const auto held = size_t(rec.column("held_A")), arrived = size_t(rec.column("arrived_A"));
+  const auto escaped = size_t(rec.column("escaped_A")), left = size_t(rec.column("left_A"));
+  const auto joined = size_t(rec.column("joined_A"));
+  const auto& rows = rec.rows();
+  ASSERT_GT(rows.size(), 2u);
+  EXPECT_EQ(rows[0][arrived], -1.0);  // no sample before the first: not measured
+  EXPECT_EQ(rows[0][held], rows[0][rest]);
+  *arrivals = *escapes = 0;
+  for (size_t k = 1; k < rows.size(); ++k) {
+    const auto& r = rows[k];
+    EXPECT_EQ(r[held] - rows[k - 1][held], r[arrived] - r[escaped]) << "t " << r[0];
+    EXPECT_LE(r[rest], r[held]) << "t " << r[0];
+    EXPECT_LE(r[held], r[in]) << "t " << r[0];
+    EXPECT_LE(r[escaped], r[left]) << "t " << r[0];
+    if (k >= 2) {
+      EXPECT_LE(r[arrived], r[joined]) << "t " << r[0];
+    }
+    *arrivals += r[arrived];
+    *escapes += r[escaped];
+  }
+}
+
+TEST(PlugExchange, ARodSwimmingThroughIsNeverHeld) {
+  Sim sim(one_rod_leaving({"--output.sample-every", "1", "--output.plug-exchange", "true"}));
+  sim.run_for(10.0);
+  const auto& rec = sim.recorder();
+  const auto held = size_t(rec.column("held_A")), escaped = size_t(rec.column("escaped_A"));
+  for (const auto& row : rec.rows()) {
+    EXPECT_EQ(row[held], 0.0) << "t " << row[0];
+    EXPECT_LE(row[escaped], 0.0) << "t " << row[0];  // -1 at the first sample
+  }
+}
+
+TEST(PlugExchange, BalancesAndIgnoresTheRestSpeedFlicker) {
+  // A narrow trap filling: the plug's rods flicker about the rest speed (joined
+  // counts them again and again), while arrivals count each rod once per visit.
+  Sim sim(scene_from({"--trap.theta", "60", "--tau", "20", "--seed", "3", "--output.sample-every",
+                      "2", "--output.trap-flux", "true", "--output.plug-exchange", "true"}));
+  sim.run_for(120.0);
+  const auto& rec = sim.recorder();
+  double arrivals = 0, escapes = 0, joins = 0;
+  expect_plug_exchange_balances(rec, &arrivals, &escapes);
+  for (size_t k = 1; k < rec.rows().size(); ++k)
+    joins += rec.rows()[k][size_t(rec.column("joined_A"))];
+  EXPECT_GT(rec.rows().back()[size_t(rec.column("held_A"))], 10.0);
+  EXPECT_GT(arrivals, 10.0);
+  EXPECT_LT(arrivals, joins);
+}
+
+TEST(PlugExchange, AWideTrapsRodsEscape) {
+  // Above the threshold (140 deg, short persistence) held rods leave again.
+  Sim sim(scene_from({"--trap.theta", "140", "--tau", "0.5", "--seed", "2", "--output.sample-every",
+                      "2", "--output.trap-flux", "true", "--output.plug-exchange", "true"}));
+  sim.run_for(120.0);
+  double arrivals = 0, escapes = 0;
+  expect_plug_exchange_balances(sim.recorder(), &arrivals, &escapes);
+  EXPECT_GT(arrivals, 0.0);
+  EXPECT_GT(escapes, 0.0);
+}
+
 TEST(Reproducibility, SameSeedSameRunOtherSeedOtherRun) {
   auto run = [](const char* seed) {
     Sim sim(scene_from({"--seed", seed, "--tau", "2", "--duration", "10"}));

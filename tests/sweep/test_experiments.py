@@ -458,6 +458,26 @@ class PlugGrowth(unittest.TestCase):
             self.assertAlmostEqual(float(r["joined_per_ks_mean"]), 12)  # (7 + 5) per 1000 s
             self.assertAlmostEqual(float(r["released_per_ks_mean"]), 4)
             self.assertIn("| 12 ± nan | 4 ± nan |", p.stdout)
+            self.assertNotIn("arrived", p.stdout)  # shown only where a run has them
+            # With output.plug-exchange's too: arrivals on and escapes from the plug.
+            with gzip.open(os.path.join(flux, "trap.theta=100,seed=2.ts.csv.gz"), "wt", newline="") as f:
+                w = csv.writer(f)
+                w.writerow(["time[s]", "n_trap_A[rods]", "joined_A[rods]", "released_A[rods]",
+                            "arrived_A[rods]", "escaped_A[rods]"])
+                w.writerows([[0, 50, -1, -1, -1, -1], [500, 52, 9, 5, 3, 1], [1000, 54, 7, 3, 2, 0]])
+            p = script("plug_growth.py", flux, "--radius", f"{flux}=2", "--window", "1000", "--out", out)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            (r,) = read(out)
+            self.assertAlmostEqual(float(r["joined_per_ks_mean"]), 14)  # (12 + 16) / 2
+            self.assertNotIn("arrived_per_ks_mean", r)  # seed 1 has no such column
+            self.assertIn("| 14 ± 2 | 6 ± 2 |", p.stdout)
+            os.remove(os.path.join(flux, "trap.theta=100,seed=1.ts.csv.gz"))
+            p = script("plug_growth.py", flux, "--radius", f"{flux}=2", "--window", "1000", "--out", out)
+            self.assertIn("| arrived (rods/ks, ± SE) | escaped (rods/ks, ± SE) |", p.stdout)
+            self.assertIn("| 16 ± nan | 8 ± nan | 5 ± nan | 1 ± nan |", p.stdout)
+            (r,) = read(out)
+            self.assertAlmostEqual(float(r["arrived_per_ks_mean"]), 5)
+            self.assertAlmostEqual(float(r["escaped_per_ks_mean"]), 1)
             assert_refused(self, "no key box.side (--by)", "plug_growth.py", small, "--radius",
                            f"{small}=1.5", "--by", "box.side")
             assert_refused(self, "no --radius", "plug_growth.py", small, "--radius", f"{empty}=0")
