@@ -2,6 +2,7 @@
 """The sweep driver and the theta_c estimator: shards merge to the unsplit
 sweep; the estimator recovers a known step from synthetic eta(theta)."""
 import csv
+import fcntl
 import hashlib
 import os
 import random
@@ -329,6 +330,24 @@ class ShardsMerge(unittest.TestCase):
             p = run(SWEEP, *base, "--", "--placement", "file", "--placement-file", template)
             self.assertEqual(p.returncode, 2)
             self.assertIn("give --duration", p.stderr)
+
+    def test_a_run_another_sweep_is_making_is_waited_for_then_reused(self):
+        # The other sweep is this test holding the run's lock; released, the run is made once.
+        with tempfile.TemporaryDirectory() as d:
+            wd = os.path.join(d, "w.d")
+            os.makedirs(wd)
+            done = os.path.join(wd, "trap.theta=100,seed=1.csv")
+            with open(done + ".lock", "a") as f:
+                fcntl.flock(f, fcntl.LOCK_EX)
+                p = subprocess.Popen([sys.executable, SWEEP, "--grid", "trap.theta=100", "--seeds", "1",
+                                      "--binary", BINARY, "--quiet", "--workdir", wd, "--out",
+                                      os.path.join(d, "o.csv"), "--", "--duration", "1"],
+                                     stderr=subprocess.PIPE, text=True)
+                self.assertIn("is being made by another sweep: waiting for it", p.stderr.readline())
+                self.assertFalse(os.path.exists(done))
+            p.stderr.read()
+            self.assertEqual(p.wait(), 0)
+            self.assertEqual(len(rows(done)), 1)
 
     def test_status_counts_what_is_finished_and_left(self):
         with tempfile.TemporaryDirectory() as d:
