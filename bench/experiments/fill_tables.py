@@ -39,15 +39,16 @@ I2_BELOW = [f"{STRONG[0]}/epsilon=0.7,trap.theta={t},seed={s}.csv" for t in (60,
 # (l)'s families: their workdirs, and the (i2) rows that stand for their point at
 # the defaults (reference_rows.py, as l_thetac_parts.sh writes them).
 L_DIRS = {"box": [f"{SW}/thetac_box12.285_19l.d", f"{SW}/thetac_box17.55_19l.d"],
-          "fill": [f"{SW}/thetac_fill_19l.d"], "mu": [f"{SW}/thetac_mu_19l.d"]}
-L_PARAM = {"box": "box.side", "fill": "fill", "mu": "contact.rod-trap-friction"}
+          "fill": [f"{SW}/thetac_fill_19l.d"], "mu": [f"{SW}/thetac_mu_19l.d"],
+          "v": [f"{SW}/thetac_v{v}_19l.d" for v in ("0.17", "0.34", "0.68")]}
+L_PARAM = {"box": "box.side", "fill": "fill", "mu": "contact.rod-trap-friction", "v": "v"}
 # The box family from a full trap (l_plug_start.sh), by box side: its workdir and the family's
 # runs from empty (the paper's box has them under other keys, (i2) and (i3): none to pair).
 L_PLUG = {side: (f"{SW}/thetac_box{side}_plug_19l.d", f"{SW}/thetac_box{side}_19l.d" if side != "8.685" else None)
           for side in ("8.685", "12.285", "17.55")}
 # The plug-size test (l_plug_start.sh RADII): plugs cut to these radii (cm), by box side, with the
 # side's runs from empty (radius 0; the paper's box's are (i3)'s) and from a whole plug (inf).
-PLUG_RADII = ("1.5", "2.25", "3", "3.75")
+PLUG_RADII = ("0.75", "1.5", "2", "2.25", "3", "3.25", "3.5", "3.75")
 PLUG_SIZES = {"12.285": (f"{SW}/thetac_box12.285_19l.d", "100,120"), "8.685": (I3[0], "140")}
 L_TAU = "0.216"  # the free rod's persistence at epsilon = 0.7 (docs/data/noise/kick_mapping.csv)
 # A block whose inputs do not exist yet prints one of these, and is shown as not begun.
@@ -75,10 +76,14 @@ def started(dirs):
 
 
 def l_table(family, out):
-    """abrods-thetac over a family's runs and its reference rows."""
+    """abrods-thetac over a family's runs and its reference rows (the v family has none: each
+    of its speeds is run at its dt), or None before the family has a finished run."""
     files = [f for d in started(L_DIRS[family]) for f in runs(d)]
-    return (["scripts/abrods-thetac", *files, f"{SW}/thetac_{family}_19l_reference.csv", "--param",
-             L_PARAM[family], "--skip-short-groups"], True, f"{out}/thetac_{family}_19l_table.csv")
+    reference = [r for r in [f"{SW}/thetac_{family}_19l_reference.csv"] if os.path.exists(r)]
+    if not files:
+        return None
+    return (["scripts/abrods-thetac", *files, *reference, "--param", L_PARAM[family],
+             "--skip-short-groups"], True, f"{out}/thetac_{family}_19l_table.csv")
 
 
 def run_length(workdir):
@@ -178,6 +183,7 @@ def blocks(out):
         "LBTABLE": l_table("box", out),
         "LFTABLE": l_table("fill", out),
         "LMTABLE": l_table("mu", out),
+        "LVTABLE": l_table("v", out),
         "LPTABLE": (["scripts/abrods-thetac", *(f for d in plugs for f in runs(d)), "--param", "box.side",
                      "--skip-short-groups"], True, f"{out}/thetac_box_plug_19l_table.csv") if plugs else None,
         # The thresholds from full, as the theory's rows: where half the runs stay filled.
