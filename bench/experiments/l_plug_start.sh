@@ -107,9 +107,17 @@ for side in ${SIDES:-12.285 17.55}; do
         done
       done
     fi
+    flags=(--duration "${DURATION:-2700}" --output.sample-every 2 --output.average-last 0.3333333333 "${noise[@]}"
+           --placement file --placement-file "$plugs/theta={trap.theta},seed={seed}.csv")
     sharded_sweep "thetac_box${side}_plug${tag}_19l" 4 --timeseries --checkpoint-every 300 --keep-checkpoints \
-      --grid "trap.theta=$thetas" --grid "box.side=$side" --seeds 4 \
-      -- --duration "${DURATION:-2700}" --output.sample-every 2 --output.average-last 0.3333333333 "${noise[@]}" \
-      --placement file --placement-file "$plugs/theta={trap.theta},seed={seed}.csv"
+      --grid "trap.theta=$thetas" --grid "box.side=$side" --seeds 4 -- "${flags[@]}"
+    # The merged CSV holds THETAS' runs only: collected again over every angle with placements,
+    # so that a later call with other THETAS keeps the earlier angles' rows.
+    all=$(ls "$plugs" 2>/dev/null | sed -n 's/^theta=\([0-9]*\),seed=1\.csv$/\1/p' | sort -n | paste -sd,)
+    if [ -z "${STATUS:-}" ] && [ -n "$all" ] && [ "$all" != "$thetas" ]; then
+      "$SWEEP" --collect --binary "$BINARY" --workdir "$DATA/thetac_box${side}_plug${tag}_19l.d" \
+        --grid "trap.theta=$all" --grid "box.side=$side" --seeds 4 \
+        --out "$DATA/thetac_box${side}_plug${tag}_19l.csv" -- "${flags[@]}"
+    fi
   done
 done
