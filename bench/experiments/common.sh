@@ -28,11 +28,12 @@ sharded_sweep() {
     "$SWEEP" --status --workdir "$DATA/$name.d" --out "$DATA/$name.csv" "$@"
     return
   fi
-  # A shard with fewer runs than JOBS (one point: one run a shard) would leave cores idle, so
-  # shards then run side by side, as many as fill JOBS; shards touch disjoint runs.
+  # A shard whose runs do not fill JOBS cores evenly (one run a shard, or 5 angles on 2 cores:
+  # 2 + 2 + 1) would leave cores idle, so shards then run side by side, JOBS at once, each on
+  # one core; shards touch disjoint runs.
   local parts=() per together=1 jobs k j pid pids
   per=$("$SWEEP" --dry-run --shard "0/$shards" --out /dev/null "$@" | wc -l)
-  if [ "$per" -ge 1 ] && [ "$per" -lt "$JOBS" ]; then together=$((JOBS / per)); fi
+  if [ "$per" -ge 1 ] && [ $((per % JOBS)) -ne 0 ]; then together=$JOBS; fi
   jobs=$((JOBS / together))
   for ((k = 0; k < shards; k += together)); do
     pids=()
