@@ -76,10 +76,11 @@ def started(dirs):
 
 
 def l_table(family, out):
-    """abrods-thetac over a family's runs and its reference rows (the v family has none: each
-    of its speeds is run at its dt), or None before the family has a finished run."""
+    """abrods-thetac over a family's runs and its reference rows (the v family has none: it
+    runs every speed at dt 0.01 s, v = 0.34 included), or None before the family has a
+    finished run."""
     files = [f for d in started(L_DIRS[family]) for f in runs(d)]
-    reference = [r for r in [f"{SW}/thetac_{family}_19l_reference.csv"] if os.path.exists(r)]
+    reference = [] if family == "v" else [f"{SW}/thetac_{family}_19l_reference.csv"]
     if not files:
         return None
     return (["scripts/abrods-thetac", *files, *reference, "--param", L_PARAM[family],

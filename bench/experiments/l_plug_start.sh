@@ -37,7 +37,9 @@
 # with that key (after a21c0cc; the series it shares with a21c0cc's are the
 # same, docs/experiments.md). EXCHANGE=1 adds output.plug-exchange (each rod's visit to the
 # plug counted once: arrivals on it and escapes from it without the rest-speed flicker that
-# dominates joined and released); it needs a build with that key (after 35b070a).
+# dominates joined and released); it needs a build with that key (after 35b070a). FLUX and
+# EXCHANGE are among a workdir's recorded flags: a radius whose runs were begun without
+# them is refused with them (and the other way round), so they serve new radii.
 # Resumable; shard k holds seed k+1 of every point.
 source "$(dirname "$0")/common.sh"
 cd "$ROOT"  # the placement template is recorded in the workdir: a path relative to the tree
@@ -113,8 +115,9 @@ for side in ${SIDES:-12.285 17.55}; do
       --grid "trap.theta=$thetas" --grid "box.side=$side" --seeds 4 -- "${flags[@]}"
     # The merged CSV holds THETAS' runs only: collected again over every angle with placements,
     # so that a later call with other THETAS keeps the earlier angles' rows.
-    all=$(ls "$plugs" 2>/dev/null | sed -n 's/^theta=\([0-9]*\),seed=1\.csv$/\1/p' | sort -n | paste -sd,)
-    if [ -z "${STATUS:-}" ] && [ -n "$all" ] && [ "$all" != "$thetas" ]; then
+    all=""
+    [ -n "${STATUS:-}" ] || all=$(ls "$plugs" | sed -n 's/^theta=\([0-9]*\),seed=1\.csv$/\1/p' | sort -n | paste -sd,)
+    if [ -n "$all" ] && [ "$all" != "$thetas" ]; then
       "$SWEEP" --collect --binary "$BINARY" --workdir "$DATA/thetac_box${side}_plug${tag}_19l.d" \
         --grid "trap.theta=$all" --grid "box.side=$side" --seeds 4 \
         --out "$DATA/thetac_box${side}_plug${tag}_19l.csv" -- "${flags[@]}"

@@ -8,9 +8,10 @@ namespace abrods {
 const std::vector<KeyGroup>& scene_key_groups() {
   // The one place that lists the scene's tables, in --help order.
   static const std::vector<KeyGroup> groups = {
-      run_keys(),  dynamics_keys(),   engine_keys(),     contact_keys(),   box_keys(),
-      trap_keys(), placement_keys(),  timeseries_keys(), snapshot_keys(),  gsd_keys(),
-      png_keys(),  checkpoint_keys(), overlap_keys(),    trap_flux_keys(), plug_exchange_keys(), report_keys(),
+      run_keys(),      dynamics_keys(),  engine_keys(),        contact_keys(),
+      box_keys(),      trap_keys(),      placement_keys(),     timeseries_keys(),
+      snapshot_keys(), gsd_keys(),       png_keys(),           checkpoint_keys(),
+      overlap_keys(),  trap_flux_keys(), plug_exchange_keys(), report_keys(),
   };
   return groups;
 }

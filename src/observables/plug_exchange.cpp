@@ -81,7 +81,8 @@ KeyGroup plug_exchange_keys() {
   g.keys = {Key::flag("output.plug-exchange", "false",
                       "add held_S, arrived_S and escaped_S [rods] to the time series: rods held "
                       "in the trap (at rest in it at some sample since they entered), and those "
-                      "that became held and left it since the last sample (needs a trap)")
+                      "that became held, and the held ones that left it, since the last sample "
+                      "(needs a trap)")
                 .to(&Scene::output, &OutputDef::plug_exchange)};
   return g;
 }

@@ -8,7 +8,7 @@
 // (dr/dt = influx - expulsion); their rates against the plug's size test each
 // term apart. Counted from the states at the two samples, so a rod that
 // crosses and crosses back between them counts in neither: sample-every sets
-// the resolution. Rest needs a speed over an interval, so joined and released
+// the resolution. A change needs the state at an earlier sample, so joined and released
 // are -1 (not measured) at a run's first sample. A plug rod whose speed
 // flickers about the rest speed counts in joined and released again and
 // again: output.plug-exchange counts each rod's visit to the plug once.

@@ -79,7 +79,7 @@ TEST(TrapFlux, ARodSwimmingOutLeavesOnceAndNeverRests) {
   EXPECT_EQ(sum_left, 1.0);
   EXPECT_GE(left_at, 5.0);
   EXPECT_LE(left_at, 7.0);
-  EXPECT_EQ(rec.rows().front()[joined], -1.0);  // rest needs an interval: not measured
+  EXPECT_EQ(rec.rows().front()[joined], -1.0);  // no earlier sample: not measured
   EXPECT_EQ(rec.rows().back()[joined] + rec.rows().back()[released], 0.0);
 }
 
@@ -112,11 +112,15 @@ TEST(TrapFlux, BalancesTheTrapsAndThePlugsCountsSampleBySample) {
 // held(t) - held(t - dt) = arrived - escaped, n_rest <= held <= n_trap, and,
 // from the second sample on, an arrival is a rod that joined (became at rest)
 // and an escape one that left the trap: so arrived <= joined, escaped <= left.
+// Needs output.trap-flux and output.plug-exchange.
 void expect_plug_exchange_balances(const abrods::Recorder& rec, double* arrivals, double* escapes) {
   const auto in = size_t(rec.column("n_trap_A")), rest = size_t(rec.column("n_rest_A"));
   const auto held = size_t(rec.column("held_A")), arrived = size_t(rec.column("arrived_A"));
   const auto escaped = size_t(rec.column("escaped_A")), left = size_t(rec.column("left_A"));
   const auto joined = size_t(rec.column("joined_A"));
+  for (const char* c :
+       {"n_trap_A", "n_rest_A", "held_A", "arrived_A", "escaped_A", "left_A", "joined_A"})
+    ASSERT_GE(rec.column(c), 0) << c;
   const auto& rows = rec.rows();
   ASSERT_GT(rows.size(), 2u);
   EXPECT_EQ(rows[0][arrived], -1.0);  // no sample before the first: not measured
@@ -128,9 +132,7 @@ void expect_plug_exchange_balances(const abrods::Recorder& rec, double* arrivals
     EXPECT_LE(r[rest], r[held]) << "t " << r[0];
     EXPECT_LE(r[held], r[in]) << "t " << r[0];
     EXPECT_LE(r[escaped], r[left]) << "t " << r[0];
-    if (k >= 2) {
-      EXPECT_LE(r[arrived], r[joined]) << "t " << r[0];
-    }
+    EXPECT_LE(r[arrived], r[joined]) << "t " << r[0];
     *arrivals += r[arrived];
     *escapes += r[escaped];
   }

@@ -6,6 +6,7 @@ import fcntl
 import hashlib
 import os
 import random
+import select
 import subprocess
 import sys
 import tempfile
@@ -337,17 +338,26 @@ class ShardsMerge(unittest.TestCase):
             wd = os.path.join(d, "w.d")
             os.makedirs(wd)
             done = os.path.join(wd, "trap.theta=100,seed=1.csv")
-            with open(done + ".lock", "a") as f:
-                fcntl.flock(f, fcntl.LOCK_EX)
-                p = subprocess.Popen([sys.executable, SWEEP, "--grid", "trap.theta=100", "--seeds", "1",
-                                      "--binary", BINARY, "--quiet", "--workdir", wd, "--out",
-                                      os.path.join(d, "o.csv"), "--", "--duration", "1"],
-                                     stderr=subprocess.PIPE, text=True)
-                self.assertIn("is being made by another sweep: waiting for it", p.stderr.readline())
-                self.assertFalse(os.path.exists(done))
-            p.stderr.read()
-            self.assertEqual(p.wait(), 0)
+            p = None
+            try:
+                with open(done + ".lock", "a") as f:
+                    fcntl.flock(f, fcntl.LOCK_EX)
+                    p = subprocess.Popen([sys.executable, SWEEP, "--grid", "trap.theta=100", "--seeds",
+                                          "1", "--binary", BINARY, "--quiet", "--workdir", wd, "--out",
+                                          os.path.join(d, "o.csv"), "--", "--duration", "1"],
+                                         stderr=subprocess.PIPE, text=True)
+                    ready, _, _ = select.select([p.stderr], [], [], 60)
+                    self.assertTrue(ready, "the sweep said nothing in 60 s")
+                    self.assertIn("is being made by another sweep: waiting for it", p.stderr.readline())
+                    self.assertFalse(os.path.exists(done))
+                _, err = p.communicate(timeout=120)
+                self.assertEqual(p.returncode, 0, err)
+            finally:
+                if p is not None and p.poll() is None:
+                    p.kill()
+                    p.wait()
             self.assertEqual(len(rows(done)), 1)
+            self.assertFalse(os.path.exists(done + ".lock"))  # its holder removed it
 
     def test_status_counts_what_is_finished_and_left(self):
         with tempfile.TemporaryDirectory() as d:
