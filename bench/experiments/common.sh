@@ -28,11 +28,16 @@ sharded_sweep() {
     "$SWEEP" --status --workdir "$DATA/$name.d" --out "$DATA/$name.csv" "$@"
     return
   fi
-  # A shard whose runs do not fill JOBS cores evenly (one run a shard, or 5 angles on 2 cores:
-  # 2 + 2 + 1) would leave cores idle, so shards then run side by side, JOBS at once, each on
-  # one core; shards touch disjoint runs.
-  local parts=() per together=1 jobs k j pid pids
-  per=$("$SWEEP" --dry-run --shard "0/$shards" --out /dev/null "$@" | wc -l)
+  # A shard whose runs left to make do not fill JOBS cores evenly (one run a shard, or 5 angles
+  # on 2 cores: 2 + 2 + 1) would leave cores idle, so shards then run side by side, JOBS at
+  # once, each on one core; shards touch disjoint runs. The runs left, not the shard's runs:
+  # a sweep grown by an angle has one run a shard to make.
+  local parts=() per=0 left together=1 jobs k j pid pids
+  for ((j = 0; j < shards; j++)); do
+    left=$("$SWEEP" --status --workdir "$DATA/$name.d" --shard "$j/$shards" --out /dev/null "$@" |
+           sed -n 's/.*: \([0-9]*\) of \([0-9]*\) runs finished.*/\2 \1/p' | awk '{ print $1 - $2 }')
+    [ "${left:-0}" -le "$per" ] || per=$left
+  done
   if [ "$per" -ge 1 ] && [ $((per % JOBS)) -ne 0 ]; then together=$JOBS; fi
   jobs=$((JOBS / together))
   for ((k = 0; k < shards; k += together)); do
