@@ -333,23 +333,27 @@ class ShardsMerge(unittest.TestCase):
             self.assertIn("give --duration", p.stderr)
 
     def test_a_run_another_sweep_is_making_is_waited_for_then_reused(self):
-        # The other sweep is this test holding the run's lock; released, the run is made once.
+        # The other sweep is this test holding one run's lock: the sweep makes the other run
+        # first, then waits; released, the held run is made once.
         with tempfile.TemporaryDirectory() as d:
             wd = os.path.join(d, "w.d")
             os.makedirs(wd)
             done = os.path.join(wd, "trap.theta=100,seed=1.csv")
+            other = os.path.join(wd, "trap.theta=120,seed=1.csv")
             p = None
             try:
                 with open(done + ".lock", "a") as f:
                     fcntl.flock(f, fcntl.LOCK_EX)
-                    p = subprocess.Popen([sys.executable, SWEEP, "--grid", "trap.theta=100", "--seeds",
-                                          "1", "--binary", BINARY, "--quiet", "--workdir", wd, "--out",
+                    p = subprocess.Popen([sys.executable, SWEEP, "--grid", "trap.theta=100,120", "--seeds",
+                                          "1", "--jobs", "1", "--binary", BINARY, "--quiet", "--workdir",
+                                          wd, "--out",
                                           os.path.join(d, "o.csv"), "--", "--duration", "1"],
                                          stderr=subprocess.PIPE, text=True)
                     ready, _, _ = select.select([p.stderr], [], [], 60)
                     self.assertTrue(ready, "the sweep said nothing in 60 s")
                     self.assertIn("is being made by another sweep: waiting for it", p.stderr.readline())
                     self.assertFalse(os.path.exists(done))
+                    self.assertEqual(len(rows(other)), 1)  # not held: made before the wait
                 _, err = p.communicate(timeout=120)
                 self.assertEqual(p.returncode, 0, err)
             finally:
