@@ -35,6 +35,11 @@ I3 = [f"{SW}/thetac_eps0.7_19l.d"]
 # (i2)'s epsilon = 0.7 runs below (i3)'s window: the trapped plateau beside (i3)'s angles.
 I2_BELOW = [f"{STRONG[0]}/epsilon=0.7,trap.theta={t},seed={s}.csv" for t in (60, 80, 100)
             for s in range(1, 9)]
+# (i3)'s window at epsilon = 0.8 (105-115 deg), with (i2)'s epsilon = 0.8 runs at every angle
+# (60-140 in 20 deg steps, 2700 s since (i2y)) as the rest of its curve.
+I3_08 = [f"{SW}/thetac_eps0.8_19l.d"]
+I2_08 = [f"{STRONG[0]}/epsilon=0.8,trap.theta={t},seed={s}.csv" for t in (60, 80, 100, 120, 140)
+         for s in range(1, 9)]
 
 # (l)'s families: their workdirs, and the (i2) rows that stand for their point at
 # the defaults (reference_rows.py, as l_thetac_parts.sh writes them).
@@ -179,6 +184,13 @@ def blocks(out):
         "I3STABLE": ([PY, f"{EXP}/stationarity.py", *I3, "--out", f"{out}/thetac_eps07_stationarity.csv",
                       "--by-point", f"{out}/thetac_eps07_stationarity_points.csv"], True),
         "I3RTABLE": ([PY, f"{EXP}/relaxation.py", *I3, "--out", f"{out}/thetac_eps07_relaxation.csv"], True),
+        **({"I38TABLE": ([PY, f"{EXP}/plug_events.py", *I3_08, "--out", f"{out}/thetac_eps08_events.csv"],
+                         True),
+            "I38PTABLE": (["scripts/abrods-thetac", *I2_08, *runs(I3_08[0]), "--param", "epsilon"], True,
+                          f"{out}/thetac_eps08.csv"),
+            "I38STABLE": ([PY, f"{EXP}/stationarity.py", *I3_08, "--out", f"{out}/thetac_eps08_stationarity.csv",
+                           "--by-point", f"{out}/thetac_eps08_stationarity_points.csv"], True)}
+           if runs(I3_08[0]) else {n: None for n in ("I38TABLE", "I38PTABLE", "I38STABLE")}),
         "I3XTABLE": ([PY, f"{EXP}/compare_points.py", *STRONG, *I3, "--only", "epsilon=0.7", "--only",
                       "trap.theta=120,140", "--window", "1800", "2700"], False),
         "LBTABLE": l_table("box", out),
@@ -231,7 +243,8 @@ FIGURES = [
     [PY, f"{EXP}/summarize_points.py", f"{SW}/conv_default.d", *OUTLINE, "--label",
      "conv_default.d=taper", "--label", "outline_bullet_19l.d=bullet", "--label",
      "outline_rounded_19l.d=disc chain", "--plot", "docs/figures/outline_eta_theta.png"],
-    [PY, f"{EXP}/thetac_eps_plot.py", f"{SW}/thetac_kick_strong.csv", f"{SW}/thetac_eps07.csv", "--range", "60", "140",
+    [PY, f"{EXP}/thetac_eps_plot.py", f"{SW}/thetac_kick_strong.csv", f"{SW}/thetac_eps07.csv",
+     *[f for f in [f"{SW}/thetac_eps08.csv"] if os.path.exists(f)], "--range", "60", "140",
      "--out", "docs/figures/thetac_epsilon.png"],
 ]
 
