@@ -64,6 +64,10 @@ const std::vector<Flag>& all_flags() {
       num("level", "", "0.6827", 0, 1, true, true,
           "fit: confidence level of the thetac_lo/hi bounds (abrods-thetac writes 0.95): "
           "sigma = half-width / z, z the normal quantile (1 at 0.6827)"),
+      str("errors", "symmetric",
+          "fit: symmetric (sigma = the bounds' half-width) or asymmetric (the distance from "
+          "thetac_deg to the bound on the model's side, for intervals not centred on their "
+          "estimate)"),
       str("format", "text", "output format: text, csv or json"),
   };
   return flags;

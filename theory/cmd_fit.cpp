@@ -38,11 +38,16 @@ Report run_fit(const Args& a) {
   // The bounds are a two-sided interval at --level: its half-width is z sigma.
   const double level = a.get("level");
   const double z = gsl_cdf_ugaussian_Pinv(0.5 + 0.5 * level);
-  for (auto& pt : data.points) pt.sigma_deg /= z;
+  for (auto& pt : data.points)
+    for (double* s : {&pt.sigma_deg, &pt.sigma_lo_deg, &pt.sigma_hi_deg}) *s /= z;
+  const std::string errors_kind = a.get_str("errors");
+  if (errors_kind != "symmetric" && errors_kind != "asymmetric")
+    throw UsageError("--errors: '" + errors_kind + "'; valid: symmetric or asymmetric");
+  const bool asymmetric = errors_kind == "asymmetric";
   Params p = params_from(a);
   const NoiseModel nm{a.get("noise-coef"), a.get("noise-power")};
   const bool fit_alpha = a.has("fit-alpha");
-  const FitResult f = fit_thresholds(data, p, fit_alpha, nm);
+  const FitResult f = fit_thresholds(data, p, fit_alpha, nm, asymmetric);
 
   Report r;
   r.title = "fit of theta_c = (phi v^2 tau / D_eff)^(1/(1+alpha)) to " + list;
@@ -54,8 +59,10 @@ Report run_fit(const Args& a) {
   r.add("chi2", f.chi2);
   r.add("dof", f.dof);
   std::ostringstream errors;
-  errors << std::setprecision(4) << "from thetac_lo/hi, a " << 100 * level
-         << " % interval (sigma = half-width / " << z << ")";
+  errors << std::setprecision(4) << "from thetac_lo/hi, a " << 100 * level << " % interval ("
+         << (asymmetric ? "sigma = the distance to the bound on the model's side / "
+                        : "sigma = half-width / ")
+         << z << ")";
   r.add_text("errors",
              f.weighted ? errors.str() : "no bounds given: scaled by the residual scatter");
   r.add("skipped_rows", data.skipped, "(no measured threshold)");
@@ -71,7 +78,8 @@ Report run_fit(const Args& a) {
                "sigma_deg",   "predicted_deg", "residual_deg"};
   for (size_t i = 0; i < data.points.size(); ++i) {
     const auto& pt = data.points[i];
-    r.rows.push_back({index_of(pt.param), pt.value, pt.thetac_deg, pt.sigma_deg, f.predicted_deg[i],
+    const double sigma = f.weighted ? row_sigma_deg(pt, f.predicted_deg[i], asymmetric) : 0.0;
+    r.rows.push_back({index_of(pt.param), pt.value, pt.thetac_deg, sigma, f.predicted_deg[i],
                       f.predicted_deg[i] - pt.thetac_deg});
   }
   return r;

@@ -38,7 +38,7 @@ const std::vector<Command>& commands() {
        run_energy},
       {"fit", "thetac-predict fit --csv FILE [--fit-alpha] [flags for the fixed parameters]",
        "fit D_eff (and alpha) to simulated theta_c; predicted beside measured",
-       with(phys, {"csv", "fit-alpha", "level", "noise-coef", "noise-power"}), run_fit},
+       with(phys, {"csv", "fit-alpha", "level", "errors", "noise-coef", "noise-power"}), run_fit},
   };
   return c;
 }

@@ -70,7 +70,7 @@ void append_thresholds(ThresholdData& a, const ThresholdData& b) {
   }
   a.skipped += b.skipped;
   if (!weighted)
-    for (auto& p : a.points) p.sigma_deg = 0;
+    for (auto& p : a.points) p.sigma_deg = p.sigma_lo_deg = p.sigma_hi_deg = 0;
 }
 
 ThresholdData read_thresholds(std::istream& in) {
@@ -116,14 +116,18 @@ ThresholdData read_thresholds(std::istream& in) {
       continue;
     }
     double lo, hi;
-    if (to_number(cell(c_lo), lo) && to_number(cell(c_hi), hi) && hi > lo)
+    if (to_number(cell(c_lo), lo) && to_number(cell(c_hi), hi) && hi > lo) {
       pt.sigma_deg = 0.5 * (hi - lo);
-    else
+      const bool inside = lo < pt.thetac_deg && pt.thetac_deg < hi;
+      pt.sigma_lo_deg = inside ? pt.thetac_deg - lo : pt.sigma_deg;
+      pt.sigma_hi_deg = inside ? hi - pt.thetac_deg : pt.sigma_deg;
+    } else {
       all_bounded = false;
+    }
     d.points.push_back(pt);
   }
   if (!all_bounded)
-    for (auto& p : d.points) p.sigma_deg = 0;
+    for (auto& p : d.points) p.sigma_deg = p.sigma_lo_deg = p.sigma_hi_deg = 0;
   return d;
 }
 
@@ -168,6 +172,7 @@ struct FitData {
   Params p;
   bool fit_alpha;
   NoiseModel nm;
+  bool asymmetric;
 };
 
 // Parameters: x0 = ln D_eff (keeps D_eff positive, and the fit well scaled over decades),
@@ -184,17 +189,22 @@ int residuals(const gsl_vector* x, void* params, gsl_vector* f) {
   if (!(q.alpha > -1.0) || !std::isfinite(q.alpha) || !std::isfinite(q.deff)) return GSL_EDOM;
   const auto& pts = fd->data->points;
   for (size_t i = 0; i < pts.size(); ++i) {
-    const double s = pts[i].sigma_deg > 0 ? pts[i].sigma_deg : 1.0;
     const double m = model_thetac_deg(q, pts[i], fd->nm);
-    gsl_vector_set(f, i, (m - pts[i].thetac_deg) / s);
+    gsl_vector_set(f, i, (m - pts[i].thetac_deg) / row_sigma_deg(pts[i], m, fd->asymmetric));
   }
   return GSL_SUCCESS;
 }
 
 }  // namespace
 
+double row_sigma_deg(const ThresholdPoint& pt, double model_deg, bool asymmetric) {
+  if (!(pt.sigma_deg > 0)) return 1.0;  // unweighted: scaled by the scatter afterwards
+  if (!asymmetric) return pt.sigma_deg;
+  return model_deg > pt.thetac_deg ? pt.sigma_hi_deg : pt.sigma_lo_deg;
+}
+
 FitResult fit_thresholds(const ThresholdData& data, const Params& p, bool fit_alpha,
-                         const NoiseModel& nm) {
+                         const NoiseModel& nm, bool asymmetric) {
   gsl_set_error_handler_off();
   const size_t n = data.points.size();
   const size_t k = fit_alpha ? 2 : 1;
@@ -202,7 +212,7 @@ FitResult fit_thresholds(const ThresholdData& data, const Params& p, bool fit_al
     throw std::runtime_error("need at least " + std::to_string(k + 1) +
                              " measured thresholds to fit " + std::to_string(k) +
                              " parameter(s) with an error; have " + std::to_string(n));
-  FitData fd{&data, p, fit_alpha, nm};
+  FitData fd{&data, p, fit_alpha, nm, asymmetric};
   gsl_multifit_nlinear_fdf fdf;
   fdf.f = residuals;
   fdf.df = nullptr;  // finite-difference Jacobian: the model is cheap

@@ -7,10 +7,13 @@
 // taken from Params: rows of different params make a joint fit of several sweeps (one D_eff
 // and alpha for all of them). lo/hi bound the threshold (e.g. the last trapping and first
 // non-trapping angle); their half-difference is read as the standard error (sigma_deg;
-// `thetac-predict fit --level` rescales it when the bounds are a wider interval). Rows with an empty
-// thetac_deg are skipped. Optional columns phi, v and tau give a row its own values of
-// those parameters (where a row's conditions differ in more than its swept one, e.g. the
-// bulk area fraction at each threshold of a v sweep); an empty cell keeps the flags'.
+// `thetac-predict fit --level` rescales it when the bounds are a wider interval). Rows with an
+// empty thetac_deg are skipped. Optional columns phi, v and tau give a row its own values of those
+// parameters (where a row's conditions differ in more than its swept one, e.g. the bulk area
+// fraction at each threshold of a v sweep); an empty cell keeps the flags'. With asymmetric errors
+// each row's residual is divided by the distance from thetac_deg to the bound on the model's side
+// (thetac - lo where the model lies below, hi - thetac above), as for an interval that is not
+// centred on its estimate (a bootstrap's, a Wilson crossing's).
 #pragma once
 
 #include <istream>
@@ -33,6 +36,9 @@ struct ThresholdPoint {
   double phi = std::numeric_limits<double>::quiet_NaN();
   double v = std::numeric_limits<double>::quiet_NaN();
   double tau = std::numeric_limits<double>::quiet_NaN();
+  // The bounds' distances below and above thetac_deg (both the half-width where thetac_deg
+  // is not strictly inside them); 0 without bounds.
+  double sigma_lo_deg = 0.0, sigma_hi_deg = 0.0;
 };
 
 struct ThresholdData {
@@ -71,8 +77,11 @@ struct FitResult {
   std::vector<double> predicted_deg;
 };
 
+// The sigma a row's residual is divided by when the model gives model_deg.
+double row_sigma_deg(const ThresholdPoint& pt, double model_deg, bool asymmetric);
+
 // p.deff and p.alpha are the starting guesses (p.alpha is kept if !fit_alpha).
 FitResult fit_thresholds(const ThresholdData& data, const Params& p, bool fit_alpha,
-                         const NoiseModel& nm);
+                         const NoiseModel& nm, bool asymmetric = false);
 
 }  // namespace abrods::theory

@@ -224,6 +224,7 @@ def blocks(out):
                                   if os.path.exists(t)), "--tau", L_TAU], True,
                                f"{out}/thetac_fit_rows.csv"),
         "LFITTABLE": ([*l_fit, "--fit-alpha"], False),
+        "LFITATABLE": ([*l_fit, "--fit-alpha", "--errors", "asymmetric"], False),
         **{f"LFIT{alpha}TABLE": ([*l_fit, "--alpha", alpha], False) for alpha in ("2", "3")},
         "IKTABLE": (["scripts/abrods-thetac", f"{out}/kick_friction_events.csv", "--param",
                      "epsilon", "--eta-column", "filled_fraction_last_two_thirds", "--trapped-min", "0.5"], True),

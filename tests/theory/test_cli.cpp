@@ -110,6 +110,13 @@ TEST(Cli, FitLevelRescalesTheBounds) {
   EXPECT_NEAR(field(wide, "chi2") / field(one, "chi2"), z * z, 1e-3 * z * z);
   EXPECT_NEAR(field(one, "deff_err") / field(wide, "deff_err"), z, 5e-3 * z);
   EXPECT_NE(wide.find("a 95 % interval (sigma = half-width / 1.96)"), std::string::npos) << wide;
+  const std::string asym =
+      run("fit", {"--csv", path.c_str(), "--errors", "asymmetric"}, Format::kText);
+  EXPECT_NE(asym.find("sigma = the distance to the bound on the model's side / 1)"),
+            std::string::npos)
+      << asym;
+  EXPECT_THROW(run("fit", {"--csv", path.c_str(), "--errors", "skewed"}, Format::kText),
+               UsageError);
   EXPECT_THROW(parse("fit", {"--csv", path.c_str(), "--level", "1"}), UsageError);
   EXPECT_THROW(parse("fit", {"--csv", path.c_str(), "--level", "0"}), UsageError);
 }

@@ -210,3 +210,69 @@ TEST(ThresholdFit, AnExponentNearMinusOneIsRefused) {
         << e.what();
   }
 }
+
+TEST(ThresholdFit, AsymmetricErrorsTakeTheBoundOnTheModelsSide) {
+  // Bounds not centred on their estimate: 2 below, 6 above (a point at its bounds' end gets
+  // the half-width on both sides).
+  std::istringstream in(
+      "param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg\n"
+      "tau,0.04,36,34,42\ntau,0.16,55,53,61\ntau,0.64,90,88,96\ntau,1.28,100,100,104\n");
+  const auto d = read_thresholds(in);
+  ASSERT_EQ(d.points.size(), 4u);
+  EXPECT_DOUBLE_EQ(d.points[0].sigma_lo_deg, 2.0);
+  EXPECT_DOUBLE_EQ(d.points[0].sigma_hi_deg, 6.0);
+  EXPECT_DOUBLE_EQ(d.points[0].sigma_deg, 4.0);
+  EXPECT_DOUBLE_EQ(d.points[3].sigma_lo_deg, 2.0);
+  EXPECT_DOUBLE_EQ(d.points[3].sigma_hi_deg, 2.0);
+  EXPECT_DOUBLE_EQ(row_sigma_deg(d.points[0], 40.0, true), 6.0);
+  EXPECT_DOUBLE_EQ(row_sigma_deg(d.points[0], 30.0, true), 2.0);
+  EXPECT_DOUBLE_EQ(row_sigma_deg(d.points[0], 30.0, false), 4.0);
+  // chi^2 at the optimum is the sum of the residuals over the sigma on each model's side.
+  for (const bool asym : {false, true}) {
+    const auto f = fit_thresholds(d, Params{}, true, {}, asym);
+    double chi2 = 0;
+    for (size_t i = 0; i < d.points.size(); ++i) {
+      const double r = (f.predicted_deg[i] - d.points[i].thetac_deg) /
+                       row_sigma_deg(d.points[i], f.predicted_deg[i], asym);
+      chi2 += r * r;
+    }
+    EXPECT_NEAR(f.chi2, chi2, 1e-9 * (1 + chi2)) << asym;
+  }
+  // The wide upper bounds let the model pass above the points more cheaply: the two fits differ.
+  const auto sym = fit_thresholds(d, Params{}, true, {}, false);
+  const auto asym = fit_thresholds(d, Params{}, true, {}, true);
+  EXPECT_GT(std::fabs(asym.deff - sym.deff), 1e-3 * sym.deff);
+}
+
+TEST(ThresholdFit, AsymmetricErrorsRecoverTheTruthFromSkewedIntervals) {
+  // Estimates scattered with a skewed law (below by |N(0, 1)|, above by |N(0, 3)|, each
+  // equally likely), bounds at one sigma of each side: the truth is recovered within errors.
+  const double deff = 2.5e-3, alpha = 2.0;
+  Params p;
+  p.deff = deff;
+  p.alpha = alpha;
+  gsl_rng* rng = gsl_rng_alloc(gsl_rng_mt19937);
+  int within = 0;
+  const int trials = 20;
+  for (int seed = 1; seed <= trials; ++seed) {
+    gsl_rng_set(rng, seed);
+    std::ostringstream o;
+    o << "param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg\n";
+    for (double t : {0.02, 0.05, 0.1, 0.2, 0.4, 0.8, 1.6, 3.2}) {
+      const double truth = model_thetac_deg(p, SweepParam::kTau, t, {});
+      // The interval [est - 1, est + 3] holds the truth in ~68 % of draws either way.
+      const double u = gsl_rng_uniform(rng) < 0.5 ? -std::fabs(gsl_ran_gaussian(rng, 3.0))
+                                                  : std::fabs(gsl_ran_gaussian(rng, 1.0));
+      const double est = truth + u;
+      o << "tau," << t << "," << est << "," << est - 1.0 << "," << est + 3.0 << "\n";
+    }
+    std::istringstream in(o.str());
+    Params start;
+    start.alpha = alpha;
+    const auto f = fit_thresholds(read_thresholds(in), start, false, {}, true);
+    EXPECT_NEAR(f.deff, deff, 5 * f.deff_err) << seed;
+    if (std::fabs(f.deff - deff) < 2 * f.deff_err) ++within;
+  }
+  gsl_rng_free(rng);
+  EXPECT_GE(within, 15);  // ~19 of 20 expected at 2 sigma
+}
