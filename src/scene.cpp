@@ -323,6 +323,12 @@ Scene resume_scene(const std::string& checkpoint, const std::vector<KeySetting>&
                  (sc.output.*flag ? "true" : "false") + ": the run was made with " +
                  (before.output.*flag ? "true" : "false") +
                  ", and a resumed run keeps its time series' columns");
+  // What the plug-exchange columns mean is the checkpoint's too.
+  if (sc.output.plug_exchange_margin != before.output.plug_exchange_margin)
+    scene_fail("--resume " + checkpoint +
+               ": --output.plug-exchange-margin: the run was made with " +
+               find_scene_key("output.plug-exchange-margin")->text_of(before) +
+               " cm, and a resumed run keeps what its held rods are");
   sc.resume = checkpoint;
   return sc;
 }

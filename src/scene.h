@@ -86,6 +86,7 @@ struct OutputDef {
   bool overlaps{};            // contact overlaps as time-series columns
   bool trap_flux{};           // rods into and out of the trap and its plug, per sample
   bool plug_exchange{};       // the plug's held rods, arrivals and escapes, per sample
+  double plug_exchange_margin{};  // cm outside the trap a held rod may go and stay held
   bool report{};              // print the report at the end
   bool quiet = false;         // -q: no progress display
 };

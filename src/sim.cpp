@@ -51,6 +51,23 @@ bool TrapGeometry::contains(Vec2d p) const {
          along <= arm * std::cos(half_angle);
 }
 
+double TrapGeometry::distance_outside(Vec2d p) const {
+  if (contains(p)) return 0.0;
+  const double c = std::cos(half_angle), s = std::sin(half_angle);
+  const Vec2d tip1{apex.x + arm * (axis.x * c - axis.y * s),
+                   apex.y + arm * (axis.y * c + axis.x * s)};
+  const Vec2d tip2{apex.x + arm * (axis.x * c + axis.y * s),
+                   apex.y + arm * (axis.y * c - axis.x * s)};
+  // Outside a triangle the nearest point lies on one of its edges.
+  auto to_segment = [p](Vec2d a, Vec2d b) {
+    const double ex = b.x - a.x, ey = b.y - a.y;
+    const double u =
+        std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / (ex * ex + ey * ey), 0.0, 1.0);
+    return std::hypot(p.x - (a.x + u * ex), p.y - (a.y + u * ey));
+  };
+  return std::min({to_segment(apex, tip1), to_segment(tip1, tip2), to_segment(tip2, apex)});
+}
+
 Sim::Sim(const Scene& scene)
     : scene_(scene), integrator_(scene.dynamics == "inertial", scene.momentum_time, scene.dt) {
   box_ = make_box(scene_.box);

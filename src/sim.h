@@ -50,6 +50,8 @@ struct TrapGeometry {
   double area = 0.0;             // A_t = L^2 sin(theta) / 2, internal units^2
   double rest_speed = 0.0;       // internal units/s
   bool contains(Vec2d p) const;  // inside the triangle apex + the two arm tips
+  // How far p lies outside that triangle (0 inside), internal units.
+  double distance_outside(Vec2d p) const;
   // eta's N0: inside, and slower than rest_speed (a speed over a sample interval).
   bool at_rest(Vec2d p, double speed) const { return speed < rest_speed && contains(p); }
 };

@@ -5,6 +5,7 @@
 #include "keys/catalog.h"
 #include "observables/displacement.h"
 #include "sim.h"
+#include "units.h"
 
 namespace abrods {
 namespace {
@@ -13,6 +14,8 @@ constexpr double kNotMeasured = -1.0;
 
 class PlugExchange : public Observable {
  public:
+  explicit PlugExchange(double margin) : margin_(margin) {}
+
   std::vector<std::string> columns(const Sim& sim) const override {
     std::vector<std::string> c;
     for (const char* what : {"held_", "arrived_", "escaped_"})
@@ -41,8 +44,8 @@ class PlugExchange : public Observable {
     for (size_t i = 0; i < rods.size(); ++i) {
       const auto s = size_t(rods.species[i]);
       const Vec2d p = rods.position[i];
-      const uint8_t now =
-          trap.contains(p) && (held_[i] || trap.at_rest(p, track_.speed(sim, i, interval)));
+      const uint8_t now = (held_[i] && trap.distance_outside(p) <= margin_) ||
+                          trap.at_rest(p, track_.speed(sim, i, interval));
       held[s] += double(now);
       arrived[s] += double(now && !held_[i]);
       escaped[s] += double(!now && held_[i]);
@@ -69,6 +72,7 @@ class PlugExchange : public Observable {
   }
 
  private:
+  double margin_;              // internal units
   std::vector<uint8_t> held_;  // per rod, at the last sample
   uint8_t sampled_ = 0;        // a sample has been taken since the start
   DisplacementTracker track_;
@@ -83,10 +87,19 @@ KeyGroup plug_exchange_keys() {
                       "in the trap (at rest in it at some sample since they entered), and those "
                       "that became held, and the held ones that left it, since the last sample "
                       "(needs a trap)")
-                .to(&Scene::output, &OutputDef::plug_exchange)};
+                .to(&Scene::output, &OutputDef::plug_exchange),
+            Key::number("output.plug-exchange-margin", "cm", "0",
+                        "a held rod is let go only when its centre lies farther than this outside "
+                        "the trap (0: as soon as it leaves; a rod length keeps flicker across the "
+                        "edge out of arrived and escaped)")
+                .range(0, 100)
+                .to(&Scene::output, &OutputDef::plug_exchange_margin)};
   return g;
 }
 
-std::unique_ptr<Observable> make_plug_exchange() { return std::make_unique<PlugExchange>(); }
+std::unique_ptr<Observable> make_plug_exchange(const Sim& sim) {
+  return std::make_unique<PlugExchange>(
+      units::to_internal(sim.scene().output.plug_exchange_margin));
+}
 
 }  // namespace abrods

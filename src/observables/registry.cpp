@@ -28,15 +28,15 @@ std::vector<std::unique_ptr<Observable>> make_observables(const Sim& sim) {
   out.push_back(make_bulk_order());
   if (sim.scene().output.overlaps) out.push_back(make_contact_overlap());
   // The outputs that count rods against the trap.
-  const std::tuple<bool OutputDef::*, const char*, std::unique_ptr<Observable> (*)()> of_trap[] = {
-      {&OutputDef::trap_flux, "trap-flux", make_trap_flux},
-      {&OutputDef::plug_exchange, "plug-exchange", make_plug_exchange}};
+  const std::tuple<bool OutputDef::*, const char*, std::unique_ptr<Observable> (*)(const Sim&)>
+      of_trap[] = {{&OutputDef::trap_flux, "trap-flux", make_trap_flux},
+                   {&OutputDef::plug_exchange, "plug-exchange", make_plug_exchange}};
   for (const auto& [flag, key, make] : of_trap) {
     if (!(sim.scene().output.*flag)) continue;
     if (!sim.trap())
       throw SceneError(std::string("--output.") + key +
                        " true: the scene has no trap (give --trap.theta)");
-    out.push_back(make());
+    out.push_back(make(sim));
   }
   return out;
 }

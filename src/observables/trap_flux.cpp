@@ -93,6 +93,8 @@ KeyGroup trap_flux_keys() {
   return g;
 }
 
-std::unique_ptr<Observable> make_trap_flux() { return std::make_unique<TrapFlux>(); }
+std::unique_ptr<Observable> make_trap_flux(const Sim& /*sim*/) {
+  return std::make_unique<TrapFlux>();
+}
 
 }  // namespace abrods

@@ -19,5 +19,6 @@
 #include "observables/observable.h"
 
 namespace abrods {
-std::unique_ptr<Observable> make_trap_flux();
-}
+class Sim;
+std::unique_ptr<Observable> make_trap_flux(const Sim&);
+}  // namespace abrods

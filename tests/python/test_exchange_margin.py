@@ -28,6 +28,16 @@ def test_margin_zero_is_the_observables_count():
     assert counts[0.45][0] <= counts[0.0][0]  # a rod joins only by coming to rest
 
 
+def test_a_margin_is_the_observables_margin():
+    # output.plug-exchange-margin is the same rule in C++ (distance to the triangle's edges).
+    sim = abrods.Simulation(abrods.Scene(trap_theta=140, tau=0.5, seed=2, output_sample_every=2,
+                                         output_plug_exchange=True, output_plug_exchange_margin=0.45))
+    counts = exchange_margin.exchange(sim, 120.0, 2.0, [0.45])
+    assert counts[0.45] == (int(sim.arrived_A[1:].sum()), int(sim.escaped_A[1:].sum()),
+                            int(sim.held_A[-1]))
+    assert counts[0.45][1] > 0  # held rods left beyond the margin
+
+
 def test_bad_arguments_are_refused():
     script = os.path.join(SOURCE, "bench", "experiments", "exchange_margin.py")
     for args, said in ((["--seeds", "1", "--sample", "0"], "give 0 < sample"),

@@ -176,6 +176,52 @@ TEST(PlugExchange, AWideTrapsRodsEscape) {
   EXPECT_GT(escapes, 0.0);
 }
 
+TEST(TrapGeometry, DistanceOutsideIsToTheNearestEdge) {
+  Sim sim(scene_from({"--trap.theta", "60", "--count", "10"}));
+  const abrods::TrapGeometry& t = *sim.trap();
+  const abrods::Vec2d a = t.apex, u = t.axis;
+  const double d = 0.3 * t.arm, mouth = t.arm * std::cos(t.half_angle);
+  EXPECT_EQ(t.distance_outside({a.x + 0.5 * mouth * u.x, a.y + 0.5 * mouth * u.y}), 0.0);
+  // Behind the apex, along the axis: the apex is the nearest point.
+  EXPECT_NEAR(t.distance_outside({a.x - d * u.x, a.y - d * u.y}), d, 1e-12 * t.arm);
+  // Beyond the mouth, along the axis: the segment joining the tips.
+  EXPECT_NEAR(t.distance_outside({a.x + (mouth + d) * u.x, a.y + (mouth + d) * u.y}), d,
+              1e-12 * t.arm);
+  // Off an arm's middle, along its outward normal.
+  const double c = std::cos(t.half_angle), s = std::sin(t.half_angle);
+  const abrods::Vec2d mid{a.x + 0.5 * t.arm * (u.x * c - u.y * s),
+                          a.y + 0.5 * t.arm * (u.y * c + u.x * s)};
+  const abrods::Vec2d out{-(u.y * c + u.x * s), u.x * c - u.y * s};  // the arm turned by +90 deg
+  const double n = std::hypot(out.x, out.y);
+  EXPECT_NEAR(t.distance_outside({mid.x + d * out.x / n, mid.y + d * out.y / n}), d, 1e-9 * t.arm);
+}
+
+TEST(PlugExchange, AMarginKeepsRodsHeldAndStillBalances) {
+  // The same run (observables do not touch the dynamics) counted with and without a margin.
+  auto run = [](const char* margin) {
+    Sim sim(scene_from({"--trap.theta", "140", "--tau", "0.5", "--seed", "2",
+                        "--output.sample-every", "2", "--output.plug-exchange", "true",
+                        "--output.plug-exchange-margin", margin}));
+    sim.run_for(120.0);
+    const auto& rec = sim.recorder();
+    const auto held = size_t(rec.column("held_A")), arrived = size_t(rec.column("arrived_A"));
+    const auto escaped = size_t(rec.column("escaped_A")), rest = size_t(rec.column("n_rest_A"));
+    double arrivals = 0;
+    const auto& rows = rec.rows();
+    for (size_t k = 1; k < rows.size(); ++k) {
+      EXPECT_EQ(rows[k][held] - rows[k - 1][held], rows[k][arrived] - rows[k][escaped]);
+      EXPECT_LE(rows[k][rest], rows[k][held]);
+      arrivals += rows[k][arrived];
+    }
+    return std::pair{arrivals, rows.back()[held]};
+  };
+  const auto [a0, h0] = run("0");
+  const auto [am, hm] = run("0.45");
+  EXPECT_GT(a0, 0.0);
+  EXPECT_LE(am, a0);  // a rod joins only by coming to rest, and fewer are free to
+  EXPECT_GE(hm, h0);
+}
+
 TEST(Reproducibility, SameSeedSameRunOtherSeedOtherRun) {
   auto run = [](const char* seed) {
     Sim sim(scene_from({"--seed", seed, "--tau", "2", "--duration", "10"}));
