@@ -39,7 +39,10 @@
 # plug counted once: arrivals on it and escapes from it without the rest-speed flicker that
 # dominates joined and released); it needs a build with that key (after 35b070a). FLUX and
 # EXCHANGE are among a workdir's recorded flags: a radius whose runs were begun without
-# them is refused with them (and the other way round), so they serve new radii.
+# them is refused with them (and the other way round), so they serve new radii; RUN_TAG
+# (e.g. _x) names another workdir for the same placements, thetac_box<side>_plug_r<R><RUN_TAG>_19l.d,
+# to run them again with other outputs (the same trajectories: read one workdir or the other,
+# never both). MARGIN=M adds output.plug-exchange-margin M (cm) with EXCHANGE=1.
 # Resumable; shard k holds seed k+1 of every point.
 source "$(dirname "$0")/common.sh"
 cd "$ROOT"  # the placement template is recorded in the workdir: a path relative to the tree
@@ -94,6 +97,7 @@ source_of() {
 noise=(--tau inf --kick-persistence friction --epsilon 0.7)
 [ -z "${FLUX:-}" ] || noise+=(--output.trap-flux true)
 [ -z "${EXCHANGE:-}" ] || noise+=(--output.plug-exchange true)
+[ -z "${MARGIN:-}" ] || noise+=(--output.plug-exchange-margin "$MARGIN")
 for side in ${SIDES:-12.285 17.55}; do
   for radius in ${RADII:-inf}; do
     tag="" cut=()
@@ -111,16 +115,16 @@ for side in ${SIDES:-12.285 17.55}; do
     fi
     flags=(--duration "${DURATION:-2700}" --output.sample-every 2 --output.average-last 0.3333333333 "${noise[@]}"
            --placement file --placement-file "$plugs/theta={trap.theta},seed={seed}.csv")
-    sharded_sweep "thetac_box${side}_plug${tag}_19l" 4 --timeseries --checkpoint-every 300 --keep-checkpoints \
+    sharded_sweep "thetac_box${side}_plug${tag}${RUN_TAG:-}_19l" 4 --timeseries --checkpoint-every 300 --keep-checkpoints \
       --grid "trap.theta=$thetas" --grid "box.side=$side" --seeds 4 -- "${flags[@]}"
     # The merged CSV holds THETAS' runs only: collected again over every angle with placements,
     # so that a later call with other THETAS keeps the earlier angles' rows.
     all=""
     [ -n "${STATUS:-}" ] || all=$(ls "$plugs" | sed -n 's/^theta=\([0-9]*\),seed=1\.csv$/\1/p' | sort -n | paste -sd,)
     if [ -n "$all" ] && [ "$all" != "$thetas" ]; then
-      "$SWEEP" --collect --binary "$BINARY" --workdir "$DATA/thetac_box${side}_plug${tag}_19l.d" \
+      "$SWEEP" --collect --binary "$BINARY" --workdir "$DATA/thetac_box${side}_plug${tag}${RUN_TAG:-}_19l.d" \
         --grid "trap.theta=$all" --grid "box.side=$side" --seeds 4 \
-        --out "$DATA/thetac_box${side}_plug${tag}_19l.csv" -- "${flags[@]}"
+        --out "$DATA/thetac_box${side}_plug${tag}${RUN_TAG:-}_19l.csv" -- "${flags[@]}"
     fi
   done
 done
