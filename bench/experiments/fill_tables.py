@@ -3,7 +3,7 @@
 runs: each block between <!-- NAME --> and <!-- /NAME --> is replaced by
 what its command prints (stdout; with "+stderr", the tool's summary lines
 too, as a quoted block after the table), and the figures of (h) and (i) are
-remade (FIGURES). The commands are the ones the
+remade (figures()). The commands are the ones the
 document shows next to each table; run from the repository's root:
 
   /usr/bin/python3 bench/experiments/fill_tables.py [--check]
@@ -231,23 +231,24 @@ def blocks(out):
     }
 
 
-# The figures of (h) and (i), remade with the tables.
-FIGURES = [
-    [PY, f"{EXP}/summarize_points.py", *CONV, "--label", "conv_default.d=default (24 substeps, dt 0.02 s)",
-     "--label", "conv_substeps48.d=48 substeps", "--label", "conv_dt001.d=dt 0.01 s",
-     "--label", "conv_inertial.d=inertial",
-     "--plot", "docs/figures/conv_eta_theta.png"],
-    [PY, f"{EXP}/summarize_points.py", *KICK, "--label", "kick_friction_19l.d=kick, friction",
-     "--plot", "docs/figures/kick_friction_eta_theta.png"],
-    [PY, f"{EXP}/relaxation.py", *STRONG, "--only", "epsilon=0.7", "--plot",
-     "docs/figures/eta_t_kick07.png"],
-    [PY, f"{EXP}/summarize_points.py", f"{SW}/conv_default.d", *OUTLINE, "--label",
-     "conv_default.d=taper", "--label", "outline_bullet_19l.d=bullet", "--label",
-     "outline_rounded_19l.d=disc chain", "--plot", "docs/figures/outline_eta_theta.png"],
-    [PY, f"{EXP}/thetac_eps_plot.py", f"{SW}/thetac_kick_strong.csv", f"{SW}/thetac_eps07.csv",
-     *[f for f in [f"{SW}/thetac_eps08.csv"] if os.path.exists(f)], "--range", "60", "140",
-     "--out", "docs/figures/thetac_epsilon.png"],
-]
+def figures():
+    """The figures of (h) and (i), remade with the tables: built after the blocks ran, so that
+    a figure reads the CSVs this refill wrote (thetac_eps08.csv is one of them)."""
+    return [
+        [PY, f"{EXP}/summarize_points.py", *CONV, "--label", "conv_default.d=default (24 substeps, dt 0.02 s)",
+         "--label", "conv_substeps48.d=48 substeps", "--label", "conv_dt001.d=dt 0.01 s",
+         "--label", "conv_inertial.d=inertial", "--plot", "docs/figures/conv_eta_theta.png"],
+        [PY, f"{EXP}/summarize_points.py", *KICK, "--label", "kick_friction_19l.d=kick, friction",
+         "--plot", "docs/figures/kick_friction_eta_theta.png"],
+        [PY, f"{EXP}/relaxation.py", *STRONG, "--only", "epsilon=0.7", "--plot",
+         "docs/figures/eta_t_kick07.png"],
+        [PY, f"{EXP}/summarize_points.py", f"{SW}/conv_default.d", *OUTLINE, "--label",
+         "conv_default.d=taper", "--label", "outline_bullet_19l.d=bullet", "--label",
+         "outline_rounded_19l.d=disc chain", "--plot", "docs/figures/outline_eta_theta.png"],
+        [PY, f"{EXP}/thetac_eps_plot.py", f"{SW}/thetac_kick_strong.csv", f"{SW}/thetac_eps07.csv",
+         *[f for f in [f"{SW}/thetac_eps08.csv"] if os.path.exists(f)], "--range", "60", "140",
+         "--out", "docs/figures/thetac_epsilon.png"],
+    ]
 
 
 def written(block):
@@ -331,7 +332,7 @@ def main():
             for side, (full, empty) in L_PLUG.items() if both_sides(full, empty)]
     sizes = [c for c in (plug_sizes(side, ["--plot", f"docs/figures/plug_growth_box{side}.png"])
                          for side in PLUG_SIZES) if c]
-    for cmd in FIGURES + both + sizes:
+    for cmd in figures() + both + sizes:
         p = subprocess.run(cmd, capture_output=True, text=True)
         if p.returncode != 0:
             sys.exit(f"fill_tables: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr}")
