@@ -311,24 +311,19 @@ Scene resume_scene(const std::string& checkpoint, const std::vector<KeySetting>&
   const Scene before = build_scene(c.ini, c.source, c.settings);
   c.settings.insert(c.settings.end(), settings.begin(), settings.end());
   Scene sc = build_scene(c.ini, c.source, c.settings);
-  // The time series' columns are the checkpoint's: it holds their rows and the
-  // observables' memory, so the outputs that add columns cannot change.
-  const std::pair<const char*, bool OutputDef::*> columns[] = {
-      {"output.overlaps", &OutputDef::overlaps},
-      {"output.trap-flux", &OutputDef::trap_flux},
-      {"output.plug-exchange", &OutputDef::plug_exchange}};
-  for (const auto& [key, flag] : columns)
-    if (sc.output.*flag != before.output.*flag)
-      scene_fail("--resume " + checkpoint + ": --" + key + " " +
-                 (sc.output.*flag ? "true" : "false") + ": the run was made with " +
-                 (before.output.*flag ? "true" : "false") +
-                 ", and a resumed run keeps its time series' columns");
-  // What the plug-exchange columns mean is the checkpoint's too.
-  if (sc.output.plug_exchange_margin != before.output.plug_exchange_margin)
-    scene_fail("--resume " + checkpoint +
-               ": --output.plug-exchange-margin: the run was made with " +
-               find_scene_key("output.plug-exchange-margin")->text_of(before) +
-               " cm, and a resumed run keeps what its held rods are");
+  // The time series' columns, and what they count, are the checkpoint's: it
+  // holds their rows and the observables' memory, so the outputs that add
+  // columns or set what they mean cannot change.
+  for (const char* key : {"output.overlaps", "output.trap-flux", "output.plug-exchange",
+                          "output.plug-exchange-margin"}) {
+    const Key* k = find_scene_key(key);
+    const std::string now = k->text_of(sc), made = k->text_of(before);
+    if (now == made) continue;
+    std::ostringstream msg;
+    msg << "--resume " << checkpoint << ": --" << key << " " << now << ": the run was made with "
+        << made << ", and a resumed run keeps its time series' columns and what they count";
+    scene_fail(msg.str());
+  }
   sc.resume = checkpoint;
   return sc;
 }

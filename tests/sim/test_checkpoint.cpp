@@ -113,6 +113,11 @@ TEST(Checkpoint, BadResumesAreRefused) {
   EXPECT_NE(r.out.find("--output.plug-exchange true: the run was made with false"),
             std::string::npos)
       << r.out;
+  r = run_abrods("--resume ck_ok.ckpt --duration 2 --output.plug-exchange-margin 0.45");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.out.find("--output.plug-exchange-margin 0.45: the run was made with 0"),
+            std::string::npos)
+      << r.out;
   r = run_abrods("--resume ck_ok.ckpt --duration 0.5");
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.out.find("give a longer duration"), std::string::npos) << r.out;
