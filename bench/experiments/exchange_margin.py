@@ -33,7 +33,7 @@ import numpy as np
 from csv_out import write_rows
 from plug_start import distance_to_triangle, keyword
 from summarize_points import stat
-from trap_packing import in_triangle, trap_triangle
+from trap_packing import trap_triangle
 
 
 def exchange(sim, duration, sample, margins):
@@ -47,8 +47,8 @@ def exchange(sim, duration, sample, margins):
         pos, up = sim.positions, sim.unwrapped_positions
         speed = np.hypot(*(up - prev).T) / sample
         prev = up.copy()
-        outside = np.array([distance_to_triangle(p, tri) for p in pos])
-        at_rest = np.array([in_triangle(p, tri) for p in pos]) & (speed < rest)
+        outside = np.array([distance_to_triangle(p, tri) for p in pos])  # 0: in the triangle
+        at_rest = (outside == 0) & (speed < rest)
         for m in margins:
             if m not in held:  # the first sample: no earlier state to count against
                 held[m] = at_rest
