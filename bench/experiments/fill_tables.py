@@ -45,7 +45,7 @@ I2_08 = [f"{STRONG[0]}/epsilon=0.8,trap.theta={t},seed={s}.csv" for t in (60, 80
 # the defaults (reference_rows.py, as l_thetac_parts.sh writes them).
 L_DIRS = {"box": [f"{SW}/thetac_box12.285_19l.d", f"{SW}/thetac_box17.55_19l.d"],
           "fill": [f"{SW}/thetac_fill_19l.d"], "mu": [f"{SW}/thetac_mu_19l.d"],
-          "v": [f"{SW}/thetac_v{v}_19l.d" for v in ("0.17", "0.34", "0.68")]}
+          "v": [f"{SW}/thetac_v{v}_19l.d" for v in ("0.17", "0.68")]}
 L_PARAM = {"box": "box.side", "fill": "fill", "mu": "contact.rod-trap-friction", "v": "v"}
 # The box family from a full trap (l_plug_start.sh), by box side: its workdir and the family's
 # runs from empty (the paper's box has them under other keys, (i2) and (i3): none to pair).
@@ -81,14 +81,12 @@ def started(dirs):
 
 
 def l_table(family, out):
-    """abrods-thetac over a family's runs and its reference rows (the v family has none: it
-    runs every speed at dt 0.01 s, v = 0.34 included), or None before the family has a
-    finished run."""
+    """abrods-thetac over a family's runs and its reference rows, or None before the family
+    has a finished run."""
     files = [f for d in started(L_DIRS[family]) for f in runs(d)]
-    reference = [] if family == "v" else [f"{SW}/thetac_{family}_19l_reference.csv"]
     if not files:
         return None
-    return (["scripts/abrods-thetac", *files, *reference, "--param", L_PARAM[family],
+    return (["scripts/abrods-thetac", *files, f"{SW}/thetac_{family}_19l_reference.csv", "--param", L_PARAM[family],
              "--skip-short-groups"], True, f"{out}/thetac_{family}_19l_table.csv")
 
 

@@ -8,8 +8,14 @@
 #       19.3, 27.3 and 39 rod lengths (phi falls 4x; the paper's two boxes);
 #   rod count at fixed box: fill 0.6, 1.2, 2.4 in the 19.3-rod-length box;
 #   rod-trap friction mu: 0, 0.03 (default), 0.1, 0.3;
-#   rod speed v: 0.17, 0.34, 0.68 cm/s, all at dt 0.01 s (0.68 cm/s needs
-#       dt <= 0.0147 s: one dt for the family, so that only v changes).
+#   rod speed v: 0.17, 0.34, 0.68 cm/s, each at the default dt 0.02 s where
+#       the speed bound allows it (docs/model.md: dt <= 0.0294 s x 0.34 / v,
+#       so up to v = 0.5 cm/s) and at dt 0.01 s above (0.68 cm/s: dt <= 0.0147
+#       s). (h) found dt 0.01 and 0.02 s to agree in the paper's box, so the
+#       speeds share the converged accuracy, not one dt; a per-step
+#       displacement no larger than (i2)'s at every speed. DT_CHECK=1 also
+#       runs v = 0.34 at dt 0.01 s (thetac_v0.34_dt0.01_19l.d) against the
+#       reference rows at dt 0.02 s: the dt check at this noise.
 # NOISE sets the rotational noise of every run: it must put theta_c inside
 # the swept angles. The default is (i2)'s kick noise at epsilon = 0.7 cm^-1
 # with impact friction (persistence tau ~0.2 s), where theta_c is ~126-129
@@ -30,11 +36,11 @@
 # the tables into rows with phi at each threshold, then `thetac-predict fit
 # --fit-alpha`. FAMILIES (default "box fill mu v") picks the families to run,
 # SIDES (e.g. "12.285") the box family's sides, SPEEDS (default "0.17 0.34 0.68", in that
-# order) the v family's speeds: the slow speed costs ~4x the other two together.
+# order) the v family's speeds: the slow speed costs ~2x the other two together.
 # Resumable; shard k holds seed k+1 of every point.
-# The box, fill and friction families each pass through the paper's box at
-# fill 1.2 and friction 0.03: at the default NOISE, DURATION and THETAS that
-# point is (i2)'s epsilon = 0.7 sweep (8 seeds, same flags, so the same runs),
+# The box, fill, friction and speed families each pass through the paper's box
+# at fill 1.2, friction 0.03 and v = 0.34 cm/s: at the default NOISE, DURATION
+# and THETAS that point is (i2)'s epsilon = 0.7 sweep (8 seeds, same flags, so the same runs),
 # and reference_rows.py lends its rows to each family's table instead of the
 # point being run again (~0.8 core-hours a family). With any of the three
 # set, the point is run in the family.
@@ -89,11 +95,18 @@ for family in ${FAMILIES:-box fill mu v}; do
       [ -z "$reuse" ] || tables+=("$(reference mu contact.rod-trap-friction=0.03)")
       "$THETAC" "${tables[@]}" --param contact.rod-trap-friction --out "$DATA/thetac_mu_19l_table.csv" ;;
     v)
+      tables=()
       for v in ${SPEEDS:-0.17 0.34 0.68}; do
+        [ -n "$reuse" ] && [ "$v" = 0.34 ] && continue
+        dt=$(awk -v v="$v" 'BEGIN { print (v <= 0.5) ? 0.02 : 0.01 }')
         sharded_sweep "thetac_v${v}_19l" 4 "${common[@]}" --grid "v=$v" \
-          -- --duration "$(scaled "$(awk -v v="$v" 'BEGIN { print (0.34 / v)^2 }')")" "${out[@]}" --dt 0.01
+          -- --duration "$(scaled "$(awk -v v="$v" 'BEGIN { print (0.34 / v)^2 }')")" "${out[@]}" --dt "$dt"
+        tables+=("$DATA/thetac_v${v}_19l.csv")
       done
-      "$THETAC" "$DATA"/thetac_v*_19l.csv --param v --out "$DATA/thetac_v_19l_table.csv" ;;
+      [ -z "${DT_CHECK:-}" ] || sharded_sweep thetac_v0.34_dt0.01_19l 4 "${common[@]}" --grid v=0.34 \
+        -- --duration "$base" "${out[@]}" --dt 0.01
+      [ -z "$reuse" ] || tables+=("$(reference v v=0.34)")
+      "$THETAC" "${tables[@]}" --param v --out "$DATA/thetac_v_19l_table.csv" ;;
     *) echo "l_thetac_parts.sh: FAMILIES: $family is none of box, fill, mu, v" >&2; exit 2 ;;
   esac
 done

@@ -22,9 +22,10 @@ one end (no angle where every run, or none, ended filled) is left out and
 said: the fit weighs rows by their intervals. Every row gets --tau (the
 persistence time of the runs' noise) in a tau column. Rows without a threshold ("no threshold in range") are left out and
 said (there is no phi at a threshold that was not seen). A threshold that two
-tables share (the families' common point at the defaults, e.g. box 8.685 cm
-and fill 1.2) gives the same phi and theta_c twice: it is kept once, and said,
-so that it does not weigh double in the fit.
+tables share (the families' common point at the defaults, e.g. box 8.685 cm,
+fill 1.2 and v 0.34 cm/s) gives the same phi, v and theta_c twice: it is kept
+once, and said, so that it does not weigh double in the fit. A phi row's v is
+--v (the speed where not swept).
 
   bench/experiments/thetac_fit_rows.py docs/data/sweeps/thetac_box_19l_table.csv \\
       docs/data/sweeps/thetac_fill_19l_table.csv docs/data/sweeps/thetac_v_19l_table.csv \\
@@ -51,14 +52,15 @@ def main():
     ap.add_argument("--box-side", type=float, default=8.685, help="box side where not swept (cm)")
     ap.add_argument("--fill", type=float, default=1.2, help="phi_r/F where not swept")
     ap.add_argument("--arm", type=float, default=4.5, help="trap arm L (cm)")
+    ap.add_argument("--v", type=float, default=0.34, help="rod speed where not swept (cm/s)")
     ap.add_argument("--estimator", choices=("plateau", "half"), default="plateau",
                     help="the threshold: plateau (thetac_deg) or half (thetac_half_deg) [plateau]")
     ap.add_argument("--out", help="CSV to write (default: stdout)")
     a = ap.parse_args()
     col = "thetac_deg" if a.estimator == "plateau" else "thetac_half_deg"
     lo_col, hi_col = col.replace("_deg", "_lo_deg"), col.replace("_deg", "_hi_deg")
-    if not (a.tau > 0 and a.box_side > 0 and a.fill > 0 and a.arm > 0):
-        sys.exit("thetac_fit_rows: --tau, --box-side, --fill and --arm must be positive")
+    if not (a.tau > 0 and a.box_side > 0 and a.fill > 0 and a.arm > 0 and a.v > 0):
+        sys.exit("thetac_fit_rows: --tau, --box-side, --fill, --arm and --v must be positive")
     out = []
     seen = {}
     for path in a.table:
@@ -87,7 +89,7 @@ def main():
                           "at one end, left out", file=sys.stderr)
                     continue
                 phi = f"{phi_at(float(th), fill, side, a.arm):.6g}"
-                key = (phi, value if p == "v" else "", th)
+                key = (phi, f"{float(value) if p == 'v' else a.v:g}", th)
                 if key in seen:
                     print(f"thetac_fit_rows: {name}: {p}={value}: the threshold of {seen[key]} "
                           "(same phi, v and theta_c), kept once", file=sys.stderr)

@@ -497,7 +497,7 @@ class ThetacFitRows(unittest.TestCase):
                               "fill,2.4,,,,0.9,0.3,4,,,,no threshold in range: no free plateau\n",
                       "box": "box.side,8.685,126,119,129,0.8,0,8,,,,\nbox.side,17.55,100,95,104,0.8,0,4,,,,\n",
                       "mu": "contact.rod-trap-friction,0.3,120,115,125,0.8,0,4,,,,\n",
-                      "v": "v,0.68,135,130,138,0.8,0,4,,,,\n"}
+                      "v": "v,0.34,126,119,129,0.8,0,8,,,,\nv,0.68,135,130,138,0.8,0,4,,,,\n"}
             paths = []
             for name, body in tables.items():
                 paths.append(os.path.join(d, f"{name}.csv"))
@@ -522,6 +522,10 @@ class ThetacFitRows(unittest.TestCase):
             self.assertIn("fill=2.4: no threshold in range, left out", p.stderr)
             self.assertIn("param contact.rod-trap-friction left out", p.stderr)
             self.assertIn("box.side=8.685: the threshold of fill.csv:fill=1.2", p.stderr)
+            self.assertIn("v=0.34: the threshold of fill.csv:fill=1.2", p.stderr)
+            # At another default speed the v family's 0.34 cm/s row is a point of its own.
+            p = script("thetac_fit_rows.py", *paths, "--tau", "0.216", "--v", "0.5")
+            self.assertIn("v.csv:v=0.34", [r["source"] for r in csv.DictReader(p.stdout.splitlines())])
             assert_refused(self, "nothing.csv: no such file", "thetac_fit_rows.py",
                            os.path.join(d, "nothing.csv"), "--tau", "0.2")
             assert_refused(self, "must be positive", "thetac_fit_rows.py", paths[0], "--tau", "0")
