@@ -35,11 +35,12 @@ I3 = [f"{SW}/thetac_eps0.7_19l.d"]
 # (i2)'s epsilon = 0.7 runs below (i3)'s window: the trapped plateau beside (i3)'s angles.
 I2_BELOW = [f"{STRONG[0]}/epsilon=0.7,trap.theta={t},seed={s}.csv" for t in (60, 80, 100)
             for s in range(1, 9)]
-# (i3)'s window at epsilon = 0.8 (105-115 deg), with (i2)'s epsilon = 0.8 runs at every angle
-# (60-140 in 20 deg steps, 2700 s since (i2y)) as the rest of its curve.
-I3_08 = [f"{SW}/thetac_eps0.8_19l.d"]
-I2_08 = [f"{STRONG[0]}/epsilon=0.8,trap.theta={t},seed={s}.csv" for t in (60, 80, 100, 120, 140)
-         for s in range(1, 9)]
+# (i3)'s other windows, by epsilon: the blocks' tag, and the (i2) runs that are the rest of the
+# curve. At 0.8 (105-115 deg) (i2)'s runs at every angle (60-140 in 20 deg steps, 2700 s since
+# (i2y)); (i2) has no 0.75 (its window, 105-130 deg, is all its curve).
+I3_WINDOWS = {"0.8": ("8", [f"{STRONG[0]}/epsilon=0.8,trap.theta={t},seed={s}.csv"
+                            for t in (60, 80, 100, 120, 140) for s in range(1, 9)]),
+              "0.75": ("75", [])}
 
 # (l)'s families: their workdirs, and the (i2) rows that stand for their point at
 # the defaults (reference_rows.py, as l_thetac_parts.sh writes them).
@@ -64,11 +65,12 @@ NOT_YET = [r"^\w+: no runs", r"need at least \d+ measured thresholds", r"^thetac
 FIT_FAILED = [r"the fit did not converge", r"ran off to", r"do not constrain"]
 
 
-def plug_sizes(side, extra):
-    """plug_growth.py over a side's plugs of every size that has runs, or None."""
+def plug_sizes(side, extra, tag=""):
+    """plug_growth.py over a side's plugs of every size that has runs, or None. With a RUN_TAG
+    (l_plug_start.sh), the cut plugs run again with other outputs: those runs alone."""
     empty, thetas = PLUG_SIZES[side]
-    cut = {f"{SW}/thetac_box{side}_plug_r{r}_19l.d": r for r in PLUG_RADII}
-    dirs = {empty: "0", **cut, f"{SW}/thetac_box{side}_plug_19l.d": "inf"}
+    cut = {f"{SW}/thetac_box{side}_plug_r{r}{tag}_19l.d": r for r in PLUG_RADII}
+    dirs = cut if tag else {empty: "0", **cut, f"{SW}/thetac_box{side}_plug_19l.d": "inf"}
     have = [d for d in dirs if glob.glob(f"{d}/*.ts.csv.gz")]
     if not any(d in cut for d in have):
         return None
@@ -106,6 +108,22 @@ def last_third(workdir):
 def both_sides(full, empty):
     """Whether the runs from full and from empty both have finished runs."""
     return all(d and os.path.isdir(d) and runs(d) for d in (full, empty))
+
+
+def i3_window(eps, out):
+    """The blocks of (i3)'s window at epsilon EPS: its runs' filled counts, the threshold with
+    (i2)'s runs at that epsilon, and stationarity; None each before the window has a run."""
+    tag, below = I3_WINDOWS[eps]
+    workdir = f"{SW}/thetac_eps{eps}_19l.d"
+    stem = f"{out}/thetac_eps{eps.replace('.', '')}"
+    names = [f"I3{tag}{kind}TABLE" for kind in ("", "P", "S")]
+    if not runs(workdir):
+        return dict.fromkeys(names)
+    return dict(zip(names, [
+        ([PY, f"{EXP}/plug_events.py", workdir, "--out", f"{stem}_events.csv"], True),
+        (["scripts/abrods-thetac", *below, *runs(workdir), "--param", "epsilon"], True, f"{stem}.csv"),
+        ([PY, f"{EXP}/stationarity.py", workdir, "--out", f"{stem}_stationarity.csv", "--by-point",
+          f"{stem}_stationarity_points.csv"], True)]))
 
 
 def runs(workdir):
@@ -182,13 +200,7 @@ def blocks(out):
         "I3STABLE": ([PY, f"{EXP}/stationarity.py", *I3, "--out", f"{out}/thetac_eps07_stationarity.csv",
                       "--by-point", f"{out}/thetac_eps07_stationarity_points.csv"], True),
         "I3RTABLE": ([PY, f"{EXP}/relaxation.py", *I3, "--out", f"{out}/thetac_eps07_relaxation.csv"], True),
-        **({"I38TABLE": ([PY, f"{EXP}/plug_events.py", *I3_08, "--out", f"{out}/thetac_eps08_events.csv"],
-                         True),
-            "I38PTABLE": (["scripts/abrods-thetac", *I2_08, *runs(I3_08[0]), "--param", "epsilon"], True,
-                          f"{out}/thetac_eps08.csv"),
-            "I38STABLE": ([PY, f"{EXP}/stationarity.py", *I3_08, "--out", f"{out}/thetac_eps08_stationarity.csv",
-                           "--by-point", f"{out}/thetac_eps08_stationarity_points.csv"], True)}
-           if runs(I3_08[0]) else {n: None for n in ("I38TABLE", "I38PTABLE", "I38STABLE")}),
+        **{k: v for eps in I3_WINDOWS for k, v in i3_window(eps, out).items()},
         "I3XTABLE": ([PY, f"{EXP}/compare_points.py", *STRONG, *I3, "--only", "epsilon=0.7", "--only",
                       "trap.theta=120,140", "--window", "1800", "2700"], False),
         "LBTABLE": l_table("box", out),
@@ -212,6 +224,10 @@ def blocks(out):
         **{f"PG{side.split('.')[0]}TABLE": (cmd, True) if cmd else None
            for side, cmd in ((side, plug_sizes(side, ["--out", f"{out}/plug_growth_box{side}.csv"]))
                              for side in PLUG_SIZES)},
+        # The 140 deg cut plugs again, each held rod let go only 0.45 cm (a rod length) outside the
+        # trap: influx and expulsion without the edge's flicker (the same trajectories as PG8TABLE's).
+        "PG8MTABLE": (lambda cmd: (cmd, True) if cmd else None)(
+            plug_sizes("8.685", ["--out", f"{out}/plug_growth_box8.685_m0.45.csv"], "_m0.45")),
         "LETABLE": ([PY, f"{EXP}/plug_events.py", *L_STARTED], True) if L_STARTED else None,
         "LSTABLE": ([PY, f"{EXP}/stationarity.py", *L_STARTED, "--out", f"{out}/thetac_l_stationarity.csv",
                      "--by-point", f"{out}/thetac_l_stationarity_points.csv"], True) if L_STARTED else None,
