@@ -260,7 +260,8 @@ def figures():
          "conv_default.d=taper", "--label", "outline_bullet_19l.d=bullet", "--label",
          "outline_rounded_19l.d=disc chain", "--plot", "docs/figures/outline_eta_theta.png"],
         [PY, f"{EXP}/thetac_eps_plot.py", f"{SW}/thetac_kick_strong.csv", f"{SW}/thetac_eps07.csv",
-         *[f for f in [f"{SW}/thetac_eps08.csv"] if os.path.exists(f)], "--range", "60", "140",
+         *[f for f in (f"{SW}/thetac_eps075.csv", f"{SW}/thetac_eps08.csv") if os.path.exists(f)],
+         "--range", "60", "140",
          "--out", "docs/figures/thetac_epsilon.png"],
     ]
 

@@ -12,12 +12,14 @@
 #   1. the sources, made again here (their checkpoints are not kept):
 #      80-120 deg: (i2)'s epsilon = 0.7 runs, 2700 s, end checkpoints kept
 #        (plug_sources_19l.d; on the a21c0cc build these are (i2)'s own runs,
-#        row for row); fill 1.2 gives the same rod count in every box;
+#        row for row; seeds past 4 are (i2)'s flags with those seeds);
+#        fill 1.2 gives the same rod count in every box;
 #      140 deg: the paper's box fills there only with more rods: the fill 2.4
 #        run of seed 4 ((l)'s fill family: of its 4 seeds the one full from
-#        1200 s on, eta 0.84-0.96), its states at 1800, 2100, 2400 and 2700 s
-#        standing for seeds 1-4 (plug_sources_140_19l/; one run's states
-#        300 s apart, so less independent than four runs);
+#        1200 s on, eta 0.84-0.96), its states at 1800, 2100, ... s (1500 +
+#        300 s x seed) standing for seeds 1, 2, ... (plug_sources_140_19l/;
+#        one run's states 300 s apart, so less independent than separate
+#        runs; the run is extended by resuming its last state);
 #   2. one placement per point and seed (plugs_box<side>_19l/, committed, so
 #      the runs can be made again without the checkpoints);
 #   3. the runs, with the box family's flags and seeds, DURATION long (2700 s
@@ -26,7 +28,9 @@
 #      filled hour, LETABLE). A longer DURATION extends the runs from their
 #      end checkpoints.
 # SIDES (default 12.285 17.55; 8.685 is the paper's box) and THETAS (a comma
-# list of 80, 100, 120 and 140; all four unless given) pick the points.
+# list of 80, 100, 120 and 140; all four unless given) pick the points, SEEDS
+# (default 4) how many seeds each has: a larger SEEDS adds seeds to the runs
+# already made, with a source and a placement each.
 # RADII (cm, default "inf": the whole plug) cuts each plug to its rods within
 # that distance of the apex (plug_start.py --radius), for the plug-size test:
 # does dN/dt depend on the plug's size, as the theory's 1/r balance says it
@@ -47,6 +51,11 @@
 source "$(dirname "$0")/common.sh"
 cd "$ROOT"  # the placement template is recorded in the workdir: a path relative to the tree
 thetas="${THETAS:-80,100,120,140}"
+seeds="${SEEDS:-4}"
+if ! [[ "$seeds" =~ ^[1-9][0-9]*$ ]]; then
+  echo "l_plug_start.sh: SEEDS=$seeds: give a whole number of seeds >= 1" >&2
+  exit 2
+fi
 data=docs/data/sweeps
 i2_thetas=()
 for theta in ${thetas//,/ }; do
@@ -62,27 +71,32 @@ done
 # finished sources are reused, not run again.
 if [ ${#i2_thetas[@]} -gt 0 ]; then
   sharded_sweep plug_sources_19l 4 --timeseries --checkpoint-every 300 --keep-checkpoints \
-    --grid epsilon=0.7 --grid "trap.theta=80,100,120" --seeds 4 -- --tau inf \
+    --grid epsilon=0.7 --grid "trap.theta=80,100,120" --seeds "$seeds" -- --tau inf \
     --kick-persistence friction --duration 2700 --output.sample-every 2 \
     --output.average-last 0.3333333333 --output.overlaps true
 fi
 src140="$data/plug_sources_140_19l"
 # The fill family's flags (l_thetac_parts.sh) and checkpoint cadence, so that each state is
 # that run's: a resumed run continues exactly (docs/model.md "Checkpoints").
-if [[ ",$thetas," == *,140,* ]] && [ -z "${STATUS:-}" ] && [ ! -f "$src140/t2700.ckpt" ]; then
+if [[ ",$thetas," == *,140,* ]] && [ -z "${STATUS:-}" ]; then
   mkdir -p "$src140"
-  "$BINARY" --quiet --seed 4 --tau inf --kick-persistence friction --epsilon 0.7 \
-    --output.sample-every 2 --output.average-last 0.3333333333 --trap.theta 140 --fill 2.4 \
-    --duration 1800 --output.checkpoint "$src140/t1800.ckpt" --output.checkpoint-every 300 \
+  [ -f "$src140/t1800.ckpt" ] || "$BINARY" --quiet --seed 4 --tau inf --kick-persistence friction \
+    --epsilon 0.7 --output.sample-every 2 --output.average-last 0.3333333333 --trap.theta 140 \
+    --fill 2.4 --duration 1800 --output.checkpoint "$src140/t1800.ckpt" --output.checkpoint-every 300 \
     --output.timeseries ""
+  last=$((1500 + 300 * seeds))
+  [ "$last" -ge 2700 ] || last=2700
   prev=1800
-  for t in 2100 2400 2700; do
-    cp "$src140/t$prev.ckpt" "$src140/t$t.ckpt"
-    # The series of the whole run, kept at its end only (the checkpoints carry it).
-    series=""
-    [ "$t" != 2700 ] || series="$src140/t2700.ts.csv"
-    "$BINARY" --quiet --resume "$src140/t$t.ckpt" --output.checkpoint "$src140/t$t.ckpt" --duration "$t" \
-      --output.timeseries "$series"
+  for ((t = 2100; t <= last; t += 300)); do
+    if [ ! -f "$src140/t$t.ckpt" ]; then
+      cp "$src140/t$prev.ckpt" "$src140/t$t.ckpt.part"
+      # The series of the whole run, kept at 2700 s and at its end only (the checkpoints carry it).
+      series=""
+      [ "$t" != 2700 ] && [ "$t" != "$last" ] || series="$src140/t$t.ts.csv"
+      "$BINARY" --quiet --resume "$src140/t$t.ckpt.part" --output.checkpoint "$src140/t$t.ckpt.part" \
+        --duration "$t" --output.timeseries "$series"
+      mv "$src140/t$t.ckpt.part" "$src140/t$t.ckpt"
+    fi
     prev=$t
   done
 fi
@@ -106,7 +120,7 @@ for side in ${SIDES:-12.285 17.55}; do
     if [ -z "${STATUS:-}" ]; then
       mkdir -p "$plugs"
       for theta in ${thetas//,/ }; do
-        for seed in 1 2 3 4; do
+        for ((seed = 1; seed <= seeds; seed++)); do
           f="$plugs/theta=$theta,seed=$seed.csv"
           [ -f "$f" ] || PYTHONPATH="$ROOT/build" $PY bench/experiments/plug_start.py \
             "$(source_of "$theta" "$seed")" box_side="$side" trap_theta="$theta" seed="$seed" "${cut[@]}" --out "$f"
@@ -116,14 +130,14 @@ for side in ${SIDES:-12.285 17.55}; do
     flags=(--duration "${DURATION:-2700}" --output.sample-every 2 --output.average-last 0.3333333333 "${noise[@]}"
            --placement file --placement-file "$plugs/theta={trap.theta},seed={seed}.csv")
     sharded_sweep "thetac_box${side}_plug${tag}${RUN_TAG:-}_19l" 4 --timeseries --checkpoint-every 300 --keep-checkpoints \
-      --grid "trap.theta=$thetas" --grid "box.side=$side" --seeds 4 -- "${flags[@]}"
+      --grid "trap.theta=$thetas" --grid "box.side=$side" --seeds "$seeds" -- "${flags[@]}"
     # The merged CSV holds THETAS' runs only: collected again over every angle with placements,
     # so that a later call with other THETAS keeps the earlier angles' rows.
     all=""
     [ -n "${STATUS:-}" ] || all=$(ls "$plugs" | sed -n 's/^theta=\([0-9]*\),seed=1\.csv$/\1/p' | sort -n | paste -sd,)
     if [ -n "$all" ] && [ "$all" != "$thetas" ]; then
       "$SWEEP" --collect --binary "$BINARY" --workdir "$DATA/thetac_box${side}_plug${tag}${RUN_TAG:-}_19l.d" \
-        --grid "trap.theta=$all" --grid "box.side=$side" --seeds 4 \
+        --grid "trap.theta=$all" --grid "box.side=$side" --seeds "$seeds" \
         --out "$DATA/thetac_box${side}_plug${tag}${RUN_TAG:-}_19l.csv" -- "${flags[@]}"
     fi
   done
