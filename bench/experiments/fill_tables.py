@@ -78,6 +78,13 @@ def plug_sizes(side, extra, tag=""):
             f"trap.theta={thetas}", "--by", "trap.theta", "--window", "1800", *extra]
 
 
+def flux_balance(extra):
+    """flux_balance.py over the 140 deg cut plugs run with the 0.45 cm margin, or None."""
+    dirs = [d for d in (f"{SW}/thetac_box8.685_plug_r{r}_m0.45_19l.d" for r in PLUG_RADII)
+            if glob.glob(f"{d}/*.ts.csv.gz")]
+    return [PY, f"{EXP}/flux_balance.py", *dirs, "--only", "trap.theta=140", *extra] if dirs else None
+
+
 def started(dirs):
     return [d for d in dirs if os.path.isdir(d)]
 
@@ -228,6 +235,8 @@ def blocks(out):
         # trap: influx and expulsion without the edge's flicker (the same trajectories as PG8TABLE's).
         "PG8MTABLE": (lambda cmd: (cmd, True) if cmd else None)(
             plug_sizes("8.685", ["--out", f"{out}/plug_growth_box8.685_m0.45.csv"], "_m0.45")),
+        "FBTABLE": (lambda cmd: (cmd, True) if cmd else None)(
+            flux_balance(["--out", f"{out}/flux_balance_box8.685_140.csv"])),
         "LETABLE": ([PY, f"{EXP}/plug_events.py", *L_STARTED], True) if L_STARTED else None,
         "LSTABLE": ([PY, f"{EXP}/stationarity.py", *L_STARTED, "--out", f"{out}/thetac_l_stationarity.csv",
                      "--by-point", f"{out}/thetac_l_stationarity_points.csv"], True) if L_STARTED else None,
@@ -347,7 +356,8 @@ def main():
             for side, (full, empty) in L_PLUG.items() if both_sides(full, empty)]
     sizes = [c for c in (plug_sizes(side, ["--plot", f"docs/figures/plug_growth_box{side}.png"])
                          for side in PLUG_SIZES) if c]
-    for cmd in figures() + both + sizes:
+    balance = [c for c in [flux_balance(["--plot", "docs/figures/flux_balance_box8.685_140.png"])] if c]
+    for cmd in figures() + both + sizes + balance:
         p = subprocess.run(cmd, capture_output=True, text=True)
         if p.returncode != 0:
             sys.exit(f"fill_tables: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr}")

@@ -488,6 +488,56 @@ class PlugGrowth(unittest.TestCase):
                            "--radius", f"{small}=1", "--window", "0")
 
 
+def write_exchange(workdir, name, held, counts):
+    """A series with output.plug-exchange's columns: held per sample (2 s apart), and per
+    interval the (arrived, escaped) that counts(held at its start) gives."""
+    os.makedirs(workdir, exist_ok=True)
+    with gzip.open(os.path.join(workdir, name + ".ts.csv.gz"), "wt", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["time[s]", "n_trap_A[rods]", "held_A[rods]", "arrived_A[rods]", "escaped_A[rods]"])
+        for k, h in enumerate(held):
+            arrived, escaped = counts(held[k - 1]) if k else (-1, -1)
+            w.writerow([2 * k, h, h, arrived, escaped])
+
+
+class FluxBalance(unittest.TestCase):
+    def test_rates_by_the_size_at_each_interval_start_with_a_jackknife_over_runs(self):
+        with tempfile.TemporaryDirectory() as d:
+            small, large = os.path.join(d, "r1.d"), os.path.join(d, "r2.d")
+            # Held 10 then 30: from 10 rods each interval brings arrivals (1, then 2 in the
+            # second run), from 30 one escape.
+            write_exchange(small, "trap.theta=140,seed=1", [10] * 25 + [30] * 26,
+                           lambda h: (1, 0) if h < 20 else (0, 1))
+            write_exchange(large, "trap.theta=140,seed=2", [10] * 10 + [30] * 41,
+                           lambda h: (2, 0) if h < 20 else (0, 1))
+            out = os.path.join(d, "fb.csv")
+            p = script("flux_balance.py", small, large, "--bin", "20", "--min-runs", "2", "--out", out)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            rows = read(out)
+            self.assertEqual([(r["held_lo"], r["held_hi"], r["runs"]) for r in rows],
+                             [("0", "20", "2"), ("20", "40", "2")])
+            # Bin 0: 25 + 20 arrivals over 50 + 20 s, pooled; left out in turn, the runs give 1000
+            # and 500 per ks, so the jackknife error is sqrt(1/2 (250^2 + 250^2)) = 250.
+            self.assertAlmostEqual(float(rows[0]["arrived_per_ks"]), 1000 * 45 / 70, places=1)
+            self.assertAlmostEqual(float(rows[0]["arrived_se"]), 250, places=3)
+            self.assertEqual((rows[0]["escaped_per_ks"], rows[1]["arrived_per_ks"]), ("0", "0"))
+            self.assertEqual((rows[1]["escaped_per_ks"], rows[1]["net_per_ks"], rows[1]["net_se"]),
+                             ("500", "-500", "0"))
+            self.assertIn("net changes sign downward", p.stderr)
+            self.assertIn("at N = 20 held rods", p.stderr)
+            assert_refused(self, "no bin has 3 or more runs", "flux_balance.py", small, large)
+            # Another angle is another point: pooled only when picked out.
+            write_exchange(large, "trap.theta=120,seed=1", [10] * 51, lambda h: (1, 1))
+            assert_refused(self, "the runs are of 2 points", "flux_balance.py", small, large, "--min-runs", "1")
+            p = script("flux_balance.py", small, large, "--only", "trap.theta=140", "--min-runs", "2")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("2 runs of trap.theta=140", p.stdout)
+            write_series(os.path.join(d, "plain.d"), "trap.theta=140,seed=1", [0, 2, 4], [0.1, 0.1, 0.1])
+            assert_refused(self, "run with --output.plug-exchange true", "flux_balance.py",
+                           os.path.join(d, "plain.d"))
+            assert_refused(self, "--bin 0.0: give a width > 0 rods", "flux_balance.py", small, "--bin", "0")
+
+
 class ThetacFitRows(unittest.TestCase):
     def test_phi_at_each_threshold_friction_left_out_shared_point_once(self):
         with tempfile.TemporaryDirectory() as d:
