@@ -16,7 +16,9 @@ in the trap N(t) (n_trap_A, whatever their speed: the plug and its brim)
 over [0, --window] seconds (900 unless given): N0 its first sample, the
 rate its least-squares slope, N_end its mean over the window's last fifth.
 Per point (the run's swept keys, seed left out) and plug radius: the mean
-and standard error over seeds of each, and how many runs grew (N_end > N0)
+and standard error over seeds of each, how many runs grew (N_end > N0), how
+many kept at least half their rods (N_end >= N0 / 2: a plug that held, where
+one that dissolves falls to the empty trap's few rods)
 and how many ended with the trap empty (N_end below --empty rods, 5 unless
 given: a few rods pass through an empty trap). Runs made with
 output.trap-flux also give the plug's two fluxes apart: the rods that became
@@ -53,7 +55,7 @@ COLUMN = "n_trap_A[rods]"
 FLUXES = (("joined", "joined_A[rods]"), ("released", "released_A[rods]"),
           ("arrived", "arrived_A[rods]"), ("escaped", "escaped_A[rods]"))
 FIELDS = ("plug_radius_cm", "runs", "n0_mean", "n0_se", "rate_per_ks_mean", "rate_per_ks_se",
-          "n_end_mean", "n_end_se", "grew", "emptied", "window_s") + tuple(
+          "n_end_mean", "n_end_se", "grew", "kept_half", "emptied", "window_s") + tuple(
               f"{name}_per_ks_{s}" for name, _ in FLUXES for s in ("mean", "se"))
 
 
@@ -130,7 +132,8 @@ def point_rows(workdir, radius, a, curves):
                     "n0_se": f"{n0[1]:.3g}", "rate_per_ks_mean": f"{1000 * rate[0]:.4g}",
                     "rate_per_ks_se": f"{1000 * rate[1]:.3g}", "n_end_mean": f"{end[0]:.4g}",
                     "n_end_se": f"{end[1]:.3g}",
-                    "grew": sum(g[2] > g[0] for g in gs), "emptied": sum(g[2] < a.empty for g in gs),
+                    "grew": sum(g[2] > g[0] for g in gs), "kept_half": sum(g[2] >= g[0] / 2 for g in gs),
+                    "emptied": sum(g[2] < a.empty for g in gs),
                     "window_s": f"{a.window:g}"})
         for name, _ in FLUXES:  # a point's flux when every one of its runs has it
             if all(name in f for _, f in runs_here):
@@ -213,18 +216,20 @@ def main():
     # joined and released always (a '-' without them), arrived and escaped where a run has them.
     shown = [n for n, _ in FLUXES[:2]] + [n for n, _ in FLUXES[2:] if any(f"{n}_per_ks_mean" in r for r in rows)]
     print("| point | plug radius (cm) | runs | N0 (± SE) | dN/dt (rods/ks, ± SE) | N_end (± SE) | grew | "
-          "ended empty | " + "".join(f"{n} (rods/ks, ± SE) | " for n in shown).rstrip())
-    print("| --- " * (8 + len(shown)) + "|")
+          "kept half | ended empty | " + "".join(f"{n} (rods/ks, ± SE) | " for n in shown).rstrip())
+    print("| --- " * (9 + len(shown)) + "|")
 
     def pm(r, k):
         return f"{r[k + '_mean']} ± {r[k + '_se']}" if k + "_mean" in r else "-"
     for r in rows:
         point = ", ".join(f"{k}={r[k]}" for k in keys if k in r)
         print(f"| {point} | {r['plug_radius_cm']} | {r['runs']} | {pm(r, 'n0')} | {pm(r, 'rate_per_ks')} | "
-              f"{pm(r, 'n_end')} | {r['grew']}/{r['runs']} | {r['emptied']}/{r['runs']} | "
+              f"{pm(r, 'n_end')} | {r['grew']}/{r['runs']} | {r['kept_half']}/{r['runs']} | "
+              f"{r['emptied']}/{r['runs']} | "
               + "".join(f"{pm(r, n + '_per_ks')} | " for n in shown).rstrip())
     print(f"\n_N: rods in the trap; rate: least-squares slope over 0–{a.window:g} s; N_end: mean over "
-          f"its last fifth; ended empty: N_end < {a.empty:g}; joined, released: rods that became and "
+          f"its last fifth; kept half: N_end >= N0 / 2; ended empty: N_end < {a.empty:g}; joined, released: "
+          f"rods that became and "
           f"stopped being at rest in the trap over the window, per ks (runs with output.trap-flux; "
           f"'-' without)" + ("; arrived, escaped: rods that came to rest on the plug and held rods that "
                              "left the trap, per ks (output.plug-exchange)" if len(shown) > 2 else "")

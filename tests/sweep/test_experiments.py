@@ -426,7 +426,7 @@ class PlugGrowth(unittest.TestCase):
             p = script("plug_growth.py", small, empty, "--radius", f"{small}=1.5", "--radius",
                        f"{empty}=0", "--window", "1000", "--out", out)
             self.assertEqual(p.returncode, 0, p.stderr)
-            self.assertIn("| trap.theta=100 | 1.5 | 3 | 20 ± 0 | 10 ± 1.15 | 30 ± 1.15 | 3/3 | 0/3 |", p.stdout)
+            self.assertIn("| trap.theta=100 | 1.5 | 3 | 20 ± 0 | 10 ± 1.15 | 30 ± 1.15 | 3/3 | 3/3 | 0/3 |", p.stdout)
             rows = read(out)
             self.assertEqual([(r["trap.theta"], r["plug_radius_cm"], r["runs"]) for r in rows],
                              [("100", "1.5", "3"), ("120", "0", "2")])
@@ -438,6 +438,7 @@ class PlugGrowth(unittest.TestCase):
             self.assertEqual((a["grew"], a["emptied"]), ("3", "0"))
             self.assertAlmostEqual(float(b["rate_per_ks_mean"]), -4)  # (0 - 8) / 2
             self.assertEqual((b["grew"], b["emptied"]), ("0", "2"))  # 3 and 1 rods: below 5
+            self.assertEqual(b["kept_half"], "1")  # 3 of 3 rods kept, 1 of 9 not
             p = script("plug_growth.py", small, empty, "--radius", f"{small}=1.5", "--radius",
                        f"{empty}=0", "--window", "1000", "--only", "trap.theta=120", "--by", "trap.theta",
                        "--plot", os.path.join(d, "n_t.png"), "--out", out)
