@@ -91,8 +91,9 @@ def started(dirs):
 
 def l_table(family, out):
     """abrods-thetac over a family's runs and its reference rows, or None before the family
-    has a finished run."""
-    files = [f for d in started(L_DIRS[family]) for f in runs(d)]
+    has a finished sweep. A workdir counts once its sweep is whole (merged into NAME.csv): a
+    threshold from the angles finished so far would be read as the point's."""
+    files = [f for d in started(L_DIRS[family]) if os.path.exists(d[:-len(".d")] + ".csv") for f in runs(d)]
     if not files:
         return None
     return (["scripts/abrods-thetac", *files, f"{SW}/thetac_{family}_19l_reference.csv", "--param", L_PARAM[family],
