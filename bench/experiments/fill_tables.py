@@ -91,13 +91,23 @@ def started(dirs):
 
 def l_table(family, out):
     """abrods-thetac over a family's runs and its reference rows, or None before the family
-    has a finished sweep. A workdir counts once its sweep is whole (merged into NAME.csv): a
-    threshold from the angles finished so far would be read as the point's."""
-    files = [f for d in started(L_DIRS[family]) if os.path.exists(d[:-len(".d")] + ".csv") for f in runs(d)]
+    has a finished sweep. A workdir counts while its sweep is whole (merged into NAME.csv, with
+    a row for each of its finished runs): a threshold from the angles or seeds finished so far
+    would be read as the point's."""
+    files = [f for d in started(L_DIRS[family]) if whole(d) for f in runs(d)]
     if not files:
         return None
     return (["scripts/abrods-thetac", *files, f"{SW}/thetac_{family}_19l_reference.csv", "--param", L_PARAM[family],
              "--skip-short-groups"], True, f"{out}/thetac_{family}_19l_table.csv")
+
+
+def whole(workdir):
+    """Whether a workdir's sweep merged every run it has finished (none begun since)."""
+    merged = workdir[:-len(".d")] + ".csv"
+    if not os.path.exists(merged):
+        return False
+    with open(merged) as f:
+        return sum(1 for _ in csv.DictReader(f)) == len(runs(workdir))
 
 
 def run_length(workdir):

@@ -19,12 +19,16 @@ pooled over all runs over the time they spent there:
 
     rate = sum of arrivals (or escapes) / sum of time,   in rods per ks,
 
-with a jackknife standard error over runs (each run left out in turn: the
-samples of one run are correlated, the runs are independent). net = arrived
-- escaped, jackknifed as one. The runs pooled must be of one point (the same
-swept keys, seed aside; --only picks one), since the rates depend on the
-angle and the box: runs of several radii (workdirs) of one point are what is
-pooled. Bins that fewer than --min-runs runs visit are left out (said).
+with a jackknife standard error over the independent units, --group (each
+left out in turn; the samples of one run are correlated). The unit is the
+seed unless given (--group seed): the cut plugs of every radius with one
+seed start from one source state, so their runs are not independent of each
+other; --group run takes each run as one. net = arrived - escaped,
+jackknifed as one. The runs pooled must be of one point (the same swept
+keys, seed aside; --only picks one) and made with the same flags (each
+workdir's flags.txt, its placement file aside), since the rates depend on
+the angle, the box and the exchange margin: runs of several radii
+(workdirs) of one point are what is pooled. Bins that fewer than --min-runs runs visit are left out (said).
 Between neighbouring bins where net changes sign, each with |net| above its
 standard error, the crossing is said: upward (net < 0 below, > 0 above) is a
 size that divides shrinking from growing plugs, r*'s N; downward is a size
@@ -42,7 +46,7 @@ import os
 import sys
 
 from csv_out import write_rows
-from stationarity import only_values, point_kept, point_of
+from stationarity import only_values, params_of, point_kept, point_of
 
 HELD, ARRIVED, ESCAPED = "held_A[rods]", "arrived_A[rods]", "escaped_A[rods]"
 
@@ -68,6 +72,16 @@ def run_bins(path, width):
     return bins
 
 
+def flags_of(workdir):
+    """A workdir's recorded flags (abrods-sweep's flags.txt), its placement file aside; {} if none."""
+    path = os.path.join(workdir, "flags.txt")
+    if not os.path.exists(path):
+        return {}
+    with open(path) as f:
+        pairs = [line.rstrip("\n").split("=", 1) for line in f if "=" in line]
+    return {k: v for k, v in pairs if k != "placement-file"}
+
+
 def jackknife(parts):
     """The pooled ratio sum(x) / sum(t) of (t, x) parts and its jackknife standard error."""
     tt, xx = sum(t for t, _ in parts), sum(x for _, x in parts)
@@ -82,19 +96,25 @@ def jackknife(parts):
 
 
 def rows_of(runs, width, min_runs):
-    """The table's rows, and the bins left out for too few runs."""
-    keys = sorted({k for bins in runs for k in bins})
+    """The table's rows from (group, bins) per run, and the bins left out for too few runs."""
+    keys = sorted({k for _, bins in runs for k in bins})
     rows, thin = [], []
     for k in keys:
-        here = [bins[k] for bins in runs if k in bins and bins[k][0] > 0]
+        here = [(g, bins[k]) for g, bins in runs if k in bins and bins[k][0] > 0]
         if len(here) < min_runs:
             thin.append((k, len(here)))
             continue
+        groups = {}  # per jackknife unit: its runs' time and counts summed
+        for g, b in here:
+            total = groups.setdefault(g, [0.0, 0.0, 0.0])
+            for i in range(3):
+                total[i] += b[i]
+        units = list(groups.values())
         row = {"held_lo": f"{k * width:g}", "held_hi": f"{(k + 1) * width:g}", "runs": len(here),
-               "time_s": f"{sum(b[0] for b in here):.6g}"}
-        for name, parts in (("arrived", [(b[0], b[1]) for b in here]),
-                            ("escaped", [(b[0], b[2]) for b in here]),
-                            ("net", [(b[0], b[1] - b[2]) for b in here])):
+               "groups": len(units), "time_s": f"{sum(b[1][0] for b in here):.6g}"}
+        for name, parts in (("arrived", [(u[0], u[1]) for u in units]),
+                            ("escaped", [(u[0], u[2]) for u in units]),
+                            ("net", [(u[0], u[1] - u[2]) for u in units])):
             rate, se = jackknife(parts)
             row[f"{name}_per_ks"], row[f"{name}_se"] = f"{1000 * rate:.4g}", f"{1000 * se:.3g}"
         rows.append(row)
@@ -145,6 +165,8 @@ def main():
                     help="keep the runs with these values (repeatable)")
     ap.add_argument("--bin", type=float, default=20, help="bin width in held rods [20]")
     ap.add_argument("--min-runs", type=int, default=3, help="fewest runs a bin must have [3]")
+    ap.add_argument("--group", default="seed",
+                    help="the key whose runs form one jackknife unit, or run (each run) [seed]")
     ap.add_argument("--out", help="CSV to write (default: the table on stdout only)")
     ap.add_argument("--plot", metavar="PNG", help="the rates and net against the plug's size")
     a = ap.parse_args()
@@ -154,18 +176,28 @@ def main():
     if a.min_runs < 1:
         sys.exit(f"{tool}: --min-runs {a.min_runs}: give 1 or more")
     only = only_values(a.only, tool)
-    runs, points = [], set()
+    runs, points, made = [], set(), None
     for d in a.workdir:
         paths = sorted(glob.glob(os.path.join(d, "*.ts.csv.gz")))
         if not paths:
             sys.exit(f"{tool}: {d}: no time series (*.ts.csv.gz): run the sweep with --timeseries")
+        flags = flags_of(d)
+        if made is None:
+            made = (d, flags)
+        elif flags != made[1]:
+            keys = sorted(k for k in set(flags) | set(made[1]) if flags.get(k) != made[1].get(k))
+            sys.exit(f"{tool}: {d} and {made[0]} were made with other flags ({', '.join(keys)}): "
+                     "their rates are not pooled")
         for path in paths:
             point = point_of(path)
             if not point_kept(point, only):
                 continue
             points.add(tuple(sorted(point.items())))
+            params = params_of(path)
+            if a.group != "run" and a.group not in params:
+                sys.exit(f"{tool}: {path}: no key {a.group} (--group): give a key of the run's name or run")
             try:
-                runs.append(run_bins(path, a.bin))
+                runs.append((path if a.group == "run" else params[a.group], run_bins(path, a.bin)))
             except ValueError as e:
                 sys.exit(f"{tool}: {path}: {e}")
     if not runs:
@@ -182,12 +214,13 @@ def main():
             "net (rods/ks, ± SE) |")
     print(head + "\n|" + " --- |" * 6)
     for r in rows:
-        print(f"| {r['held_lo']}–{r['held_hi']} | {r['runs']} | {r['time_s']} | "
+        print(f"| {r['held_lo']}–{r['held_hi']} | {r['runs']} ({r['groups']}) | {r['time_s']} | "
               f"{r['arrived_per_ks']} ± {r['arrived_se']} | {r['escaped_per_ks']} ± {r['escaped_se']} | "
               f"{r['net_per_ks']} ± {r['net_se']} |")
     print(f"\n_{len(runs)} runs of {', '.join(f'{k}={v}' for k, v in sorted(points)[0])}; each sampling "
-          "interval in the bin of the rods held at its start; rates pooled over runs, ± the jackknife "
-          "standard error over runs._")
+          "interval in the bin of the rods held at its start; runs (jackknife units: "
+          f"{'runs' if a.group == 'run' else a.group + 's'}); rates pooled over runs, ± the jackknife "
+          "standard error over the units._")
     for k, n in thin:
         print(f"{tool}: bin {k * a.bin:g}-{(k + 1) * a.bin:g} held rods left out: {n} run(s)", file=sys.stderr)
     for line in crossings(rows):

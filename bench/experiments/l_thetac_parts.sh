@@ -10,7 +10,7 @@
 #   rod-trap friction mu: 0, 0.03 (default), 0.1, 0.3;
 #   rod speed v: 0.17, 0.34, 0.68 cm/s, each at the default dt 0.02 s where
 #       the speed bound allows it (docs/model.md: dt <= 0.0294 s x 0.34 / v,
-#       so up to v = 0.5 cm/s) and at dt 0.01 s above (0.68 cm/s: dt <= 0.0147
+#       so below v = 0.5 cm/s) and at dt 0.01 s above (0.68 cm/s: dt <= 0.0147
 #       s). (h) found dt 0.01 and 0.02 s to agree in the paper's box, so the
 #       speeds share the converged accuracy, not one dt; a per-step
 #       displacement no larger than (i2)'s at every speed. DT_CHECK=1 also
@@ -97,8 +97,8 @@ for family in ${FAMILIES:-box fill mu v}; do
     v)
       tables=()
       for v in ${SPEEDS:-0.17 0.34 0.68}; do
-        [ -n "$reuse" ] && [ "$v" = 0.34 ] && continue
-        dt=$(awk -v v="$v" 'BEGIN { print (v <= 0.5) ? 0.02 : 0.01 }')
+        [ -n "$reuse" ] && awk -v v="$v" 'BEGIN { exit !(v == 0.34) }' && continue
+        dt=$(awk -v v="$v" 'BEGIN { print (0.0294 * 0.34 / v >= 0.02) ? 0.02 : 0.01 }')
         sharded_sweep "thetac_v${v}_19l" 4 "${common[@]}" --grid "v=$v" \
           -- --duration "$(scaled "$(awk -v v="$v" 'BEGIN { print (0.34 / v)^2 }')")" "${out[@]}" --dt "$dt"
         tables+=("$DATA/thetac_v${v}_19l.csv")

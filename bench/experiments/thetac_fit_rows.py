@@ -24,8 +24,9 @@ persistence time of the runs' noise) in a tau column. Rows without a threshold (
 said (there is no phi at a threshold that was not seen). A threshold that two
 tables share (the families' common point at the defaults, e.g. box 8.685 cm,
 fill 1.2 and v 0.34 cm/s) gives the same phi, v and theta_c twice: it is kept
-once, and said, so that it does not weigh double in the fit. A phi row's v is
---v (the speed where not swept).
+once, and said, so that it does not weigh double in the fit. A phi row's v,
+for that comparison, is --v (the speed where not swept); the rows do not
+record it, so `thetac-predict fit --v` must be the same speed.
 
   bench/experiments/thetac_fit_rows.py docs/data/sweeps/thetac_box_19l_table.csv \\
       docs/data/sweeps/thetac_fill_19l_table.csv docs/data/sweeps/thetac_v_19l_table.csv \\

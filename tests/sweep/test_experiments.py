@@ -526,6 +526,7 @@ class FluxBalance(unittest.TestCase):
                              ("500", "-500", "0"))
             self.assertIn("net changes sign downward", p.stderr)
             self.assertIn("at N = 20 held rods", p.stderr)
+            self.assertIn("| 2 (2) |", p.stdout)
             assert_refused(self, "no bin has 3 or more runs", "flux_balance.py", small, large)
             # Another angle is another point: pooled only when picked out.
             write_exchange(large, "trap.theta=120,seed=1", [10] * 51, lambda h: (1, 1))
@@ -537,6 +538,39 @@ class FluxBalance(unittest.TestCase):
             assert_refused(self, "run with --output.plug-exchange true", "flux_balance.py",
                            os.path.join(d, "plain.d"))
             assert_refused(self, "--bin 0.0: give a width > 0 rods", "flux_balance.py", small, "--bin", "0")
+
+    def test_one_seed_is_one_unit_a_crossing_within_its_errors_is_not_said_flags_must_agree(self):
+        with tempfile.TemporaryDirectory() as d:
+            a, b = os.path.join(d, "a.d"), os.path.join(d, "b.d")
+            # Two radii cut from one source state (seed 1), and one other seed: net +1/-1 per
+            # interval below/above 20 rods in the first two, the reverse in the third, so that
+            # the sign change is within the spread over seeds.
+            write_exchange(a, "trap.theta=140,seed=1", [10] * 26 + [30] * 25, lambda h: (1, 0) if h < 20 else (0, 1))
+            write_exchange(b, "trap.theta=140,seed=1", [10] * 26 + [30] * 25, lambda h: (1, 0) if h < 20 else (0, 1))
+            write_exchange(b, "trap.theta=140,seed=2", [10] * 26 + [30] * 25, lambda h: (0, 1) if h < 20 else (1, 0))
+            out = os.path.join(d, "fb.csv")
+            p = script("flux_balance.py", a, b, "--min-runs", "2", "--out", out)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            rows = read(out)
+            self.assertEqual([(r["runs"], r["groups"]) for r in rows], [("3", "2"), ("3", "2")])
+            # Pooled: 26 + 26 - 26 net arrivals over 3 x 52 s; left out in turn, seed 1 gives -500
+            # and seed 2 +500 per ks: a jackknife error of 500, where 3 runs as units would give less.
+            self.assertAlmostEqual(float(rows[0]["net_per_ks"]), 1000 * 26 / 156, places=1)
+            self.assertAlmostEqual(float(rows[0]["net_se"]), 500, places=1)
+            self.assertNotIn("net changes sign", p.stderr)
+            p = script("flux_balance.py", a, b, "--min-runs", "2", "--group", "run", "--out", out)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertEqual([r["groups"] for r in read(out)], ["3", "3"])
+            assert_refused(self, "no key tau (--group)", "flux_balance.py", a, "--group", "tau")
+            with open(os.path.join(a, "flags.txt"), "w") as f:
+                f.write("output.plug-exchange-margin=0.45\nplacement-file=a/{seed}.csv\n")
+            with open(os.path.join(b, "flags.txt"), "w") as f:
+                f.write("output.plug-exchange-margin=0\nplacement-file=b/{seed}.csv\n")
+            assert_refused(self, "made with other flags (output.plug-exchange-margin)", "flux_balance.py", a, b)
+            with open(os.path.join(b, "flags.txt"), "w") as f:
+                f.write("output.plug-exchange-margin=0.45\nplacement-file=b/{seed}.csv\n")
+            p = script("flux_balance.py", a, b, "--min-runs", "2")
+            self.assertEqual(p.returncode, 0, p.stderr)  # the placement file alone differs
 
 
 class ThetacFitRows(unittest.TestCase):
@@ -576,6 +610,7 @@ class ThetacFitRows(unittest.TestCase):
             self.assertIn("v=0.34: the threshold of fill.csv:fill=1.2", p.stderr)
             # At another default speed the v family's 0.34 cm/s row is a point of its own.
             p = script("thetac_fit_rows.py", *paths, "--tau", "0.216", "--v", "0.5")
+            self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("v.csv:v=0.34", [r["source"] for r in csv.DictReader(p.stdout.splitlines())])
             assert_refused(self, "nothing.csv: no such file", "thetac_fit_rows.py",
                            os.path.join(d, "nothing.csv"), "--tau", "0.2")
