@@ -46,7 +46,7 @@ I3_WINDOWS = {"0.8": ("8", [f"{STRONG[0]}/epsilon=0.8,trap.theta={t},seed={s}.cs
 # the defaults (reference_rows.py, as l_thetac_parts.sh writes them).
 L_DIRS = {"box": [f"{SW}/thetac_box12.285_19l.d", f"{SW}/thetac_box17.55_19l.d"],
           "fill": [f"{SW}/thetac_fill_19l.d"], "mu": [f"{SW}/thetac_mu_19l.d"],
-          "v": [f"{SW}/thetac_v{v}_19l.d" for v in ("0.17", "0.68")]}
+          "v": [f"{SW}/thetac_v{v}_19l.d" for v in ("0.17", "0.25", "0.68")]}
 L_PARAM = {"box": "box.side", "fill": "fill", "mu": "contact.rod-trap-friction", "v": "v"}
 # The box family from a full trap (l_plug_start.sh), by box side: its workdir and the family's
 # runs from empty (the paper's box has them under other keys, (i2) and (i3): none to pair).

@@ -8,7 +8,7 @@
 #       19.3, 27.3 and 39 rod lengths (phi falls 4x; the paper's two boxes);
 #   rod count at fixed box: fill 0.6, 1.2, 2.4 in the 19.3-rod-length box;
 #   rod-trap friction mu: 0, 0.03 (default), 0.1, 0.3;
-#   rod speed v: 0.17, 0.34, 0.68 cm/s, each at the default dt 0.02 s where
+#   rod speed v: 0.17, 0.25, 0.34, 0.68 cm/s, each at the default dt 0.02 s where
 #       the speed bound allows it (docs/model.md: dt <= 0.0294 s x 0.34 / v,
 #       so below v = 0.5 cm/s) and at dt 0.01 s above (0.68 cm/s: dt <= 0.0147
 #       s). (h) found dt 0.01 and 0.02 s to agree in the paper's box, so the
@@ -35,8 +35,8 @@
 # alpha to all families at once: bench/experiments/thetac_fit_rows.py turns
 # the tables into rows with phi at each threshold, then `thetac-predict fit
 # --fit-alpha`. FAMILIES (default "box fill mu v") picks the families to run,
-# SIDES (e.g. "12.285") the box family's sides, SPEEDS (default "0.17 0.34 0.68", in that
-# order) the v family's speeds: the slow speed costs ~2x the other two together.
+# SIDES (e.g. "12.285") the box family's sides, SPEEDS (default "0.17 0.25 0.34 0.68", in that
+# order) the v family's speeds: the slowest costs ~2x the others together.
 # Resumable; shard k holds seed k+1 of every point.
 # The box, fill, friction and speed families each pass through the paper's box
 # at fill 1.2, friction 0.03 and v = 0.34 cm/s: at the default NOISE, DURATION
@@ -95,13 +95,18 @@ for family in ${FAMILIES:-box fill mu v}; do
       [ -z "$reuse" ] || tables+=("$(reference mu contact.rod-trap-friction=0.03)")
       "$THETAC" "${tables[@]}" --param contact.rod-trap-friction --out "$DATA/thetac_mu_19l_table.csv" ;;
     v)
-      tables=()
-      for v in ${SPEEDS:-0.17 0.34 0.68}; do
+      speeds="0.17 0.25 0.34 0.68"
+      for v in ${SPEEDS:-$speeds}; do
         [ -n "$reuse" ] && awk -v v="$v" 'BEGIN { exit !(v == 0.34) }' && continue
         dt=$(awk -v v="$v" 'BEGIN { print (0.0294 * 0.34 / v >= 0.02) ? 0.02 : 0.01 }')
         sharded_sweep "thetac_v${v}_19l" 4 "${common[@]}" --grid "v=$v" \
           -- --duration "$(scaled "$(awk -v v="$v" 'BEGIN { print (0.34 / v)^2 }')")" "${out[@]}" --dt "$dt"
-        tables+=("$DATA/thetac_v${v}_19l.csv")
+      done
+      # The table: every speed whose sweep is whole (merged), whichever SPEEDS ran now.
+      tables=()
+      for v in $speeds; do
+        [ -n "$reuse" ] && awk -v v="$v" 'BEGIN { exit !(v == 0.34) }' && continue
+        [ ! -f "$DATA/thetac_v${v}_19l.csv" ] || tables+=("$DATA/thetac_v${v}_19l.csv")
       done
       [ -z "${DT_CHECK:-}" ] || sharded_sweep thetac_v0.34_dt0.01_19l 4 "${common[@]}" --grid v=0.34 \
         -- --duration "$base" "${out[@]}" --dt 0.01
