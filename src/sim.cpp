@@ -51,13 +51,16 @@ bool TrapGeometry::contains(Vec2d p) const {
          along <= arm * std::cos(half_angle);
 }
 
+std::array<Vec2d, 2> TrapGeometry::tips() const {
+  const double c = std::cos(half_angle), s = std::sin(half_angle);
+  return {
+      Vec2d{apex.x + arm * (axis.x * c - axis.y * s), apex.y + arm * (axis.y * c + axis.x * s)},
+      Vec2d{apex.x + arm * (axis.x * c + axis.y * s), apex.y + arm * (axis.y * c - axis.x * s)}};
+}
+
 double TrapGeometry::distance_outside(Vec2d p) const {
   if (contains(p)) return 0.0;
-  const double c = std::cos(half_angle), s = std::sin(half_angle);
-  const Vec2d tip1{apex.x + arm * (axis.x * c - axis.y * s),
-                   apex.y + arm * (axis.y * c + axis.x * s)};
-  const Vec2d tip2{apex.x + arm * (axis.x * c + axis.y * s),
-                   apex.y + arm * (axis.y * c - axis.x * s)};
+  const auto [tip1, tip2] = tips();
   // Outside a triangle the nearest point lies on one of its edges.
   auto to_segment = [p](Vec2d a, Vec2d b) {
     const double ex = b.x - a.x, ey = b.y - a.y;

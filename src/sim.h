@@ -52,6 +52,8 @@ struct TrapGeometry {
   bool contains(Vec2d p) const;  // inside the triangle apex + the two arm tips
   // How far p lies outside that triangle (0 inside), internal units.
   double distance_outside(Vec2d p) const;
+  // The two arm tips, at +-half_angle from the axis.
+  std::array<Vec2d, 2> tips() const;
   // eta's N0: inside, and slower than rest_speed (a speed over a sample interval).
   bool at_rest(Vec2d p, double speed) const { return speed < rest_speed && contains(p); }
 };

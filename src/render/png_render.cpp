@@ -65,14 +65,8 @@ void draw_static_geometry(cairo_t* cr, const View& v, const std::vector<StaticSh
 }
 
 void draw_trap_region(cairo_t* cr, const View& v, const TrapGeometry& t) {
-  const double ca = std::cos(t.half_angle), sa = std::sin(t.half_angle);
-  const double ax = t.axis.x, ay = t.axis.y;
-  std::vector<Vec2d> tri = {t.apex};
-  for (int side : {-1, 1}) {
-    const double dx = ax * ca - side * ay * sa, dy = ay * ca + side * ax * sa;
-    tri.push_back({t.apex.x + t.arm * dx, t.apex.y + t.arm * dy});
-  }
-  polygon(cr, v, tri);
+  const auto [tip1, tip2] = t.tips();
+  polygon(cr, v, {t.apex, tip2, tip1});
   cairo_set_source_rgba(cr, 0.2, 0.3, 0.9, 0.07);
   cairo_fill(cr);
 }
