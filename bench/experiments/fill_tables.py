@@ -85,6 +85,11 @@ def flux_balance(extra):
     return [PY, f"{EXP}/flux_balance.py", *dirs, "--only", "trap.theta=140", *extra] if dirs else None
 
 
+def block(cmd):
+    """A block that runs `cmd` (its table's order kept), or None when it has no inputs yet."""
+    return (cmd, True) if cmd else None
+
+
 def started(dirs):
     return [d for d in dirs if os.path.isdir(d)]
 
@@ -239,15 +244,12 @@ def blocks(out):
                                                *last_third(empty), "--other-window", *last_third(full)],
                                               False) if both_sides(full, empty) else None
            for side, (full, empty) in L_PLUG.items() if empty},
-        **{f"PG{side.split('.')[0]}TABLE": (cmd, True) if cmd else None
-           for side, cmd in ((side, plug_sizes(side, ["--out", f"{out}/plug_growth_box{side}.csv"]))
-                             for side in PLUG_SIZES)},
+        **{f"PG{side.split('.')[0]}TABLE":
+           block(plug_sizes(side, ["--out", f"{out}/plug_growth_box{side}.csv"])) for side in PLUG_SIZES},
         # The 140 deg cut plugs again, each held rod let go only 0.45 cm (a rod length) outside the
         # trap: influx and expulsion without the edge's flicker (the same trajectories as PG8TABLE's).
-        "PG8MTABLE": (lambda cmd: (cmd, True) if cmd else None)(
-            plug_sizes("8.685", ["--out", f"{out}/plug_growth_box8.685_m0.45.csv"], "_m0.45")),
-        "FBTABLE": (lambda cmd: (cmd, True) if cmd else None)(
-            flux_balance(["--out", f"{out}/flux_balance_box8.685_140.csv"])),
+        "PG8MTABLE": block(plug_sizes("8.685", ["--out", f"{out}/plug_growth_box8.685_m0.45.csv"], "_m0.45")),
+        "FBTABLE": block(flux_balance(["--out", f"{out}/flux_balance_box8.685_140.csv"])),
         "LETABLE": ([PY, f"{EXP}/plug_events.py", *L_STARTED], True) if L_STARTED else None,
         "LSTABLE": ([PY, f"{EXP}/stationarity.py", *L_STARTED, "--out", f"{out}/thetac_l_stationarity.csv",
                      "--by-point", f"{out}/thetac_l_stationarity_points.csv"], True) if L_STARTED else None,

@@ -67,6 +67,8 @@ grid_without() {
 common=(--timeseries --checkpoint-every 300 --keep-checkpoints --grid "trap.theta=${THETAS:-60:140:20}"
         --seeds 4)
 out=(--output.sample-every 2 --output.average-last 0.3333333333 "${noise[@]}")
+# reused_speed V: whether V is the reference point's speed (compared as a number), reused.
+reused_speed() { [ -n "$reuse" ] && awk -v v="$1" 'BEGIN { exit !(v == 0.34) }'; }
 # scaled FACTOR: DURATION times FACTOR, in whole seconds.
 scaled() { awk -v d="$base" -v f="$1" 'BEGIN { printf "%d", d * f + 0.5 }'; }
 for family in ${FAMILIES:-box fill mu v}; do
@@ -97,7 +99,7 @@ for family in ${FAMILIES:-box fill mu v}; do
     v)
       speeds="0.17 0.25 0.34 0.68"
       for v in ${SPEEDS:-$speeds}; do
-        [ -n "$reuse" ] && awk -v v="$v" 'BEGIN { exit !(v == 0.34) }' && continue
+        reused_speed "$v" && continue
         dt=$(awk -v v="$v" 'BEGIN { print (0.0294 * 0.34 / v >= 0.02) ? 0.02 : 0.01 }')
         sharded_sweep "thetac_v${v}_19l" 4 "${common[@]}" --grid "v=$v" \
           -- --duration "$(scaled "$(awk -v v="$v" 'BEGIN { print (0.34 / v)^2 }')")" "${out[@]}" --dt "$dt"
@@ -105,7 +107,7 @@ for family in ${FAMILIES:-box fill mu v}; do
       # The table: every speed whose sweep is whole (merged), whichever SPEEDS ran now.
       tables=()
       for v in $speeds; do
-        [ -n "$reuse" ] && awk -v v="$v" 'BEGIN { exit !(v == 0.34) }' && continue
+        reused_speed "$v" && continue
         [ ! -f "$DATA/thetac_v${v}_19l.csv" ] || tables+=("$DATA/thetac_v${v}_19l.csv")
       done
       [ -z "${DT_CHECK:-}" ] || sharded_sweep thetac_v0.34_dt0.01_19l 4 "${common[@]}" --grid v=0.34 \
