@@ -67,10 +67,12 @@ FIT_FAILED = [r"the fit did not converge", r"ran off to", r"do not constrain"]
 
 def plug_sizes(side, extra, tag=""):
     """plug_growth.py over a side's plugs of every size that has runs, or None. With a RUN_TAG
-    (l_plug_start.sh), the cut plugs run again with other outputs: those runs alone."""
+    (l_plug_start.sh), the plugs run again with other outputs: those runs alone (the empty trap
+    has no tagged runs)."""
     empty, thetas = PLUG_SIZES[side]
     cut = {f"{SW}/thetac_box{side}_plug_r{r}{tag}_19l.d": r for r in PLUG_RADII}
-    dirs = cut if tag else {empty: "0", **cut, f"{SW}/thetac_box{side}_plug_19l.d": "inf"}
+    whole = {f"{SW}/thetac_box{side}_plug{tag}_19l.d": "inf"}
+    dirs = {**cut, **whole} if tag else {empty: "0", **cut, **whole}
     have = [d for d in dirs if glob.glob(f"{d}/*.ts.csv.gz")]
     if not any(d in cut for d in have):
         return None
@@ -79,9 +81,9 @@ def plug_sizes(side, extra, tag=""):
 
 
 def flux_balance(extra):
-    """flux_balance.py over the 140 deg cut plugs run with the 0.45 cm margin, or None."""
-    dirs = [d for d in (f"{SW}/thetac_box8.685_plug_r{r}_m0.45_19l.d" for r in PLUG_RADII)
-            if glob.glob(f"{d}/*.ts.csv.gz")]
+    """flux_balance.py over the 140 deg plugs (cut and whole) run with the 0.45 cm margin, or None."""
+    dirs = [d for d in (*(f"{SW}/thetac_box8.685_plug_r{r}_m0.45_19l.d" for r in PLUG_RADII),
+                        f"{SW}/thetac_box8.685_plug_m0.45_19l.d") if glob.glob(f"{d}/*.ts.csv.gz")]
     return [PY, f"{EXP}/flux_balance.py", *dirs, "--only", "trap.theta=140", *extra] if dirs else None
 
 
