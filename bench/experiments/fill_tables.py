@@ -166,6 +166,7 @@ def blocks(out):
     # (l)'s fits: abrods-thetac's bounds are 95 % intervals.
     l_fit = ["build/theory/thetac-predict", "fit", "--csv", f"{out}/thetac_fit_rows.csv", "--tau", L_TAU,
              "--v", "0.34", "--level", "0.95"]
+    l_fit_half = [*l_fit[:3], f"{out}/thetac_fit_rows_half.csv", *l_fit[4:]]
     return {
         "HPTABLE": (["scripts/abrods-thetac", *runs(f"{SW}/conv_default.d")], True),
         "IPTABLE": (["scripts/abrods-thetac", *runs(f"{SW}/kick_friction_19l.d"), "--param",
@@ -264,6 +265,14 @@ def blocks(out):
         "LFITTABLE": ([*l_fit, "--fit-alpha"], False),
         "LFITATABLE": ([*l_fit, "--fit-alpha", "--errors", "asymmetric"], False),
         **{f"LFIT{alpha}TABLE": ([*l_fit, "--alpha", alpha], False) for alpha in ("2", "3")},
+        # The same thresholds where half the runs end filled: binomial intervals as wide as the
+        # angle grid, which the plateau bootstrap (over seeds at fixed angles) does not count.
+        "LHROWSTABLE": lambda: ([PY, f"{EXP}/thetac_fit_rows.py",
+                                 *(t for t in (f"{out}/thetac_{k}_19l_table.csv" for k in L_DIRS)
+                                   if os.path.exists(t)), "--tau", L_TAU, "--estimator", "half"], True,
+                                f"{out}/thetac_fit_rows_half.csv"),
+        "LHFITTABLE": ([*l_fit_half, "--fit-alpha"], False),
+        **{f"LHFIT{alpha}TABLE": ([*l_fit_half, "--alpha", alpha], False) for alpha in ("2", "3")},
         "IKTABLE": (["scripts/abrods-thetac", f"{out}/kick_friction_events.csv", "--param",
                      "epsilon", "--eta-column", "filled_fraction_last_two_thirds", "--trapped-min", "0.5"], True),
     }
