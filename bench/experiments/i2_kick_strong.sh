@@ -11,8 +11,11 @@
 # holds seed k+1 of every point. Each run keeps its end checkpoint
 # (--keep-checkpoints), so that points found not stationary at 900 s can be
 # extended by running this script again with a longer duration (DURATION=1800).
-# EPSILONS (comma-separated, default all four) extends only some: the merged
-# CSV is then collected from the whole workdir, every run at the length it has.
+# EPSILONS (comma-separated, default all four) extends only some, or adds
+# others (e.g. EPSILONS=0.9 DURATION=10800: beyond 0.8 the persistence falls
+# ~2x per 0.1 cm^-1 and the filling's relaxation time grows as 1/tau): the
+# merged CSV is then collected from the whole workdir, the four and any added,
+# every run at the length it has.
 source "$(dirname "$0")/common.sh"
 flags=(--tau inf --kick-persistence friction --duration "${DURATION:-900}" --output.sample-every 2
        --output.average-last 0.3333333333 --output.overlaps true)
@@ -20,6 +23,7 @@ grid=(--grid trap.theta=60,80,100,120,140 --seeds 8)
 sharded_sweep kick_friction_strong_19l 8 --timeseries --checkpoint-every 300 --keep-checkpoints \
   --grid "epsilon=${EPSILONS:-0.5,0.6,0.7,0.8}" "${grid[@]}" -- "${flags[@]}"
 if [ -n "${EPSILONS:-}" ] && [ -z "${STATUS:-}" ]; then
+  all=$(printf '%s\n' 0.5 0.6 0.7 0.8 ${EPSILONS//,/ } | sort -gu | paste -sd,)
   "$SWEEP" --collect --binary "$BINARY" --workdir "$DATA/kick_friction_strong_19l.d" \
-    --grid epsilon=0.5,0.6,0.7,0.8 "${grid[@]}" --out "$DATA/kick_friction_strong_19l.csv" -- "${flags[@]}"
+    --grid "epsilon=$all" "${grid[@]}" --out "$DATA/kick_friction_strong_19l.csv" -- "${flags[@]}"
 fi
