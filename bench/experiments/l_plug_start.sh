@@ -47,6 +47,10 @@
 # (e.g. _x) names another workdir for the same placements, thetac_box<side>_plug_r<R><RUN_TAG>_19l.d,
 # to run them again with other outputs (the same trajectories: read one workdir or the other,
 # never both). MARGIN=M adds output.plug-exchange-margin M (cm) with EXCHANGE=1.
+# SPEED=V (cm/s) runs the plugs at rod speed V instead of 0.34, at the v family's dt
+# (l_thetac_parts.sh: 0.02 s where the bound 0.0294 s x 0.34 / V allows it, else 0.01 s), in
+# thetac_box<side>_plug<r>_v<V><RUN_TAG>_19l.d: does a full trap stay full at a speed where an
+# empty one does not fill? The placements are the same (positions and angles only).
 # Resumable; shard k holds seed k+1 of every point.
 source "$(dirname "$0")/common.sh"
 cd "$ROOT"  # the placement template is recorded in the workdir: a path relative to the tree
@@ -55,6 +59,15 @@ seeds="${SEEDS:-4}"
 if ! [[ "$seeds" =~ ^[1-9][0-9]*$ ]]; then
   echo "l_plug_start.sh: SEEDS=$seeds: give a whole number of seeds >= 1" >&2
   exit 2
+fi
+speed=() vtag=""
+if [ -n "${SPEED:-}" ]; then
+  if ! [[ "$SPEED" =~ ^[0-9]*\.?[0-9]+$ ]] || awk -v v="$SPEED" 'BEGIN { exit !(v <= 0) }'; then
+    echo "l_plug_start.sh: SPEED=$SPEED: give the rod speed in cm/s, a number > 0" >&2
+    exit 2
+  fi
+  speed=(--grid "v=$SPEED")
+  vtag="_v$SPEED"
 fi
 data=docs/data/sweeps
 i2_thetas=()
@@ -112,6 +125,7 @@ noise=(--tau inf --kick-persistence friction --epsilon 0.7)
 [ -z "${FLUX:-}" ] || noise+=(--output.trap-flux true)
 [ -z "${EXCHANGE:-}" ] || noise+=(--output.plug-exchange true)
 [ -z "${MARGIN:-}" ] || noise+=(--output.plug-exchange-margin "$MARGIN")
+[ -z "$vtag" ] || noise+=(--dt "$(awk -v v="$SPEED" 'BEGIN { print (0.0294 * 0.34 / v >= 0.02) ? 0.02 : 0.01 }')")
 for side in ${SIDES:-12.285 17.55}; do
   for radius in ${RADII:-inf}; do
     tag="" cut=()
@@ -129,16 +143,17 @@ for side in ${SIDES:-12.285 17.55}; do
     fi
     flags=(--duration "${DURATION:-2700}" --output.sample-every 2 --output.average-last 0.3333333333 "${noise[@]}"
            --placement file --placement-file "$plugs/theta={trap.theta},seed={seed}.csv")
-    sharded_sweep "thetac_box${side}_plug${tag}${RUN_TAG:-}_19l" 4 --timeseries --checkpoint-every 300 --keep-checkpoints \
-      --grid "trap.theta=$thetas" --grid "box.side=$side" --seeds "$seeds" -- "${flags[@]}"
+    run="thetac_box${side}_plug${tag}${vtag}${RUN_TAG:-}_19l"
+    sharded_sweep "$run" 4 --timeseries --checkpoint-every 300 --keep-checkpoints \
+      --grid "trap.theta=$thetas" --grid "box.side=$side" "${speed[@]}" --seeds "$seeds" -- "${flags[@]}"
     # The merged CSV holds THETAS' runs only: collected again over every angle with placements,
     # so that a later call with other THETAS keeps the earlier angles' rows.
     all=""
     [ -n "${STATUS:-}" ] || all=$(ls "$plugs" | sed -n 's/^theta=\([0-9]*\),seed=1\.csv$/\1/p' | sort -n | paste -sd,)
     if [ -n "$all" ] && [ "$all" != "$thetas" ]; then
-      "$SWEEP" --collect --binary "$BINARY" --workdir "$DATA/thetac_box${side}_plug${tag}${RUN_TAG:-}_19l.d" \
-        --grid "trap.theta=$all" --grid "box.side=$side" --seeds "$seeds" \
-        --out "$DATA/thetac_box${side}_plug${tag}${RUN_TAG:-}_19l.csv" -- "${flags[@]}"
+      "$SWEEP" --collect --binary "$BINARY" --workdir "$DATA/$run.d" \
+        --grid "trap.theta=$all" --grid "box.side=$side" "${speed[@]}" --seeds "$seeds" \
+        --out "$DATA/$run.csv" -- "${flags[@]}"
     fi
   done
 done
