@@ -192,6 +192,7 @@ def blocks(out):
         "I2PTABLE": (["scripts/abrods-thetac", *runs(STRONG[0]), "--param", "epsilon"], True,
                      f"{out}/thetac_kick_strong.csv"),
         "PACKTABLE": ([PY, f"{EXP}/trap_packing.py", "--table", "docs/data/trap_packing.csv"], False),
+        "PACKVTABLE": ([PY, f"{EXP}/trap_packing.py", "--table", "docs/data/trap_packing_v.csv"], False),
         "I2OTABLE": ([PY, f"{EXP}/overlap_tails.py", *STRONG, "--by", "epsilon"], False),
         "I2STABLE": ([PY, f"{EXP}/stationarity.py", *STRONG, "--out",
                       f"{out}/kick_strong_stationarity.csv", "--by-point",
