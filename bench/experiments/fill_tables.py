@@ -83,9 +83,10 @@ def plug_sizes(side, extra, tag=""):
 
 
 def flux_balance(extra):
-    """flux_balance.py over the 140 deg plugs (cut and whole) run with the 0.45 cm margin, or None."""
-    dirs = [d for d in (*(f"{SW}/thetac_box8.685_plug_r{r}_m0.45_19l.d" for r in PLUG_RADII),
-                        f"{SW}/thetac_box8.685_plug_m0.45_19l.d") if glob.glob(f"{d}/*.ts.csv.gz")]
+    """flux_balance.py over the 140 deg cut plugs run with the 0.45 cm margin, or None (the
+    whole plug's runs, thetac_box8.685_plug_m0.45_19l.d, are not pooled in yet)."""
+    dirs = [d for d in (f"{SW}/thetac_box8.685_plug_r{r}_m0.45_19l.d" for r in PLUG_RADII)
+            if glob.glob(f"{d}/*.ts.csv.gz")]
     return [PY, f"{EXP}/flux_balance.py", *dirs, "--only", "trap.theta=140", *extra] if dirs else None
 
 
