@@ -52,7 +52,8 @@ L_PARAM = {"box": "box.side", "fill": "fill", "mu": "contact.rod-trap-friction",
 # runs from empty (the paper's box has them under other keys, (i2) and (i3): none to pair).
 L_PLUG = {side: (f"{SW}/thetac_box{side}_plug_19l.d", f"{SW}/thetac_box{side}_19l.d" if side != "8.685" else None)
           for side in ("8.685", "12.285", "17.55")}
-# The v family from a full trap (l_plug_start.sh SPEED), in the paper's box, by speed.
+# The v family from a full trap (l_plug_start.sh SPEED), in the paper's box, by speed: read
+# once its sweep is whole, as a speed's threshold is (whole()).
 L_PLUG_V = {"0.17": f"{SW}/thetac_box8.685_plug_v0.17_19l.d"}
 # The plug-size test (l_plug_start.sh RADII): plugs cut to these radii (cm), by box side, with the
 # side's runs from empty (radius 0; the paper's box's are (i3)'s) and from a whole plug (inf).
@@ -165,7 +166,7 @@ def blocks(out):
     commands write (and the ones later blocks read back) go to `out`: the
     committed docs/data/sweeps, or a scratch directory for --check."""
     L_STARTED = started([d for dirs in L_DIRS.values() for d in dirs] + [p for p, _ in L_PLUG.values()] +
-                        [d for d in L_PLUG_V.values() if glob.glob(f"{d}/*.ts.csv.gz")])
+                        [d for d in L_PLUG_V.values() if whole(d)])
     plugs = started([p for p, _ in L_PLUG.values()])
     # (l)'s fits: abrods-thetac's bounds are 95 % intervals.
     l_fit = ["build/theory/thetac-predict", "fit", "--csv", f"{out}/thetac_fit_rows.csv", "--tau", L_TAU,
