@@ -172,6 +172,11 @@ def blocks(out):
     l_fit = ["build/theory/thetac-predict", "fit", "--csv", f"{out}/thetac_fit_rows.csv", "--tau", L_TAU,
              "--v", "0.34", "--level", "0.95"]
     l_fit_half = [*l_fit[:3], f"{out}/thetac_fit_rows_half.csv", *l_fit[4:]]
+
+    def l_tables():
+        """The family tables the blocks above wrote (evaluated when rendered)."""
+        return [t for t in (f"{out}/thetac_{k}_19l_table.csv" for k in L_DIRS) if os.path.exists(t)]
+
     return {
         "HPTABLE": (["scripts/abrods-thetac", *runs(f"{SW}/conv_default.d")], True),
         "IPTABLE": (["scripts/abrods-thetac", *runs(f"{SW}/kick_friction_19l.d"), "--param",
@@ -264,19 +269,15 @@ def blocks(out):
                      "--by-point", f"{out}/thetac_l_stationarity_points.csv"], True) if L_STARTED else None,
         "LRTABLE": ([PY, f"{EXP}/relaxation.py", *L_STARTED], True) if L_STARTED else None,
         # Evaluated when rendered: the family tables that the blocks above wrote.
-        "LROWSTABLE": lambda: ([PY, f"{EXP}/thetac_fit_rows.py",
-                                *(t for t in (f"{out}/thetac_{k}_19l_table.csv" for k in L_DIRS)
-                                  if os.path.exists(t)), "--tau", L_TAU], True,
+        "LROWSTABLE": lambda: ([PY, f"{EXP}/thetac_fit_rows.py", *l_tables(), "--tau", L_TAU], True,
                                f"{out}/thetac_fit_rows.csv"),
         "LFITTABLE": ([*l_fit, "--fit-alpha"], False),
         "LFITATABLE": ([*l_fit, "--fit-alpha", "--errors", "asymmetric"], False),
         **{f"LFIT{alpha}TABLE": ([*l_fit, "--alpha", alpha], False) for alpha in ("2", "3")},
         # The same thresholds where half the runs end filled: binomial intervals as wide as the
         # angle grid, which the plateau bootstrap (over seeds at fixed angles) does not count.
-        "LHROWSTABLE": lambda: ([PY, f"{EXP}/thetac_fit_rows.py",
-                                 *(t for t in (f"{out}/thetac_{k}_19l_table.csv" for k in L_DIRS)
-                                   if os.path.exists(t)), "--tau", L_TAU, "--estimator", "half"], True,
-                                f"{out}/thetac_fit_rows_half.csv"),
+        "LHROWSTABLE": lambda: ([PY, f"{EXP}/thetac_fit_rows.py", *l_tables(), "--tau", L_TAU,
+                                 "--estimator", "half"], True, f"{out}/thetac_fit_rows_half.csv"),
         "LHFITTABLE": ([*l_fit_half, "--fit-alpha"], False),
         **{f"LHFIT{alpha}TABLE": ([*l_fit_half, "--alpha", alpha], False) for alpha in ("2", "3")},
         "IKTABLE": (["scripts/abrods-thetac", f"{out}/kick_friction_events.csv", "--param",

@@ -125,7 +125,7 @@ noise=(--tau inf --kick-persistence friction --epsilon 0.7)
 [ -z "${FLUX:-}" ] || noise+=(--output.trap-flux true)
 [ -z "${EXCHANGE:-}" ] || noise+=(--output.plug-exchange true)
 [ -z "${MARGIN:-}" ] || noise+=(--output.plug-exchange-margin "$MARGIN")
-[ -z "$vtag" ] || noise+=(--dt "$(awk -v v="$SPEED" 'BEGIN { print (0.0294 * 0.34 / v >= 0.02) ? 0.02 : 0.01 }')")
+[ -z "$vtag" ] || noise+=(--dt "$(speed_dt "$SPEED")")
 for side in ${SIDES:-12.285 17.55}; do
   for radius in ${RADII:-inf}; do
     tag="" cut=()

@@ -100,7 +100,7 @@ for family in ${FAMILIES:-box fill mu v}; do
       speeds="0.17 0.25 0.34 0.68"
       for v in ${SPEEDS:-$speeds}; do
         reused_speed "$v" && continue
-        dt=$(awk -v v="$v" 'BEGIN { print (0.0294 * 0.34 / v >= 0.02) ? 0.02 : 0.01 }')
+        dt=$(speed_dt "$v")
         sharded_sweep "thetac_v${v}_19l" 4 "${common[@]}" --grid "v=$v" \
           -- --duration "$(scaled "$(awk -v v="$v" 'BEGIN { print (0.34 / v)^2 }')")" "${out[@]}" --dt "$dt"
       done
