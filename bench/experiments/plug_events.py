@@ -37,7 +37,7 @@ import os
 import sys
 
 from csv_out import write_rows
-from stationarity import params_of
+from stationarity import only_values, params_of, point_kept, point_of
 from summarize_points import stat
 
 
@@ -181,10 +181,13 @@ def main():
     ap.add_argument("--peaks", action="store_true",
                     help="print, per point, how big plugs grew before they left against the "
                          "plugs frozen at the end, instead of the events table")
+    ap.add_argument("--only", action="append", default=[], metavar="KEY=V1,V2",
+                    help="only points with these values (repeatable)")
     a = ap.parse_args()
+    only = only_values(a.only, "plug_events")
     rows, points = [], []  # per run: its row, and its parameter point (seeds pooled)
     for d in a.workdir:
-        files = sorted(glob.glob(os.path.join(d, "*.ts.csv.gz")))
+        files = [f for f in sorted(glob.glob(os.path.join(d, "*.ts.csv.gz"))) if point_kept(point_of(f), only)]
         if not files:  # a sweep not started yet: said, and left out
             print(f"plug_events: {d}: no *.ts.csv.gz yet (abrods-sweep --timeseries writes them)",
                   file=sys.stderr)

@@ -274,6 +274,7 @@ def main():
                     curves.append((f"{name} {label}", paths, t[0], row, fitted))
             rows.append(row)
     if not rows:
+        print("relaxation: no runs", file=sys.stderr)
         return 2
     if a.out:
         write_rows(a.out, rows)

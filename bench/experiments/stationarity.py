@@ -137,10 +137,13 @@ def main():
     ap.add_argument("--out", help="CSV to write (default: stdout)")
     ap.add_argument("--by-point", metavar="FILE",
                     help="also test each parameter point over its seeds; CSV to write")
+    ap.add_argument("--only", action="append", default=[], metavar="KEY=V1,V2",
+                    help="only points with these values (repeatable)")
     a = ap.parse_args()
+    only = only_values(a.only, "stationarity")
     rows = []
     for d in a.workdir:
-        files = sorted(glob.glob(os.path.join(d, "*.ts.csv.gz")))
+        files = [f for f in sorted(glob.glob(os.path.join(d, "*.ts.csv.gz"))) if point_kept(point_of(f), only)]
         if not files:
             # A sweep not begun yet beside others that have: said, and left out.
             print(f"stationarity: {d}: no *.ts.csv.gz (run abrods-sweep with --timeseries)",

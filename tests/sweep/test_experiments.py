@@ -191,9 +191,20 @@ class ComparePoints(unittest.TestCase):
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("| trap.theta=120 |", p.stdout)
             self.assertNotIn("| trap.theta=100 |", p.stdout)
+            # plug_events.py and stationarity.py keep the same points (fill_tables.py reads a sweep
+            # grown by a value without it until the value's runs are collected whole).
+            p = script("plug_events.py", a, "--only", "trap.theta=120")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("| a.d | trap.theta=120 | 3 |", p.stdout)
+            self.assertNotIn("trap.theta=100", p.stdout)
+            p = script("stationarity.py", a, "--only", "trap.theta=120", "--out", os.path.join(d, "s.csv"))
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertEqual([r["trap.theta"] for r in read(os.path.join(d, "s.csv"))], ["120"] * 3)
+            assert_refused(self, "stationarity: no runs", "stationarity.py", a, "--only", "trap.theta=140")
             for bad in ("trap.theta", "trap.theta=", "=120", "trap.theta=120,"):
                 for tool, args in (("compare_points.py", (a, b, "--window", "600", "900")),
-                                   ("relaxation.py", (a,))):
+                                   ("relaxation.py", (a,)), ("plug_events.py", (a,)),
+                                   ("stationarity.py", (a,))):
                     assert_refused(self, f"{tool[:-3]}: --only {bad!r}: give KEY=V1,V2", tool,
                                    *args, "--only", bad)
 
