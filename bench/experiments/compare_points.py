@@ -5,6 +5,10 @@ different lengths, or runs extended since, are read over the same window),
 mean and standard error over seeds per point and sweep, and whether the two
 agree within two combined standard errors (z = difference / combined SE).
 Only points both sweeps hold are compared, each over the seeds it has.
+--ignore KEY leaves a key out of the points of both sweeps: one that a sweep
+holds at a single value but names in its grid where the other does not
+(box.side in the runs from a full trap); a sweep with two values of it is
+refused, since its points would be pooled.
 
   bench/experiments/compare_points.py docs/data/sweeps/kick_friction_strong_19l.d \\
       docs/data/sweeps/kick_strong_sweep035_19l.d --only epsilon=0.7,0.8 --window 600 900
@@ -24,21 +28,29 @@ def window_mean(path, t0, t1, column):
     return sum(xs) / len(xs) if xs else None
 
 
-def runs_of(workdir, only, t0, t1, column, need=None):
-    """point (its parameters but the seed, as a sorted tuple) -> [window mean per run];
-    with need = (t0, t1), only runs that also have samples in that window."""
-    out = {}
+def runs_of(workdir, only, t0, t1, column, need=None, ignore=()):
+    """point (its parameters but the seed and the ignored keys, as a sorted tuple) ->
+    [window mean per run]; with need = (t0, t1), only runs that also have samples in that
+    window."""
+    out, seen = {}, {}
     for path in sorted(glob.glob(os.path.join(workdir, "*.ts.csv.gz"))):
         if not os.path.exists(path[:-len(".ts.csv.gz")] + ".csv"):
             continue  # a run under way: its series is not final
         p = point_of(path)
         if not point_kept(p, only):
             continue
+        for k in ignore:
+            if k in p:
+                seen.setdefault(k, set()).add(p.pop(k))
         m = window_mean(path, t0, t1, column)
         if need is not None and window_mean(path, *need, column) is None:
             continue
         if m is not None:
             out.setdefault(tuple(sorted(p.items())), []).append(m)
+    for k, values in seen.items():
+        if len(values) > 1:
+            sys.exit(f"compare_points: --ignore {k}: {workdir} has {len(values)} values of it "
+                     f"({', '.join(sorted(values, key=float))}); its points would be pooled")
     return out
 
 
@@ -57,14 +69,16 @@ def main():
                          "keeps only runs with samples in both windows, to compare each run's "
                          "early and late eta, seed by seed")
     ap.add_argument("--column", default="eta[1]")
+    ap.add_argument("--ignore", action="append", default=[], metavar="KEY",
+                    help="leave KEY out of both sweeps' points (each must hold one value of it)")
     a = ap.parse_args()
     only = only_values(a.only, "compare_points")
     t0, t1 = a.window
     w2 = tuple(a.other_window) if a.other_window else (t0, t1)
     # Seed by seed only within one workdir: two sweeps' runs may differ in length.
     paired = bool(a.other_window) and os.path.realpath(a.reference) == os.path.realpath(a.other)
-    ref = runs_of(a.reference, only, t0, t1, a.column, w2 if paired else None)
-    oth = runs_of(a.other, only, *w2, a.column, (t0, t1) if paired else None)
+    ref = runs_of(a.reference, only, t0, t1, a.column, w2 if paired else None, a.ignore)
+    oth = runs_of(a.other, only, *w2, a.column, (t0, t1) if paired else None, a.ignore)
     common = sorted(set(ref) & set(oth), key=lambda k: [(n, float(v)) for n, v in k])
     if not common:
         print("compare_points: no point is in both sweeps yet", file=sys.stderr)

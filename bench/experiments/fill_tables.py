@@ -13,6 +13,7 @@ directory) and exits 1 if a block differs from what its command prints now
 (the committed tables are out of date); a block missing from the document
 is an error either way.
 """
+import collections
 import csv
 import glob
 import os
@@ -30,6 +31,7 @@ CONV = [f"{SW}/conv_default.d", f"{SW}/conv_substeps48.d", f"{SW}/conv_dt001.d",
 KICK = [f"{SW}/kick_friction_19l.d"]
 LONG = [f"{SW}/long_19l.d"]
 STRONG = [f"{SW}/kick_friction_strong_19l.d"]
+I2Z = "0.9"  # (i2z): i2_kick_strong.sh EPSILONS=0.9 DURATION=10800, shown by itself while it runs
 OUTLINE = [f"{SW}/outline_bullet_19l.d", f"{SW}/outline_rounded_19l.d"]
 I3 = [f"{SW}/thetac_eps0.7_19l.d"]
 # (i2)'s epsilon = 0.7 runs below (i3)'s window: the trapped plateau beside (i3)'s angles.
@@ -52,9 +54,9 @@ L_PARAM = {"box": "box.side", "fill": "fill", "mu": "contact.rod-trap-friction",
 # runs from empty (the paper's box has them under other keys, (i2) and (i3): none to pair).
 L_PLUG = {side: (f"{SW}/thetac_box{side}_plug_19l.d", f"{SW}/thetac_box{side}_19l.d" if side != "8.685" else None)
           for side in ("8.685", "12.285", "17.55")}
-# The v family from a full trap (l_plug_start.sh SPEED), in the paper's box, by speed: read
-# once its sweep is whole, as a speed's threshold is (whole()).
-L_PLUG_V = {"0.17": f"{SW}/thetac_box8.685_plug_v0.17_19l.d"}
+# The v family from a full trap (l_plug_start.sh SPEED), in the paper's box, by speed: its workdir
+# and the speed's runs from empty; read once its sweep is whole, as a speed's threshold is (whole()).
+L_PLUG_V = {"0.17": (f"{SW}/thetac_box8.685_plug_v0.17_19l.d", f"{SW}/thetac_v0.17_19l.d")}
 # The plug-size test (l_plug_start.sh RADII): plugs cut to these radii (cm), by box side, with the
 # side's runs from empty (radius 0; the paper's box's are (i3)'s) and from a whole plug (inf).
 PLUG_RADII = ("0.75", "1.5", "2", "2.25", "3", "3.25", "3.5", "3.75")
@@ -155,6 +157,22 @@ def i3_window(eps, out):
           f"{stem}_stationarity_points.csv"], True)]))
 
 
+def collected(workdir, key):
+    """The values of KEY that a workdir's merged CSV holds at every point and seed (as many rows
+    as the value with most): a sweep grown by a value (i2_kick_strong.sh EPSILONS) enters the
+    blocks that read the whole workdir once all its runs are collected, not with the angles or
+    seeds finished so far."""
+    with open(workdir[:-len(".d")] + ".csv") as f:
+        counts = collections.Counter(r[key] for r in csv.DictReader(f))
+    return sorted((v for v, n in counts.items() if n == max(counts.values())), key=float)
+
+
+def kept(files, key, values):
+    """The runs (per-run summaries) whose KEY is one of VALUES."""
+    return [f for f in files if dict(kv.split("=", 1) for kv in os.path.basename(f)[:-len(".csv")].split(","))
+            .get(key) in values]
+
+
 def runs(workdir):
     """A workdir's per-run summaries (NAME.csv), which abrods-thetac pools."""
     return sorted(glob.glob(f"{workdir}/*.csv"))
@@ -166,12 +184,14 @@ def blocks(out):
     commands write (and the ones later blocks read back) go to `out`: the
     committed docs/data/sweeps, or a scratch directory for --check."""
     L_STARTED = started([d for dirs in L_DIRS.values() for d in dirs] + [p for p, _ in L_PLUG.values()] +
-                        [d for d in L_PLUG_V.values() if whole(d)])
+                        [full for full, _ in L_PLUG_V.values() if whole(full)])
     plugs = started([p for p, _ in L_PLUG.values()])
     # (l)'s fits: abrods-thetac's bounds are 95 % intervals.
     l_fit = ["build/theory/thetac-predict", "fit", "--csv", f"{out}/thetac_fit_rows.csv", "--tau", L_TAU,
              "--v", "0.34", "--level", "0.95"]
     l_fit_half = [*l_fit[:3], f"{out}/thetac_fit_rows_half.csv", *l_fit[4:]]
+    i2_eps = collected(STRONG[0], "epsilon")
+    i2_only = ["--only", "epsilon=" + ",".join(i2_eps)]
 
     def l_tables():
         """The family tables the blocks above wrote (evaluated when rendered)."""
@@ -194,16 +214,22 @@ def blocks(out):
                      f"{out}/kick_friction_stationarity_points.csv"], True),
         "BTABLE": ([PY, f"{EXP}/plug_events.py", *LONG, "--out", f"{out}/long_events.csv"], True),
         "PKTABLE": ([PY, f"{EXP}/plug_events.py", *CONV, *KICK, *LONG, "--peaks"], False),
-        "I2TABLE": ([PY, f"{EXP}/plug_events.py", *STRONG, "--out", f"{out}/kick_strong_events.csv"],
+        "I2TABLE": ([PY, f"{EXP}/plug_events.py", *STRONG, *i2_only, "--out", f"{out}/kick_strong_events.csv"],
                     True),
-        "I2PTABLE": (["scripts/abrods-thetac", *runs(STRONG[0]), "--param", "epsilon"], True,
+        "I2PTABLE": (["scripts/abrods-thetac", *kept(runs(STRONG[0]), "epsilon", i2_eps), "--param", "epsilon"], True,
                      f"{out}/thetac_kick_strong.csv"),
         "PACKTABLE": ([PY, f"{EXP}/trap_packing.py", "--table", "docs/data/trap_packing.csv"], False),
         "PACKVTABLE": ([PY, f"{EXP}/trap_packing.py", "--table", "docs/data/trap_packing_v.csv"], False),
-        "I2OTABLE": ([PY, f"{EXP}/overlap_tails.py", *STRONG, "--by", "epsilon"], False),
-        "I2STABLE": ([PY, f"{EXP}/stationarity.py", *STRONG, "--out",
+        "I2OTABLE": ([PY, f"{EXP}/overlap_tails.py", *STRONG, *i2_only, "--by", "epsilon"], False),
+        "I2STABLE": ([PY, f"{EXP}/stationarity.py", *STRONG, *i2_only, "--out",
                       f"{out}/kick_strong_stationarity.csv", "--by-point",
                       f"{out}/kick_strong_stationarity_points.csv"], True),
+        # (i2z) by itself, its seeds as they finish.
+        "I2ZTABLE": ([PY, f"{EXP}/plug_events.py", *STRONG, "--only", f"epsilon={I2Z}"], True),
+        "I2ZSTABLE": ([PY, f"{EXP}/stationarity.py", *STRONG, "--only", f"epsilon={I2Z}", "--out",
+                       f"{out}/kick_strong_eps09_stationarity.csv", "--by-point",
+                       f"{out}/kick_strong_eps09_stationarity_points.csv"], True),
+        "I2ZRTABLE": ([PY, f"{EXP}/relaxation.py", *STRONG, "--only", f"epsilon={I2Z}"], True),
         "H3TABLE": ([PY, f"{EXP}/compare_points.py", *STRONG, f"{SW}/kick_strong_sweep035_19l.d",
                      "--only", "epsilon=0.7,0.8", "--window", "600", "900"], False),
         "I2XTABLE": ([PY, f"{EXP}/compare_points.py", *STRONG, *STRONG, "--only", "epsilon=0.7",
@@ -258,6 +284,12 @@ def blocks(out):
                                                *last_third(empty), "--other-window", *last_third(full)],
                                               False) if both_sides(full, empty) else None
            for side, (full, empty) in L_PLUG.items() if empty},
+        # A speed's runs from empty against its runs from full (box.side is a grid key only in the
+        # latter, at the paper's box, the side the runs from empty have).
+        **{f"LPXV{v.replace('.', '')}TABLE": ([PY, f"{EXP}/compare_points.py", empty, full, "--ignore", "box.side",
+                                               "--window", *last_third(empty), "--other-window",
+                                               *last_third(full)], False) if whole(full) and whole(empty) else None
+           for v, (full, empty) in L_PLUG_V.items()},
         **{f"PG{side.split('.')[0]}TABLE":
            block(plug_sizes(side, ["--out", f"{out}/plug_growth_box{side}.csv"])) for side in PLUG_SIZES},
         # The 140 deg cut plugs again, each held rod let go only 0.45 cm (a rod length) outside the
@@ -385,6 +417,8 @@ def main():
     # The box family from both sides, once its runs from full exist.
     both = [[PY, f"{EXP}/relaxation.py", empty, full, "--plot", f"docs/figures/eta_t_box{side}_both_sides.png"]
             for side, (full, empty) in L_PLUG.items() if both_sides(full, empty)]
+    both += [[PY, f"{EXP}/relaxation.py", empty, full, "--plot", f"docs/figures/eta_t_v{v}_both_sides.png"]
+             for v, (full, empty) in L_PLUG_V.items() if whole(full) and whole(empty)]
     sizes = [c for c in (plug_sizes(side, ["--plot", f"docs/figures/plug_growth_box{side}.png"])
                          for side in PLUG_SIZES) if c]
     balance = [c for c in [flux_balance(["--plot", "docs/figures/flux_balance_box8.685_140.png"])] if c]

@@ -15,14 +15,18 @@
 # others (e.g. EPSILONS=0.9 DURATION=10800: beyond 0.8 the persistence falls
 # ~2x per 0.1 cm^-1 and the filling's relaxation time grows as 1/tau): the
 # merged CSV is then collected from the whole workdir, the four and any added,
-# every run at the length it has.
+# every run at the length it has. THETAS (comma-separated, default all five) runs some angles
+# first (THETAS=60,80,100: those where a strength's trapping is decided, all 8 seeds, before
+# the wide traps); the whole workdir is collected all the same, and fill_tables.py reads a
+# strength with (i2)'s four only once it has every angle and seed.
 source "$(dirname "$0")/common.sh"
 flags=(--tau inf --kick-persistence friction --duration "${DURATION:-900}" --output.sample-every 2
        --output.average-last 0.3333333333 --output.overlaps true)
 grid=(--grid trap.theta=60,80,100,120,140 --seeds 8)
 sharded_sweep kick_friction_strong_19l 8 --timeseries --checkpoint-every 300 --keep-checkpoints \
-  --grid "epsilon=${EPSILONS:-0.5,0.6,0.7,0.8}" "${grid[@]}" -- "${flags[@]}"
-if [ -n "${EPSILONS:-}" ] && [ -z "${STATUS:-}" ]; then
+  --grid "epsilon=${EPSILONS:-0.5,0.6,0.7,0.8}" --grid "trap.theta=${THETAS:-60,80,100,120,140}" --seeds 8 \
+  -- "${flags[@]}"
+if [ -n "${EPSILONS:-}${THETAS:-}" ] && [ -z "${STATUS:-}" ]; then
   all=$(printf '%s\n' 0.5 0.6 0.7 0.8 ${EPSILONS//,/ } | sort -gu | paste -sd,)
   "$SWEEP" --collect --binary "$BINARY" --workdir "$DATA/kick_friction_strong_19l.d" \
     --grid "epsilon=$all" "${grid[@]}" --out "$DATA/kick_friction_strong_19l.csv" -- "${flags[@]}"

@@ -191,6 +191,20 @@ class ComparePoints(unittest.TestCase):
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("| trap.theta=120 |", p.stdout)
             self.assertNotIn("| trap.theta=100 |", p.stdout)
+            # A key one sweep names in its grid and the other does not: left out with --ignore,
+            # and refused when the sweep holding it has two values of it (its points pooled).
+            c = os.path.join(d, "c.d")
+            for side in ("8.685", "12.285"):
+                for seed in (1, 2):
+                    name = f"trap.theta=100,box.side={side},seed={seed}"
+                    write_series(c, name, t[:451], [0.4 + 0.01 * seed] * 451)
+                    open(os.path.join(c, name + ".csv"), "w").close()
+                if side == "8.685":
+                    p = script("compare_points.py", b, c, "--window", "600", "900", "--ignore", "box.side")
+                    self.assertEqual(p.returncode, 0, p.stderr)
+                    self.assertIn("| trap.theta=100 | 0.420 ± 0.006 (3) | 0.415 ± 0.005 (2) | -0.005 | yes", p.stdout)
+            assert_refused(self, "--ignore box.side: " + c + " has 2 values of it (8.685, 12.285)",
+                           "compare_points.py", b, c, "--window", "600", "900", "--ignore", "box.side")
             # plug_events.py and stationarity.py keep the same points (fill_tables.py reads a sweep
             # grown by a value without it until the value's runs are collected whole).
             p = script("plug_events.py", a, "--only", "trap.theta=120")
