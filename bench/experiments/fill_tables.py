@@ -12,6 +12,10 @@ document shows next to each table; run from the repository's root:
 directory) and exits 1 if a block differs from what its command prints now
 (the committed tables are out of date); a block missing from the document
 is an error either way.
+
+--blocks NAME,NAME refills (or checks) only those blocks and remakes no
+figure: a sweep in progress whose blocks no other block reads (the (i2z)
+blocks) is brought up to date in seconds, not the whole document's minutes.
 """
 import collections
 import csv
@@ -236,7 +240,7 @@ def blocks(out):
                       "--window", "600", "900", "--other-window", "1800", "2700"], False),
         "I2X8TABLE": ([PY, f"{EXP}/compare_points.py", *STRONG, *STRONG, "--only", "epsilon=0.8",
                        "--window", "600", "900", "--other-window", "1800", "2700"], False),
-        "H3OTABLE": ([PY, f"{EXP}/overlap_tails.py", *STRONG, f"{SW}/kick_strong_sweep035_19l.d",
+        "H3OTABLE": ([PY, f"{EXP}/overlap_tails.py", *STRONG, f"{SW}/kick_strong_sweep035_19l.d", *i2_only,
                       "--until", "900"], False),
         "JTABLE": ([PY, f"{EXP}/sorting_purity.py", f"{SW}/sorting_AA_19.d", "--counts", "A=150,B=225",
                     "--out", f"{out}/sorting_AA_purity.csv"], False),
@@ -338,6 +342,19 @@ def figures():
     ]
 
 
+def all_figures():
+    """figures(), and those of the runs from both sides, the plug sizes and the flux balance once
+    their runs exist."""
+    both = [[PY, f"{EXP}/relaxation.py", empty, full, "--plot", f"docs/figures/eta_t_box{side}_both_sides.png"]
+            for side, (full, empty) in L_PLUG.items() if both_sides(full, empty)]
+    both += [[PY, f"{EXP}/relaxation.py", empty, full, "--plot", f"docs/figures/eta_t_v{v}_both_sides.png"]
+             for v, (full, empty) in L_PLUG_V.items() if whole(full) and whole(empty)]
+    sizes = [c for c in (plug_sizes(side, ["--plot", f"docs/figures/plug_growth_box{side}.png"])
+                         for side in PLUG_SIZES) if c]
+    balance = [c for c in [flux_balance(["--plot", "docs/figures/flux_balance_box8.685_140.png"])] if c]
+    return figures() + both + sizes + balance
+
+
 def written(block):
     """The files a block's command writes: its --out and --by-point, and the file its output is kept in."""
     cmd, _, *keep = block
@@ -388,13 +405,36 @@ def render(name, table, done=None):
     return out
 
 
+def chosen(args, table):
+    """The blocks --blocks NAME,NAME names (all without it); exits on a name the table lacks."""
+    if "--blocks" not in args:
+        return list(table)
+    k = args.index("--blocks")
+    names = args[k + 1].split(",") if k + 1 < len(args) else []
+    unknown = [n for n in names if n not in table] or ([] if names else ["(none given)"])
+    if unknown:
+        sys.exit(f"fill_tables: --blocks: no block {', '.join(unknown)}; give names of blocks in "
+                 f"docs/experiments.md, comma-separated (e.g. I2ZTABLE,I2ZSTABLE)")
+    # Only blocks that read no other block's output: a block left out would not write it.
+    free = set(independent(table))
+    tied = [n for n in names if table[n] is not None and n not in free]
+    if tied:
+        sys.exit(f"fill_tables: --blocks: {', '.join(tied)} read(s) what other blocks write; "
+                 "refill the whole document instead")
+    return names
+
+
 def main():
-    check = "--check" in sys.argv[1:]
+    args = sys.argv[1:]
+    check = "--check" in args
     path = "docs/experiments.md"
     text = open(path).read()
     new = text
     with tempfile.TemporaryDirectory() as scratch:
         table = blocks(scratch if check else SW)
+        names = chosen(args, table)
+        if len(names) < len(table):
+            table = {n: table[n] for n in names}
         # The blocks that depend on no other run first, two at a time (the tools are single-threaded).
         first = independent(table)
         with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
@@ -414,15 +454,7 @@ def main():
             print("fill_tables: docs/experiments.md differs from its commands' output", file=sys.stderr)
             return 1
         return 0
-    # The box family from both sides, once its runs from full exist.
-    both = [[PY, f"{EXP}/relaxation.py", empty, full, "--plot", f"docs/figures/eta_t_box{side}_both_sides.png"]
-            for side, (full, empty) in L_PLUG.items() if both_sides(full, empty)]
-    both += [[PY, f"{EXP}/relaxation.py", empty, full, "--plot", f"docs/figures/eta_t_v{v}_both_sides.png"]
-             for v, (full, empty) in L_PLUG_V.items() if whole(full) and whole(empty)]
-    sizes = [c for c in (plug_sizes(side, ["--plot", f"docs/figures/plug_growth_box{side}.png"])
-                         for side in PLUG_SIZES) if c]
-    balance = [c for c in [flux_balance(["--plot", "docs/figures/flux_balance_box8.685_140.png"])] if c]
-    for cmd in figures() + both + sizes + balance:
+    for cmd in [] if "--blocks" in args else all_figures():
         p = subprocess.run(cmd, capture_output=True, text=True)
         if p.returncode != 0:
             sys.exit(f"fill_tables: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr}")
