@@ -16,7 +16,7 @@ import os
 import abrods
 from csv_out import write_rows
 
-EPSILONS = [0.05, 0.1, 0.15, 0.2, 0.22, 0.25, 0.3, 0.4, 0.5, 0.7, 1.0, 1.5, 2.0]
+EPSILONS = [0.05, 0.1, 0.15, 0.2, 0.22, 0.25, 0.3, 0.4, 0.5, 0.6, 0.7, 0.75, 0.8, 0.9, 1.0, 1.5, 2.0]
 
 
 def measure(eps, mode, rods, t1, t2, seed):
