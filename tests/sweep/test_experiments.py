@@ -661,5 +661,45 @@ class ThetacFitRows(unittest.TestCase):
             assert_refused(self, "no rows", "thetac_fit_rows.py", path, "--tau", "0.216")
 
 
+
+class ThetacV2Tau(unittest.TestCase):
+    def test_both_routes_on_one_axis_with_the_theory_through_a_row(self):
+        with tempfile.TemporaryDirectory() as d:
+            head = ("param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg,eta_trapped,eta_free,seeds,"
+                    "thetac_half_deg,thetac_half_lo_deg,thetac_half_hi_deg,note\n")
+            eps, speed = os.path.join(d, "eps.csv"), os.path.join(d, "speed.csv")
+            with open(eps, "w") as f:
+                f.write(head + "epsilon,0.7,125,120,128,0.8,0.006,8,131.25,126,135,\n"
+                               "epsilon,1.0,,,,0.02,0.01,8,,,,no threshold in range: plateaus differ\n")
+            with open(speed, "w") as f:
+                f.write(head + "v,0.68,,,,0.9,0.23,4,,,,no threshold in range: no free plateau\n")
+            out = os.path.join(d, "v2tau.csv")
+            p = script("thetac_v2tau.py", f"{eps}:v=0.34", f"{speed}:epsilon=0.7", "--through", "eps.csv=0.7",
+                       "--out", out)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            # tau is the measured mapping's, at a measured epsilon exactly 1 / D_r.
+            with open(os.path.join(ROOT, "docs", "data", "noise", "kick_mapping.csv")) as f:
+                tau = {float(r["epsilon_per_cm"]): float(r["tau_s"]) for r in csv.DictReader(f)
+                       if r["kick_persistence"] == "friction"}
+            rows = {(float(r["v"]), float(r["epsilon"])): r for r in read(out)}
+            x_ref = 0.34 ** 2 * tau[0.7]
+            for (v, e), r in rows.items():
+                x = v ** 2 * tau[e]
+                self.assertAlmostEqual(float(r["v2tau_cm2_per_s"]), x, delta=1e-5 * x)
+                self.assertAlmostEqual(float(r["theory_alpha2_deg"]), 131.25 * (x / x_ref) ** (1 / 3), places=2)
+                self.assertAlmostEqual(float(r["theory_alpha3_deg"]), 131.25 * (x / x_ref) ** (1 / 4), places=2)
+            self.assertEqual([rows[k]["state"] for k in ((0.34, 1.0), (0.34, 0.7), (0.68, 0.7))],
+                             ["empty at every angle", "threshold", "filled at every angle"])
+            self.assertEqual([float(r["v2tau_cm2_per_s"]) for r in read(out)],
+                             sorted(float(r["v2tau_cm2_per_s"]) for r in read(out)))
+            self.assertIn("> 180°", p.stdout)  # v = 0.68: 4 x v^2 tau, 208 deg with alpha = 2
+            assert_refused(self, "give CSV:v=V or CSV:epsilon=E", "thetac_v2tau.py", f"{eps}:tau=1",
+                           "--through", "eps.csv=0.7")
+            assert_refused(self, "with epsilon fixed they must sweep v", "thetac_v2tau.py", f"{eps}:epsilon=0.7",
+                           "--through", "eps.csv=0.7")
+            assert_refused(self, "--through 'eps.csv=1.0'", "thetac_v2tau.py", f"{eps}:v=0.34",
+                           "--through", "eps.csv=1.0")  # a row without a threshold
+
+
 if __name__ == "__main__":
     unittest.main()
