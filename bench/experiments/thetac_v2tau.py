@@ -11,14 +11,16 @@ with the other variable it holds fixed, as CSV:KEY=VALUE (v=0.34 for a sweep
 of epsilon, epsilon=0.7 for a sweep of v). tau is the free rod's persistence
 at epsilon with kick-persistence = friction, log-interpolated from the
 measured mapping (docs/data/noise/kick_mapping.csv; thetac_eps_plot.py's).
-A row without a threshold is "filled at every angle" when it has no free
-plateau (eta_free > 0.05, as thetac_eps_plot.py reads it) and "empty at every
-angle" otherwise.
+A row without a threshold lies "above the range" when it has no free plateau
+(eta_free > 0.05, as thetac_eps_plot.py reads it: the trap holds rods at every
+angle swept, which is not every run filled) and "below the range" otherwise
+(no trapped plateau).
 
 --through SOURCE=VALUE names the row (its file's base name and its value)
 through which the theory's curves are drawn: theta_c = theta_ref (v^2 tau /
 v^2 tau_ref)^(1/(1+alpha)) for alpha = 2 and 3, its half-filled estimate as
-theta_ref; each row gets the two predictions (a ratio: no D_eff or phi needed).
+theta_ref; each row gets the two predictions (a ratio: no D_eff or phi needed),
+each with the range its reference's 95 % interval carries through.
 
   bench/experiments/thetac_v2tau.py docs/data/sweeps/thetac_kick_strong.csv:v=0.34 \\
       docs/data/sweeps/thetac_v_19l_table.csv:epsilon=0.7 --through thetac_kick_strong.csv=0.7 \\
@@ -71,7 +73,7 @@ def rows_of(path, fixed, value, tau):
         state = "threshold"
         if number(r["thetac_deg"]) is None and number(r["thetac_half_deg"]) is None:
             full = (number(r["eta_free"]) or 0.0) > 0.05
-            state = "filled at every angle" if full else "empty at every angle"
+            state = "above the range: no free plateau" if full else "below the range: no trapped plateau"
         out.append({"source": os.path.basename(path), "v": point["v"], "epsilon": point["epsilon"],
                     "tau_s": t, "v_tau_cm": point["v"] * t, "v2tau_cm2_per_s": point["v"] ** 2 * t,
                     "row": r, "state": state})
@@ -86,9 +88,11 @@ def interval(r, key):
     return f"{y:.0f}° [{lo:.0f}, {hi:.0f}]" if lo is not None and hi is not None else f"{y:.0f}°"
 
 
-def shown(theta):
-    """A predicted angle; beyond 180 deg a V has no opening left: the theory's 'traps at every angle'."""
-    return f"{theta:.0f}°" if theta <= 180 else "> 180°"
+def predicted(r, alpha):
+    """The theory's angle for a row with its range; beyond 180 deg a V has no opening left: the
+    theory's 'traps at every angle'."""
+    theta, lo, hi = (r[f"theory_alpha{alpha}{end}_deg"] for end in ("", "_lo", "_hi"))
+    return f"{theta:.0f}° [{lo:.0f}, {hi:.0f}]" if hi <= 180 else ("> 180°" if lo > 180 else f"≥ {lo:.0f}°")
 
 
 def main():
@@ -113,9 +117,14 @@ def main():
         sys.exit(f"thetac_v2tau: --through {a.through!r}: give SOURCE=VALUE naming one row of the "
                  "inputs (a CSV's base name and its value) that has a half-filled threshold")
     x_ref, theta_ref = ref[0]["v2tau_cm2_per_s"], float(ref[0]["row"]["thetac_half_deg"])
+    ref_lo, ref_hi = (number(ref[0]["row"][f"thetac_half_{end}_deg"]) for end in ("lo", "hi"))
+    if ref_lo is None or ref_hi is None:
+        sys.exit(f"thetac_v2tau: --through {a.through!r}: that row's half-filled interval is open")
     for r in rows:
         for alpha in (2, 3):
-            r[f"theory_alpha{alpha}_deg"] = theta_ref * (r["v2tau_cm2_per_s"] / x_ref) ** (1 / (1 + alpha))
+            scale = (r["v2tau_cm2_per_s"] / x_ref) ** (1 / (1 + alpha))
+            r[f"theory_alpha{alpha}_deg"] = theta_ref * scale
+            r[f"theory_alpha{alpha}_lo_deg"], r[f"theory_alpha{alpha}_hi_deg"] = ref_lo * scale, ref_hi * scale
     rows.sort(key=lambda r: (r["v2tau_cm2_per_s"], r["source"]))
     print("| v²τ (cm²/s) | v (cm/s) | ε (cm⁻¹) | τ (s) | vτ (cm) | θ_c, half filled (95 %) | "
           "θ_c, plateaus (95 %) | state | theory α = 2 | theory α = 3 | source |")
@@ -123,7 +132,7 @@ def main():
     for r in rows:
         print(f"| {r['v2tau_cm2_per_s']:.4f} | {r['v']:g} | {r['epsilon']:g} | {r['tau_s']:.3g} | "
               f"{r['v_tau_cm']:.3f} | {interval(r['row'], 'thetac_half')} | {interval(r['row'], 'thetac')} | "
-              f"{r['state']} | {shown(r['theory_alpha2_deg'])} | {shown(r['theory_alpha3_deg'])} | {r['source']} |")
+              f"{r['state']} | {predicted(r, 2)} | {predicted(r, 3)} | {r['source']} |")
     print(f"thetac_v2tau: theory through {a.through} (v²τ {x_ref:.4f} cm²/s, θ_c {theta_ref:.1f}°, "
           "half filled)", file=sys.stderr)
     if a.out:
@@ -153,7 +162,7 @@ def plot(rows, span, path, x_ref, theta_ref):
                 ax.errorbar([x], [y], yerr=[[y - ylo], [yhi - y]], fmt="s", capsize=3, color=f"C{k}",
                             mfc="white")
             elif r["state"] != "threshold":
-                full = r["state"].startswith("filled")
+                full = r["state"].startswith("above")
                 edge = hi if full else lo
                 ax.annotate("", xy=(x, edge + (6 if full else -6)), xytext=(x, edge),
                             arrowprops=dict(arrowstyle="->", color=f"C{k}"))
@@ -166,7 +175,7 @@ def plot(rows, span, path, x_ref, theta_ref):
         ax.plot(grid, [theta_ref * (x / x_ref) ** (1 / (1 + alpha)) for x in grid], ls, color="0.4",
                 label=f"theory, α = {alpha}, through θ_c {theta_ref:.0f}°")
     ax.plot([], [], ls="none", marker=r"$\uparrow$", color="0.3",
-            label="no threshold in the swept angles: filled (↑) or empty (↓) at all")
+            label="no threshold in the swept angles: no free (↑) or no trapped (↓) plateau")
     ax.set_xscale("log")
     ax.set_xlabel("v²τ (cm²/s), τ the free rod's persistence")
     ax.set_ylabel("θ_c, half the runs filled (deg)")

@@ -688,11 +688,15 @@ class ThetacV2Tau(unittest.TestCase):
                 self.assertAlmostEqual(float(r["v2tau_cm2_per_s"]), x, delta=1e-5 * x)
                 self.assertAlmostEqual(float(r["theory_alpha2_deg"]), 131.25 * (x / x_ref) ** (1 / 3), places=2)
                 self.assertAlmostEqual(float(r["theory_alpha3_deg"]), 131.25 * (x / x_ref) ** (1 / 4), places=2)
+                # The reference's interval [126, 135] carried through.
+                self.assertAlmostEqual(float(r["theory_alpha2_lo_deg"]), 126 * (x / x_ref) ** (1 / 3), places=2)
+                self.assertAlmostEqual(float(r["theory_alpha3_hi_deg"]), 135 * (x / x_ref) ** (1 / 4), places=2)
             self.assertEqual([rows[k]["state"] for k in ((0.34, 1.0), (0.34, 0.7), (0.68, 0.7))],
-                             ["empty at every angle", "threshold", "filled at every angle"])
+                             ["below the range: no trapped plateau", "threshold", "above the range: no free plateau"])
             self.assertEqual([float(r["v2tau_cm2_per_s"]) for r in read(out)],
                              sorted(float(r["v2tau_cm2_per_s"]) for r in read(out)))
-            self.assertIn("> 180°", p.stdout)  # v = 0.68: 4 x v^2 tau, 208 deg with alpha = 2
+            self.assertIn("> 180°", p.stdout)  # v = 0.68: 4 x v^2 tau, 200-214 deg with alpha = 2
+            self.assertIn("≥ 178°", p.stdout)  # and 178-193 deg with alpha = 3 (126 x 4^(1/4) = 178.2)
             assert_refused(self, "give CSV:v=V or CSV:epsilon=E", "thetac_v2tau.py", f"{eps}:tau=1",
                            "--through", "eps.csv=0.7")
             assert_refused(self, "with epsilon fixed they must sweep v", "thetac_v2tau.py", f"{eps}:epsilon=0.7",
