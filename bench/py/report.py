@@ -3,10 +3,9 @@
 Every table names the CSV it comes from and the file of exact commands that
 made it (DATA/PART.commands); text that is not a measurement says so."""
 import os
-import platform
-import subprocess
 
-from report_util import load, table, spread_note
+import report_util
+from report_util import load, table
 import report_baseline
 import report_port
 import turn_sweep
@@ -19,26 +18,7 @@ def source(part):
 
 
 def machine(data):
-    rows = load(data, "machine") or []
-    cpu = rows[0]["cpu"] if rows else "?"
-    box2d = subprocess.run(["dpkg-query", "-W", "-f", "${Version}", "libbox2d-dev"],
-                           capture_output=True, text=True).stdout or "?"
-    gxx = subprocess.run(["g++", "-dumpfullversion"], capture_output=True, text=True).stdout.strip()
-    loads = ", ".join(f"{r['part']} {r['loadavg_start']}->{r['loadavg_end']}" for r in rows)
-    # trap_accuracy and sweep run two processes themselves; the rest one.
-    own = {"trap_accuracy": 2, "sweep": 2}
-    busy = [r["part"] for r in rows
-            if max(float(r["loadavg_start"]), float(r["loadavg_end"])) > own.get(r["part"], 1) + 0.5]
-    shared = (f"Parts measured while another job ran beside them (load more than 0.5 above the "
-              f"part's own processes): {', '.join(busy)}; their figures carry that job's cache and "
-              "memory-bandwidth contention (and, above 2, a share of a core). " if busy else
-              "No part ran with other jobs on the cores beyond the benchmark's own. ")
-    return (f"- Machine: {cpu}, {os.cpu_count()} cores (a VM), {platform.system()} {platform.release()}; "
-            f"g++ {gxx} -O3 (CMake Release); Box2D v3.1.1 built from source for v3, Debian Box2D {box2d} for "
-            "the 2.4.1 baseline.\n"
-            f"- **Load.** 1-minute load average at the start and end of each part: {loads}. " + shared +
-            "Costs are CPU time of the process (getrusage; LAMMPS: loop time x its CPU share) unless a "
-            "table says wall, and comparisons are ratios of runs alternated in one session.")
+    return report_util.machine(data, "; Box2D v3.1.1 built from source for v3, Debian Box2D {box2d} for the 2.4.1 baseline.")
 
 
 def write(data, out, quick=False):
@@ -104,29 +84,8 @@ def write(data, out, quick=False):
             if r["profile"]:
                 L += [f"- **{r['scene']}**: {r['profile']}"]
         L += [""]
-    if ke:
-        L += ["### Cost of the abrods layer: Sim::step against a bare Box2D loop", "",
-              "`bench-kernels` (Google Benchmark): the same world, stepped by `Sim::step` or by a bare "
-              "loop that only resets each rod's velocity along its axis and calls `b2World::Step`. "
-              "Walled box, `--tau inf`: propulsion is the only effect, so the difference is all that "
-              "the effect machinery and the absent effects cost. " + source("kernels"), "",
-              table(ke, ["name", "cpu_time_us", "rod_steps_per_s"], ["benchmark", "CPU us per step",
-                                                                      "rod-steps/s"]), ""]
-    if ef:
-        L += ["### What each effect costs", "",
-              "The default scene (periodic box, 90-degree trap, tau 20 s, time series every 1 s), with "
-              "one thing changed at a time; CPU time per rod-step relative to the base, median over "
-              "rounds run in alternating order. A change of the dynamics (no rotational noise, walls) also "
-              "changes where the rods go and how many touch, so those rows are the cost of a different "
-              "scene, not only of the code. " + source("effects"), "",
-              table(ef, ["variant", "change", "rods", "time_vs_base", "min", "max"],
-                    ["variant", "change", "rods", "time / base (median)", "min", "max"]), "",
-              "An effect a scene leaves out is never constructed (src/effects/registry.cpp returns "
-              "nullptr for it): the step loop has no branch for it and its per-rod arrays do not exist. "
-              "`--diffusion 0` against the base (which has no translational diffusion either) and the "
-              "bare-loop kernel above measure that path; their difference from 1 is the run-to-run "
-              "noise of this shared machine.", "",
-              spread_note(ef), ""]
+    L += report_util.kernels_section(ke, source)
+    L += report_util.effects_section(ef, source)
     if fr or tr:
         wp_fig = os.path.join(figdir, "perf_accuracy.png")
         try:
@@ -136,21 +95,7 @@ def write(data, out, quick=False):
         except ImportError:
             pass
         L += ["### What accuracy costs in time", ""]
-    if fr:
-        L += ["#### Free rod against the exact active-Brownian results",
-              "", "400 rods in a 200 cm walled square (they almost never meet), tau = 0.16 s (the "
-              "paper's capture time: the largest angular kick per step), lags 0.04-0.64 s, time origins "
-              "every 0.25 s over 40 s. MSD(t) = 2 v^2 tau^2 (t/tau - 1 + e^(-t/tau)), "
-              "<cos da(t)> = e^(-t/tau). Iterations play no part without contacts. " + source("free_rod"),
-              "", table(fr, ["dt", "msd_max_rel_err", "msd_rel_se", "corr_max_abs_err", "corr_se",
-                             "ns_per_rod_step"],
-                        ["dt (s)", "MSD max rel. error", "MSD noise (s.e.)", "corr max abs. error",
-                         "corr noise (s.e.)", "wall ns / rod-step"]), "",
-              "The orientation increments are exact Gaussians at any dt, so the correlation error is "
-              "noise only. The MSD is an Euler sum of v e(a_n) dt: its error is O(dt / tau) at lags of a "
-              "few steps (one step: MSD = v^2 dt^2 against v^2 dt^2 (1 - dt / 3 tau)), and vanishes at "
-              "long lags. Without contacts a step costs a little more the larger dt (broad-phase boxes "
-              "are left more often), so the time per simulated second falls a little slower than 1/dt.", ""]
+    L += report_util.free_rod_section(fr, source)
     if tr:
         L += ["#### eta(t) in the reference trap run against dt/8", "",
               "A smaller copy of the default scene (90-degree trap with 3 cm arms in a 6 cm periodic box, "
@@ -170,30 +115,8 @@ def write(data, out, quick=False):
                      "noise floor", "late eta (minus ref +- s.e.)", "overlap p90 (mm)", "wall (s)"]), ""]
     if fr or tr:
         L += ["![accuracy](figures/perf_accuracy.png)", "",
-              "Substeps: an effect acts once per step, and a step is cheaper than any part of it that "
-              "could be split off, so k substeps of dt/k cost what dt/k costs; there is no separate "
-              "substep setting and the dt rows are the substep rows.", "",
-              "The ODE's work-precision (GSL steppers for the aggregate-size equation): "
-              "[docs/theory.md](theory.md), benchmark `bench/theory/`.", ""]
-    if lr or sw:
-        L += ["### The paper's long run and a sweep", ""]
-    if lr:
-        r = lr[0]
-        L += [f"`abrods --trap.theta 115 --duration {r['duration_s']}`: {r['rods']} rods, wall "
-              f"{r['wall_s']} s, CPU {r['cpu_s']} s ({r['mrod_steps_per_s']} M rod-steps per wall-s); "
-              f"2700 s would take ~{r['cpu_2700_s_extrapolated']} s of CPU (x3), i.e. "
-              f"{1e9 * float(r['cpu_s']) / (float(r['rods']) * float(r['duration_s']) / 0.01):.0f} CPU ns "
-              "per rod-step: a filled trap is the costliest state there is (hotspots: ~10 pairs per rod, "
-              "broad phase near half the step). eta(t) at t (s): "
-              f"{r['eta_t']}. " + source("long_run"), ""]
-    if sw:
-        r = sw[0]
-        L += [f"Sweep of 15 angles x 4 seeds of the default scene, 300 s each. Measured: "
-              f"{r['subset_runs']} runs (spread over 20-140 degrees, {r['subset_duration_s']} s each) "
-              f"through `xargs -P1`: {r['subset_wall_P1']} s wall, and `-P2`: {r['subset_wall_P2']} s "
-              f"(two cores {r['speedup_P2']}x one; runs are independent processes). Estimated "
-              f"(scaled to 60 runs of 300 s): the sweep's wall time on two cores ~{r['sweep_wall_s_two_cores_estimated']} s, "
-              f"its CPU time ~{r['sweep_cpu_s_estimated']} s. " + source("sweep"), ""]
+              *report_util.SUBSTEPS_NOTE]
+    L += report_util.long_run_and_sweep(lr, sw, source)
     if pe:
         L += ["### Against a peer: LAMMPS", "",
               "`bench/peer`: Debian's LAMMPS, each rod a rigid body of 4 WCA beads (diameter 1.1 mm, "
