@@ -40,10 +40,11 @@ def csv_rows(text):
 
 def write_csv(path, rows):
     os.makedirs(os.path.dirname(path), exist_ok=True)
-    keys = list(rows[0].keys())
+    # Every row's columns, first seen first: rows written before a column was added leave it empty.
+    keys = list(dict.fromkeys(k for r in rows for k in r))
     tmp = path + ".tmp"
     with open(tmp, "w", newline="") as f:
-        w = csv.DictWriter(f, keys)
+        w = csv.DictWriter(f, keys, restval="")
         w.writeheader()
         w.writerows(rows)
     os.replace(tmp, path)

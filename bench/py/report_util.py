@@ -97,15 +97,28 @@ def pick(rows, **kw):
     return None
 
 
-def machine(data, engines):
-    """The machine and load lines of a report section: the CPU and each part's load average from
-    the data's machine.csv, the compiler and Debian's Box2D as this machine has them; `engines` is
-    what follows the compiler, "{box2d}" standing for Debian's Box2D version."""
-    rows = load(data, "machine") or []
-    cpu = rows[0]["cpu"] if rows else "?"
+def software():
+    """This machine's kernel, g++ and Debian Box2D, as bench/run records them with each part it
+    measures (machine.csv), so that a report written later, or elsewhere, names the measuring ones."""
     box2d = subprocess.run(["dpkg-query", "-W", "-f", "${Version}", "libbox2d-dev"],
                            capture_output=True, text=True).stdout or "?"
-    gxx = subprocess.run(["g++", "-dumpfullversion"], capture_output=True, text=True).stdout.strip()
+    gxx = subprocess.run(["g++", "-dumpfullversion"], capture_output=True, text=True).stdout.strip() or "?"
+    return {"kernel": f"{platform.system()} {platform.release()}", "gxx": gxx, "box2d_debian": box2d}
+
+
+def machine(data, engines):
+    """The machine and load lines of a report section, from the data's machine.csv: the CPU, the
+    cores, each part's load average and, where the parts recorded them, the kernel, g++ and
+    Debian's Box2D ("{box2d}" in `engines`, what follows the compiler); parts measured before
+    those were recorded get this machine's, said so."""
+    rows = load(data, "machine") or []
+    cpu = rows[0]["cpu"] if rows else "?"
+    cores = " / ".join(sorted({r["cores"] for r in rows if r.get("cores")})) or str(os.cpu_count())
+    now = software()
+    had = rows and all(r.get(k) for r in rows for k in now)
+    sw = {k: " / ".join(sorted({r[k] for r in rows})) if had else v for k, v in now.items()}
+    unrecorded = ("" if had else " The kernel, g++ and Debian Box2D were not recorded with these parts; "
+                  "those shown are the machine's that wrote this report.")
     loads = ", ".join(f"{r['part']} {r['loadavg_start']}->{r['loadavg_end']}" for r in rows)
     # trap_accuracy and sweep run two processes themselves; the rest one.
     own = {"trap_accuracy": 2, "sweep": 2}
@@ -115,8 +128,8 @@ def machine(data, engines):
               f"part's own processes): {', '.join(busy)}; their figures carry that job's cache and "
               "memory-bandwidth contention (and, above 2, a share of a core). " if busy else
               "No part ran with other jobs on the cores beyond the benchmark's own. ")
-    return (f"- Machine: {cpu}, {os.cpu_count()} cores (a VM), {platform.system()} {platform.release()}; "
-            f"g++ {gxx} -O3 (CMake Release){engines.format(box2d=box2d)}\n"
+    return (f"- Machine: {cpu}, {cores} cores (a VM), {sw['kernel']}; g++ {sw['gxx']} -O3 (CMake Release)"
+            f"{engines.format(box2d=sw['box2d_debian'])}{unrecorded}\n"
             f"- **Load.** 1-minute load average at the start and end of each part: {loads}. " + shared +
             "Costs are CPU time of the process (getrusage; LAMMPS: loop time x its CPU share) unless a "
             "table says wall, and comparisons are ratios of runs alternated in one session.")

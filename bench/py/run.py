@@ -19,6 +19,7 @@ import longrun  # noqa: E402
 import port  # noqa: E402
 import hotspots  # noqa: E402
 import report  # noqa: E402
+import report_util  # noqa: E402
 import scaling  # noqa: E402
 import turn_sweep  # noqa: E402
 from common import read_csv, say, write_csv  # noqa: E402
@@ -46,7 +47,8 @@ def note_machine(data, part, started, load0):
     rows = [r for r in rows if r["part"] != part]
     cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
     rows.append({"part": part, "started": started, "loadavg_start": f"{load0:.2f}",
-                 "loadavg_end": f"{os.getloadavg()[0]:.2f}", "cpu": cpu, "cores": os.cpu_count()})
+                 "loadavg_end": f"{os.getloadavg()[0]:.2f}", "cpu": cpu, "cores": os.cpu_count(),
+                 **report_util.software()})
     write_csv(path, rows)
 
 
