@@ -705,5 +705,30 @@ class ThetacV2Tau(unittest.TestCase):
                            "--through", "eps.csv=1.0")  # a row without a threshold
 
 
+
+class FillTables(unittest.TestCase):
+    def test_a_grown_sweep_joins_once_collected_whole_and_blocks_refills_only_free_blocks(self):
+        import fill_tables
+        with tempfile.TemporaryDirectory() as d:
+            work = os.path.join(d, "strong.d")
+            os.makedirs(work)
+            with open(os.path.join(d, "strong.csv"), "w") as f:
+                f.write("epsilon,trap.theta,seed\n" + "".join(f"0.8,{t},{s}\n" for t in (60, 80) for s in (1, 2))
+                        + "0.9,60,1\n0.9,60,2\n")
+            # 0.9 has half the grid's runs collected: left out until it has them all.
+            self.assertEqual(fill_tables.collected(work, "epsilon"), ["0.8"])
+            files = [os.path.join(work, f"epsilon={e},trap.theta=60,seed=1.csv") for e in ("0.8", "0.9")]
+            self.assertEqual(fill_tables.kept(files, "epsilon", ["0.8"]), files[:1])
+        table = {"A": (["tool", "--out", "a.csv"], False), "B": (["tool", "a.csv"], False),
+                 "C": (["tool", "c"], False)}
+        self.assertEqual(fill_tables.chosen(["--blocks", "A,C"], table), ["A", "C"])
+        self.assertEqual(fill_tables.chosen([], table), ["A", "B", "C"])
+        for args, message in ((["--blocks", "B"], "B read(s) what other blocks write"),
+                              (["--blocks", "D"], "no block D"), (["--blocks"], "no block (none given)")):
+            with self.assertRaises(SystemExit) as e:
+                fill_tables.chosen(args, table)
+            self.assertIn(message, str(e.exception.code))
+
+
 if __name__ == "__main__":
     unittest.main()
