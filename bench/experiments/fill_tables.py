@@ -177,15 +177,15 @@ def kept(files, key, values):
             .get(key) in values]
 
 
-def v2tau_inputs(out):
-    """thetac_v2tau.py's inputs: the epsilon sweeps at v = 0.34 cm/s and the v family at epsilon = 0.7,
-    the threshold tables as CSV:fixed=value."""
-    return [f"{out}/thetac_kick_strong.csv:v=0.34", f"{out}/thetac_eps07.csv:v=0.34",
-            f"{out}/thetac_eps08.csv:v=0.34", f"{out}/thetac_v_19l_table.csv:epsilon=0.7"]
-
-
-def all_exist(specs):
-    return all(os.path.exists(spec.rpartition(":")[0]) for spec in specs)
+def v2tau(out, extra):
+    """thetac_v2tau.py over the epsilon sweeps at v = 0.34 cm/s and the v family at epsilon = 0.7 (the
+    threshold tables in `out`, as CSV:fixed=value), the theory through epsilon = 0.7's 5 deg steps;
+    None until every table exists."""
+    inputs = [f"{out}/thetac_kick_strong.csv:v=0.34", f"{out}/thetac_eps07.csv:v=0.34",
+              f"{out}/thetac_eps08.csv:v=0.34", f"{out}/thetac_v_19l_table.csv:epsilon=0.7"]
+    if not all(os.path.exists(spec.rpartition(":")[0]) for spec in inputs):
+        return None
+    return [PY, f"{EXP}/thetac_v2tau.py", *inputs, "--through", "thetac_eps07.csv=0.7", *extra]
 
 
 def runs(workdir):
@@ -287,9 +287,7 @@ def blocks(out):
         "LVTABLE": l_table("v", out),
         # The v family and the epsilon sweeps on one axis, v^2 tau (evaluated when rendered: it reads
         # the threshold tables the blocks above wrote).
-        "V2TAUTABLE": lambda: ([PY, f"{EXP}/thetac_v2tau.py", *v2tau_inputs(out), "--through",
-                                "thetac_eps07.csv=0.7", "--out", f"{out}/thetac_v2tau.csv"], True)
-        if all_exist(v2tau_inputs(out)) else None,
+        "V2TAUTABLE": lambda: block(v2tau(out, ["--out", f"{out}/thetac_v2tau.csv"])),
         "LPTABLE": (["scripts/abrods-thetac", *(f for d in plugs for f in runs(d)), "--param", "box.side",
                      "--skip-short-groups"], True, f"{out}/thetac_box_plug_19l_table.csv") if plugs else None,
         # The thresholds from full, as the theory's rows: where half the runs stay filled.
@@ -351,8 +349,7 @@ def figures():
         [PY, f"{EXP}/summarize_points.py", f"{SW}/conv_default.d", *OUTLINE, "--label",
          "conv_default.d=taper", "--label", "outline_bullet_19l.d=bullet", "--label",
          "outline_rounded_19l.d=disc chain", "--plot", "docs/figures/outline_eta_theta.png"],
-        *([[PY, f"{EXP}/thetac_v2tau.py", *v2tau_inputs(SW), "--through", "thetac_eps07.csv=0.7", "--range", "60",
-            "140", "--plot", "docs/figures/thetac_v2tau.png"]] if all_exist(v2tau_inputs(SW)) else []),
+        *[c for c in [v2tau(SW, ["--range", "60", "140", "--plot", "docs/figures/thetac_v2tau.png"])] if c],
         [PY, f"{EXP}/thetac_eps_plot.py", f"{SW}/thetac_kick_strong.csv", f"{SW}/thetac_eps07.csv",
          *[f for f in (f"{SW}/thetac_eps075.csv", f"{SW}/thetac_eps08.csv") if os.path.exists(f)],
          "--range", "60", "140",
