@@ -27,6 +27,8 @@ import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
+from stationarity import params_of
+
 PY = "/usr/bin/python3"
 EXP = "bench/experiments"
 SW = "docs/data/sweeps"
@@ -37,6 +39,10 @@ LONG = [f"{SW}/long_19l.d"]
 STRONG = [f"{SW}/kick_friction_strong_19l.d"]
 I2Z = "0.9"  # (i2z): i2_kick_strong.sh EPSILONS=0.9 DURATION=10800, shown by itself while it runs
 OUTLINE = [f"{SW}/outline_bullet_19l.d", f"{SW}/outline_rounded_19l.d"]
+# (k2): the outlines at (i2)'s epsilon = 0.7, beside the taper's (i2) runs there.
+K2_DIRS = [f"{SW}/outline_bullet_kick07_19l.d", f"{SW}/outline_rounded_kick07_19l.d"]
+K2_LABELS = ["--label", "kick_friction_strong_19l.d=taper", "--label", "outline_bullet_kick07_19l.d=bullet",
+             "--label", "outline_rounded_kick07_19l.d=disc chain"]
 I3 = [f"{SW}/thetac_eps0.7_19l.d"]
 # (i2)'s epsilon = 0.7 runs below (i3)'s window: the trapped plateau beside (i3)'s angles.
 I2_BELOW = [f"{STRONG[0]}/epsilon=0.7,trap.theta={t},seed={s}.csv" for t in (60, 80, 100)
@@ -173,8 +179,7 @@ def collected(workdir, key):
 
 def kept(files, key, values):
     """The runs (per-run summaries) whose KEY is one of VALUES."""
-    return [f for f in files if dict(kv.split("=", 1) for kv in os.path.basename(f)[:-len(".csv")].split(","))
-            .get(key) in values]
+    return [f for f in files if params_of(f).get(key) in values]
 
 
 def v2tau(out, extra):
@@ -207,6 +212,9 @@ def blocks(out):
     l_fit_half = [*l_fit[:3], f"{out}/thetac_fit_rows_half.csv", *l_fit[4:]]
     i2_eps = collected(STRONG[0], "epsilon")
     i2_only = ["--only", "epsilon=" + ",".join(i2_eps)]
+    i2z_only = ["--only", f"epsilon={I2Z}"]
+    # (k2)'s sweeps once merged whole (their seeds are run a few at a time).
+    k2 = [d for d in started(K2_DIRS) if whole(d)]
 
     def l_tables():
         """The family tables the blocks above wrote (evaluated when rendered)."""
@@ -240,11 +248,11 @@ def blocks(out):
                       f"{out}/kick_strong_stationarity.csv", "--by-point",
                       f"{out}/kick_strong_stationarity_points.csv"], True),
         # (i2z) by itself, its seeds as they finish.
-        "I2ZTABLE": ([PY, f"{EXP}/plug_events.py", *STRONG, "--only", f"epsilon={I2Z}"], True),
-        "I2ZSTABLE": ([PY, f"{EXP}/stationarity.py", *STRONG, "--only", f"epsilon={I2Z}", "--out",
+        "I2ZTABLE": ([PY, f"{EXP}/plug_events.py", *STRONG, *i2z_only], True),
+        "I2ZSTABLE": ([PY, f"{EXP}/stationarity.py", *STRONG, *i2z_only, "--out",
                        f"{out}/kick_strong_eps09_stationarity.csv", "--by-point",
                        f"{out}/kick_strong_eps09_stationarity_points.csv"], True),
-        "I2ZRTABLE": ([PY, f"{EXP}/relaxation.py", *STRONG, "--only", f"epsilon={I2Z}"], True),
+        "I2ZRTABLE": ([PY, f"{EXP}/relaxation.py", *STRONG, *i2z_only], True),
         "H3TABLE": ([PY, f"{EXP}/compare_points.py", *STRONG, f"{SW}/kick_strong_sweep035_19l.d",
                      "--only", "epsilon=0.7,0.8", "--window", "600", "900"], False),
         "I2XTABLE": ([PY, f"{EXP}/compare_points.py", *STRONG, *STRONG, "--only", "epsilon=0.7",
@@ -266,6 +274,17 @@ def blocks(out):
                      "--by-point", f"{out}/outline_stationarity_points.csv"], True),
         "KPTABLE": (["scripts/abrods-thetac", f"{out}/outline_stationarity.csv", "--param", "workdir",
                      "--eta-column", "last_mean"], True),
+        "K2TABLE": ([PY, f"{EXP}/summarize_points.py", *STRONG, *k2, "--only", "epsilon=0.7", *K2_LABELS,
+                     "--columns", "eta_mean,trap_smectic_mean,trap_tilt_mean,rods"], True) if k2 else None,
+        "K2STABLE": ([PY, f"{EXP}/stationarity.py", *k2, "--out", f"{out}/outline_kick07_stationarity.csv",
+                      "--by-point", f"{out}/outline_kick07_stationarity_points.csv"], True) if k2 else None,
+        "K2PTABLE": (["scripts/abrods-thetac", f"{out}/outline_kick07_stationarity.csv", "--param", "workdir",
+                      "--eta-column", "last_mean"], True) if k2 else None,
+        "K2ETABLE": ([PY, f"{EXP}/plug_events.py", *k2, "--out", f"{out}/outline_kick07_events.csv"], True)
+        if k2 else None,
+        "K2KTABLE": (["scripts/abrods-thetac", f"{out}/outline_kick07_events.csv", "--param", "workdir",
+                      "--eta-column", "filled_fraction_last_two_thirds", "--trapped-min", "0.5"], True)
+        if k2 else None,
         "I2RTABLE": ([PY, f"{EXP}/relaxation.py", *STRONG, "--only", "epsilon=0.7", "--out",
                       f"{out}/kick_strong_relaxation.csv"], True),
         "I2KTABLE": (["scripts/abrods-thetac", f"{out}/kick_strong_events.csv", "--param",
@@ -358,8 +377,8 @@ def figures():
 
 
 def all_figures():
-    """figures(), and those of the runs from both sides, the plug sizes and the flux balance once
-    their runs exist."""
+    """figures(), and those of the runs from both sides, the plug sizes, the flux balance and the
+    outlines at epsilon = 0.7 once their runs exist."""
     both = [[PY, f"{EXP}/relaxation.py", empty, full, "--plot", f"docs/figures/eta_t_box{side}_both_sides.png"]
             for side, (full, empty) in L_PLUG.items() if both_sides(full, empty)]
     both += [[PY, f"{EXP}/relaxation.py", empty, full, "--plot", f"docs/figures/eta_t_v{v}_both_sides.png"]
@@ -367,7 +386,10 @@ def all_figures():
     sizes = [c for c in (plug_sizes(side, ["--plot", f"docs/figures/plug_growth_box{side}.png"])
                          for side in PLUG_SIZES) if c]
     balance = [c for c in [flux_balance(["--plot", "docs/figures/flux_balance_box8.685_140.png"])] if c]
-    return figures() + both + sizes + balance
+    k2 = [d for d in started(K2_DIRS) if whole(d)]
+    outlines = [[PY, f"{EXP}/summarize_points.py", *STRONG, *k2, "--only", "epsilon=0.7", *K2_LABELS, "--plot",
+                 "docs/figures/outline_eta_theta_kick07.png"]] if k2 else []
+    return figures() + both + sizes + balance + outlines
 
 
 def written(block):

@@ -58,7 +58,13 @@ def series_of(path, column):
 
 
 def params_of(name):
-    base = os.path.basename(name)[:-len(".ts.csv.gz")]
+    """A run's parameters from its file's name (KEY=VALUE,...), a time series
+    (NAME.ts.csv.gz) or a per-run summary (NAME.csv)."""
+    base = os.path.basename(name)
+    for suffix in (".ts.csv.gz", ".csv"):
+        if base.endswith(suffix):
+            base = base[:-len(suffix)]
+            break
     return dict(kv.split("=", 1) for kv in base.split(","))
 
 

@@ -7,12 +7,14 @@ swept keys, with standard-error bars.
 
   bench/experiments/summarize_points.py docs/data/sweeps/conv_default.d \\
       docs/data/sweeps/outline_bullet_19l.d --columns eta_mean,trap_smectic_mean,trap_tilt_mean,rods \\
-      [--plot docs/figures/outline_eta_theta.png] [--label conv_default.d=taper ...]
+      [--plot docs/figures/outline_eta_theta.png] [--label conv_default.d=taper ...] [--only epsilon=0.7]
 
 A point's parameters are the run file's name less its seed (as
 stationarity.py reads them). Runs of one workdir are assumed to come from one
 build: runs naming two builds (binary_sha256) are refused, and runs that
-name none beside runs that name one are counted on stderr.
+name none beside runs that name one are counted on stderr. --only KEY=V1,V2
+keeps the runs whose KEY is one of the values, in the workdirs whose runs
+name KEY (the others are kept whole).
 """
 import argparse
 import csv
@@ -22,10 +24,7 @@ import os
 import sys
 from collections import defaultdict
 
-
-def params_of(path):
-    base = os.path.basename(path)[:-len(".csv")]
-    return dict(kv.split("=", 1) for kv in base.split(","))
+from stationarity import only_values, params_of, point_kept
 
 
 def stat(xs):
@@ -41,15 +40,23 @@ def main():
     ap.add_argument("--columns", default="eta_mean", help="comma-separated summary columns [eta_mean]")
     ap.add_argument("--plot", help="PNG: the first column against trap.theta")
     ap.add_argument("--label", action="append", default=[], help="WORKDIR=LABEL for the table and plot")
+    ap.add_argument("--only", action="append", default=[], metavar="KEY=V1,V2",
+                    help="only points with these values (repeatable)")
     a = ap.parse_args()
+    only = only_values(a.only, "summarize_points")
     cols = [c for c in a.columns.split(",") if c]
     labels = dict(x.split("=", 1) for x in a.label)
     data = defaultdict(lambda: defaultdict(list))  # (workdir, other params) -> theta -> [row]
     for d in a.workdir:
         name = os.path.basename(os.path.normpath(d))
         files = [f for f in sorted(glob.glob(os.path.join(d, "*.csv"))) if not f.endswith(".ts.csv")]
+        # --only filters a workdir by the keys its runs name: the outlines' sweeps, which sweep no
+        # epsilon, sit beside the taper's runs at one epsilon of a sweep over several.
+        named = {k: vs for k, vs in only.items() if any(k in params_of(f) for f in files)}
+        files = [f for f in files if point_kept(params_of(f), named)]
         if not files:
-            print(f"summarize_points: {d}: no finished runs", file=sys.stderr)
+            print(f"summarize_points: {d}: no finished runs" + (" with " + " ".join(a.only) if only else ""),
+                  file=sys.stderr)
             continue
         builds, unnamed = set(), 0
         for path in files:

@@ -706,6 +706,36 @@ class ThetacV2Tau(unittest.TestCase):
 
 
 
+class SummarizePoints(unittest.TestCase):
+    def test_only_filters_the_workdirs_that_name_the_key(self):
+        with tempfile.TemporaryDirectory() as d:
+            taper, bullet = os.path.join(d, "taper.d"), os.path.join(d, "bullet.d")
+            os.makedirs(taper)
+            os.makedirs(bullet)
+            for eps, eta in (("0.7", (0.5, 0.7)), ("0.8", (0.1, 0.1))):
+                for seed, x in enumerate(eta, 1):
+                    with open(os.path.join(taper, f"epsilon={eps},trap.theta=100,seed={seed}.csv"), "w") as f:
+                        f.write(f"eta_mean,rods\n{x},367\n")
+            for seed, x in enumerate((0.2, 0.4, 0.6), 1):
+                with open(os.path.join(bullet, f"trap.theta=100,seed={seed}.csv"), "w") as f:
+                    f.write(f"eta_mean,rods\n{x},280\n")
+            # The taper's epsilon = 0.8 runs are left out; the bullet's, naming no epsilon, are kept.
+            p = script("summarize_points.py", taper, bullet, "--only", "epsilon=0.7", "--label", "bullet.d=b")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("| taper.d | epsilon=0.7 | 100° | 2 | 0.6 ± 0.1 |", p.stdout)
+            self.assertNotIn("epsilon=0.8", p.stdout)
+            self.assertIn("| b | - | 100° | 3 | 0.4 ± 0.12 |", p.stdout)
+            p = script("summarize_points.py", taper, "--only", "epsilon=0.9")
+            self.assertNotEqual(p.returncode, 0)
+            self.assertIn("no finished runs with epsilon=0.9", p.stderr)
+            assert_refused(self, "summarize_points: --only 'epsilon': give KEY=V1,V2", "summarize_points.py",
+                           taper, "--only", "epsilon")
+        # One reading of a run's name for its summary and its time series.
+        for name in ("epsilon=0.7,trap.theta=100,seed=2.csv", "epsilon=0.7,trap.theta=100,seed=2.ts.csv.gz"):
+            self.assertEqual(stationarity.params_of("/x/" + name),
+                             {"epsilon": "0.7", "trap.theta": "100", "seed": "2"})
+
+
 class FillTables(unittest.TestCase):
     def test_a_grown_sweep_joins_once_collected_whole_and_blocks_refills_only_free_blocks(self):
         import fill_tables
