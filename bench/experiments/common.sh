@@ -21,6 +21,8 @@ if [ -n "${STATUS:-}" ]; then THETAC=true; PY=true; fi
 # SHARDS, shard k holds seed k+1 of every point, so a whole curve exists after
 # the first shard), resumable from $DATA/NAME.d, and merges them into
 # $DATA/NAME.csv.
+# SHARDS=A-B runs only shards A to B (seeds A+1 to B+1: a sweep's first seeds in one session, the
+# rest later) and writes NAME.csv from every run the workdir has finished (abrods-sweep --collect).
 # speed_dt V: the step for rod speed V (cm/s): the default 0.02 s where the speed bound
 # (docs/model.md: dt <= 0.0294 s x 0.34 / V) allows it, else 0.01 s.
 speed_dt() { awk -v v="$1" 'BEGIN { print (0.0294 * 0.34 / v >= 0.02) ? 0.02 : 0.01 }'; }
@@ -35,17 +37,25 @@ sharded_sweep() {
   # on 2 cores: 2 + 2 + 1) would leave cores idle, so shards then run side by side, JOBS at
   # once, each on one core; shards touch disjoint runs. The runs left, not the shard's runs:
   # a sweep grown by an angle has one run a shard to make.
-  local parts=() per=0 left together=1 jobs k j pid pids
-  for ((j = 0; j < shards; j++)); do
+  local parts=() per=0 left together=1 jobs k j pid pids first=0 last=$((shards - 1))
+  if [ -n "${SHARDS:-}" ]; then
+    if ! [[ "$SHARDS" =~ ^([0-9]+)-([0-9]+)$ ]] || [ "${BASH_REMATCH[1]}" -gt "${BASH_REMATCH[2]}" ] ||
+       [ "${BASH_REMATCH[2]}" -ge "$shards" ]; then
+      echo "SHARDS=$SHARDS: give A-B with 0 <= A <= B < $shards (the sweep $name has $shards shards)" >&2
+      exit 2
+    fi
+    first=${BASH_REMATCH[1]} last=${BASH_REMATCH[2]}
+  fi
+  for ((j = first; j <= last; j++)); do
     left=$("$SWEEP" --status --workdir "$DATA/$name.d" --shard "$j/$shards" --out /dev/null "$@" |
            sed -n 's/.*: \([0-9]*\) of \([0-9]*\) runs finished.*/\2 \1/p' | awk '{ print $1 - $2 }')
     [ "${left:-0}" -le "$per" ] || per=$left
   done
   if [ "$per" -ge 1 ] && [ $((per % JOBS)) -ne 0 ]; then together=$JOBS; fi
   jobs=$((JOBS / together))
-  for ((k = 0; k < shards; k += together)); do
+  for ((k = first; k <= last; k += together)); do
     pids=()
-    for ((j = k; j < k + together && j < shards; j++)); do
+    for ((j = k; j < k + together && j <= last; j++)); do
       "$SWEEP" --binary "$BINARY" --jobs "$jobs" --workdir "$DATA/$name.d" --shard "$j/$shards" \
         --out "$DATA/$name.part$j.csv" "$@" &
       pids+=($!)
@@ -53,6 +63,10 @@ sharded_sweep() {
     done
     for pid in "${pids[@]}"; do wait "$pid"; done
   done
-  "$SWEEP" --merge "${parts[@]}" --out "$DATA/$name.csv"
+  if [ "$first" -eq 0 ] && [ "$last" -eq $((shards - 1)) ]; then
+    "$SWEEP" --merge "${parts[@]}" --out "$DATA/$name.csv"
+  else
+    "$SWEEP" --collect --workdir "$DATA/$name.d" --out "$DATA/$name.csv" "$@"
+  fi
   rm -f "${parts[@]}"
 }

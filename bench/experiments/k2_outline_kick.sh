@@ -8,7 +8,8 @@
 # checkpoints kept. The taper's runs are (i2)'s epsilon = 0.7 rows
 # (kick_friction_strong_19l.d, the a21c0cc build: run this with
 # BINARY=/tmp/abrods-a21c0cc/abrods so that the three outlines share a
-# build). Resumable; shard k holds seed k+1 of every point. About 4 core-hours.
+# build). Resumable; shard k holds seed k+1 of every point. About 4 core-hours;
+# SHARDS=0-3 runs seeds 1-4 (about 2), the others later.
 source "$(dirname "$0")/common.sh"
 common=(--timeseries --checkpoint-every 300 --keep-checkpoints --grid trap.theta=60:140:20 --seeds 8
         -- --tau inf --kick-persistence friction --epsilon 0.7 --duration "${DURATION:-2700}"

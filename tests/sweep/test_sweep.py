@@ -384,6 +384,38 @@ class ShardsMerge(unittest.TestCase):
         self.assertIn("--shard", p.stderr)
 
 
+class ShardedSweepScript(unittest.TestCase):
+    """bench/experiments/common.sh's sharded_sweep: SHARDS=A-B runs some shards and writes the
+    sweep's CSV from every finished run; the whole sweep later reuses them."""
+
+    def test_some_shards_first_then_the_rest(self):
+        with tempfile.TemporaryDirectory() as d:
+            script = os.path.join(d, "s.sh")
+            with open(script, "w") as f:
+                f.write(f"source {ROOT}/bench/experiments/common.sh\nDATA={d}\n"
+                        "sharded_sweep t 2 --grid trap.theta=60,80 --seeds 2 --quiet -- --duration 0.1 --quiet\n")
+
+            def sweep(shards=None):
+                env = dict(os.environ, BINARY=BINARY, JOBS="2")
+                env.pop("SHARDS", None)
+                if shards is not None:
+                    env["SHARDS"] = shards
+                return subprocess.run(["bash", script], capture_output=True, text=True, env=env)
+
+            p = sweep("1-1")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertEqual(sorted((r["trap.theta"], r["seed"]) for r in rows(os.path.join(d, "t.csv"))),
+                             [("60", "2"), ("80", "2")])
+            self.assertFalse([f for f in os.listdir(d) if ".part" in f])
+            p = sweep()
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertEqual(len(rows(os.path.join(d, "t.csv"))), 4)
+            for bad in ("0-2", "1-0", "x", "0"):
+                p = sweep(bad)
+                self.assertEqual(p.returncode, 2)
+                self.assertIn(f"SHARDS={bad}: give A-B with 0 <= A <= B < 2", p.stderr)
+
+
 class ThetacEstimator(unittest.TestCase):
     def synthetic(self, path, theta_c, trapped=0.8, free=0.02, noise=0.03, seeds=6):
         rng = random.Random(3)
