@@ -14,8 +14,10 @@ directory) and exits 1 if a block differs from what its command prints now
 is an error either way.
 
 --blocks NAME,NAME refills (or checks) only those blocks and remakes no
-figure: a sweep in progress whose blocks no other block reads (the (i2z)
-blocks) is brought up to date in seconds, not the whole document's minutes.
+figure: a sweep in progress (the (i2z) blocks, or (k2)'s five) is brought up
+to date in seconds, not the whole document's minutes. A block that reads
+another's output is refused unless that block is named too; the blocks run
+in the document's order whatever order they are named in.
 """
 import collections
 import csv
@@ -452,12 +454,18 @@ def chosen(args, table):
     if unknown:
         sys.exit(f"fill_tables: --blocks: no block {', '.join(unknown)}; give names of blocks in "
                  f"docs/experiments.md, comma-separated (e.g. I2ZTABLE,I2ZSTABLE)")
-    # Only blocks that read no other block's output: a block left out would not write it.
-    free = set(independent(table))
-    tied = [n for n in names if table[n] is not None and n not in free]
-    if tied:
-        sys.exit(f"fill_tables: --blocks: {', '.join(tied)} read(s) what other blocks write; "
-                 "refill the whole document instead")
+    # A block that reads another's output needs that block chosen too: left out, it would not
+    # write it (late blocks are judged by the command they would give now).
+    evaluated = {n: (b() if callable(b) else b) for n, b in table.items()}
+    outputs = {n: written(b) for n, b in evaluated.items() if b is not None}
+    for n in names:
+        if evaluated[n] is None:
+            continue
+        missing = [m for m in outputs if m != n and m not in names
+                   if any(arg in outputs[m] for arg in evaluated[n][0])]
+        if missing:
+            sys.exit(f"fill_tables: --blocks: {n} reads what {', '.join(missing)} write(s); "
+                     "add them to --blocks")
     return names
 
 
@@ -471,7 +479,7 @@ def main():
         table = blocks(scratch if check else SW)
         names = chosen(args, table)
         if len(names) < len(table):
-            table = {n: table[n] for n in names}
+            table = {n: b for n, b in table.items() if n in names}
         # The blocks that depend on no other run first, two at a time (the tools are single-threaded).
         first = independent(table)
         with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:

@@ -752,8 +752,13 @@ class FillTables(unittest.TestCase):
         table = {"A": (["tool", "--out", "a.csv"], False), "B": (["tool", "a.csv"], False),
                  "C": (["tool", "c"], False)}
         self.assertEqual(fill_tables.chosen(["--blocks", "A,C"], table), ["A", "C"])
+        self.assertEqual(fill_tables.chosen(["--blocks", "A,B"], table), ["A", "B"])
         self.assertEqual(fill_tables.chosen([], table), ["A", "B", "C"])
-        for args, message in ((["--blocks", "B"], "B read(s) what other blocks write"),
+        # A late block (evaluated when rendered) is judged by the command it gives now.
+        table["L"] = lambda: (["tool", "a.csv", "--out", "l.csv"], False)
+        self.assertEqual(fill_tables.chosen(["--blocks", "L,A"], table), ["L", "A"])
+        for args, message in ((["--blocks", "B"], "B reads what A write(s); add them to --blocks"),
+                              (["--blocks", "L"], "L reads what A write(s)"),
                               (["--blocks", "D"], "no block D"), (["--blocks"], "no block (none given)")):
             with self.assertRaises(SystemExit) as e:
                 fill_tables.chosen(args, table)
