@@ -41,6 +41,9 @@ LONG = [f"{SW}/long_19l.d"]
 STRONG = [f"{SW}/kick_friction_strong_19l.d"]
 I2Z = "0.9"  # (i2z): i2_kick_strong.sh EPSILONS=0.9 DURATION=10800, shown by itself while it runs
 OUTLINE = [f"{SW}/outline_bullet_19l.d", f"{SW}/outline_rounded_19l.d"]
+# (h4): one step up in each contact setting at (i3)'s all-or-nothing step, against (i3)'s runs.
+H4_DIRS = {"substeps48": f"{SW}/thetac_eps0.7_substeps48_19l.d", "dt001": f"{SW}/thetac_eps0.7_dt001_19l.d"}
+H4_THETAS = ["--only", "trap.theta=125,130,135"]
 # (k2): the outlines at (i2)'s epsilon = 0.7, beside the taper's (i2) runs there.
 K2_DIRS = [f"{SW}/outline_bullet_kick07_19l.d", f"{SW}/outline_rounded_kick07_19l.d"]
 K2_LABELS = ["--label", "kick_friction_strong_19l.d=taper", "--label", "outline_bullet_kick07_19l.d=bullet",
@@ -215,8 +218,9 @@ def blocks(out):
     i2_eps = collected(STRONG[0], "epsilon")
     i2_only = ["--only", "epsilon=" + ",".join(i2_eps)]
     i2z_only = ["--only", f"epsilon={I2Z}"]
-    # (k2)'s sweeps once merged whole (their seeds are run a few at a time).
+    # (k2)'s sweeps once merged whole (their seeds are run a few at a time), and (h4)'s.
     k2 = [d for d in started(K2_DIRS) if whole(d)]
+    h4 = {k: d for k, d in H4_DIRS.items() if os.path.isdir(d) and whole(d)}
 
     def l_tables():
         """The family tables the blocks above wrote (evaluated when rendered)."""
@@ -276,6 +280,12 @@ def blocks(out):
                      "--by-point", f"{out}/outline_stationarity_points.csv"], True),
         "KPTABLE": (["scripts/abrods-thetac", f"{out}/outline_stationarity.csv", "--param", "workdir",
                      "--eta-column", "last_mean"], True),
+        "H4TABLE": ([PY, f"{EXP}/plug_events.py", *I3, *h4.values(), *H4_THETAS], True) if h4 else None,
+        "H4STABLE": ([PY, f"{EXP}/stationarity.py", *h4.values(), "--out", f"{out}/thetac_eps07_h4_stationarity.csv",
+                      "--by-point", f"{out}/thetac_eps07_h4_stationarity_points.csv"], True) if h4 else None,
+        **{f"H4X{'S' if setting.startswith('substeps') else 'D'}TABLE":
+           ([PY, f"{EXP}/compare_points.py", *I3, H4_DIRS[setting], *H4_THETAS, "--window", "1800", "2700"], False)
+           if setting in h4 else None for setting in H4_DIRS},
         "K2TABLE": ([PY, f"{EXP}/summarize_points.py", *STRONG, *k2, "--only", "epsilon=0.7", *K2_LABELS,
                      "--columns", "eta_mean,trap_smectic_mean,trap_tilt_mean,rods"], True) if k2 else None,
         "K2STABLE": ([PY, f"{EXP}/stationarity.py", *k2, "--out", f"{out}/outline_kick07_stationarity.csv",
