@@ -5,6 +5,7 @@
 #include "effects/kick_noise.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "checkpoint_io.h"
 #include "effects/noise_effect.h"
@@ -35,6 +36,13 @@ double kick_friction_epsilon(const SpeciesDef& s) {
 double kick_rot_diffusion(const SpeciesDef& s) {
   const double tk = kick_persistence_time(s);
   return 0.5 * s.drive_frequency * s.epsilon * s.epsilon * kick_mean_square_speed(s) * tk * tk;
+}
+
+double kick_friction_rot_diffusion(const SpeciesDef& s) {
+  if (s.kick_speed != "peak")
+    throw std::invalid_argument("kick_friction_rot_diffusion: derived for kick-speed = peak");
+  const double v0 = kick_plate_speed(s), ratio = s.epsilon / kick_friction_epsilon(s);
+  return 0.625 * v0 * v0 / s.drive_frequency * s.epsilon * s.epsilon * std::pow(ratio, 4);
 }
 
 namespace {

@@ -31,5 +31,13 @@ double kick_friction_epsilon(const SpeciesDef& s);
 // The effective rotational diffusion coefficient of held or decaying kicks (1/s):
 // D_r = f epsilon^2 <v_rel^2> tau_k^2 / 2 (= epsilon^2 <v_rel^2> / (2 f) when held).
 double kick_rot_diffusion(const SpeciesDef& s);
+// kick-persistence = friction, peak law, epsilon well above epsilon* (kick_friction_epsilon):
+// the spin is a random walk of steps +-epsilon v0 per cycle with a drift epsilon* v0 toward 0.
+// In its diffusive limit (diffusion D = (epsilon v0)^2 f / 2, drift mu = epsilon* v0 f) the
+// spin's law is exp(-|omega| mu / D) and the orientation's D_r = 5 D^3 / mu^4, that is
+//   D_r = (5/8) (v0^2 / f) epsilon^6 / epsilon*^4,
+// with the spin correlated over (5/4) (epsilon / epsilon*)^2 cycles. Within a few percent of
+// the measured D_r for epsilon >= 2 epsilon* (docs/noise-models.md); throws for the phase law.
+double kick_friction_rot_diffusion(const SpeciesDef& s);
 
 }  // namespace abrods

@@ -10,6 +10,8 @@
 
 #include <cmath>
 #include <iostream>
+#include <stdexcept>
+#include <utility>
 
 #include "effects/kick_noise.h"
 #include "free_rods.h"
@@ -137,6 +139,38 @@ TEST(KickNoise, FrictionAboveItsThresholdKicksAddUp) {
   std::cout << "kick friction epsilon 0.5: msd(4 s) " << friction.mean << " +- " << friction.se
             << " against held " << held.mean << " +- " << held.se << "\n";
   EXPECT_GT(friction.mean - 4.0 * friction.se, 3.0 * (held.mean + 4.0 * held.se));
+}
+
+// Above epsilon*, the spin's random walk in its diffusive limit gives D_r = (5/8) (v0^2 / f)
+// epsilon^6 / epsilon*^4 (kick_noise.h). Measured on free rods as the mean-square angle's slope
+// between 1 s and 8 s, long after the spin's correlation time (0.06 s at epsilon 0.7, 0.13 s
+// at 1.0) and its start from a single kick, which the slope leaves out (the angle itself lags
+// 2 D_r t by a few percent). The limit is not exact: a direct simulation of the spin's walk
+// (docs/noise-models.md) puts the exact D_r within 3 % +- 2 % of it at these epsilon, so the
+// tolerance is 4 standard errors (of each rod's slope, over rods) plus 5 %.
+TEST(KickNoise, FrictionMappingInTheDiffusiveLimit) {
+  const double t1 = 1.0, t2 = 8.0;
+  for (double epsilon : {0.7, 1.0}) {
+    Sim sim(free_rods(
+        2000, 0.01,
+        {"--v", "0", "--epsilon", std::to_string(epsilon), "--kick-persistence", "friction"}));
+    const double d_r = abrods::kick_friction_rot_diffusion(sim.species()[0].def);
+    const std::vector<double> a0 = sim.rods().angle;
+    sim.run_for(t1);
+    const std::vector<double> a1 = sim.rods().angle;
+    sim.run_for(t2 - t1);
+    std::vector<double> slope;
+    for (size_t i = 0; i < a0.size(); ++i)
+      slope.push_back((std::pow(sim.rods().angle[i] - a0[i], 2) - std::pow(a1[i] - a0[i], 2)) /
+                      (2.0 * (t2 - t1)));
+    const Moments m = moments(slope);
+    std::cout << "kick friction epsilon " << epsilon << ": D_r measured " << m.mean << " +- "
+              << m.se << ", diffusive limit " << d_r << " 1/s\n";
+    EXPECT_NEAR(m.mean, d_r, 4.0 * m.se + 0.05 * d_r) << "epsilon " << epsilon;
+  }
+  abrods::SpeciesDef s = abrods::species_defaults("A");
+  s.kick_speed = "phase";
+  EXPECT_THROW(abrods::kick_friction_rot_diffusion(s), std::invalid_argument);
 }
 
 TEST(KickNoise, OffUnlessEpsilonGiven) {

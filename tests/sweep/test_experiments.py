@@ -736,6 +736,18 @@ class SummarizePoints(unittest.TestCase):
                              {"epsilon": "0.7", "trap.theta": "100", "seed": "2"})
 
 
+class SpinWalk(unittest.TestCase):
+    def test_the_walk_meets_its_diffusive_limit_and_bad_input_is_refused(self):
+        p = script("spin_walk.py", "--epsilon", "0.7", "--walkers", "4000", "--seed", "5")
+        self.assertEqual(p.returncode, 0, p.stderr)
+        row = [line for line in p.stdout.splitlines() if line.startswith("| 0.7 |")][0]
+        ratio, se = (float(x) for x in row.split("|")[5].split("±"))
+        # The limit is within a few percent of the exact walk at 3 epsilon* (docs/noise-models.md).
+        self.assertLess(abs(ratio - 1.0), 4.0 * se + 0.05, row)
+        for bad in ("x", "0", "-1"):
+            assert_refused(self, "spin_walk: --epsilon", "spin_walk.py", "--epsilon", bad)
+
+
 class FillTables(unittest.TestCase):
     def test_a_grown_sweep_joins_once_collected_whole_and_blocks_refills_only_free_blocks(self):
         import fill_tables
