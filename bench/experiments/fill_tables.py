@@ -366,6 +366,14 @@ def blocks(out):
                                  "--estimator", "half"], True, f"{out}/thetac_fit_rows_half.csv"),
         "LHFITTABLE": ([*l_fit_half, "--fit-alpha"], False),
         **{f"LHFIT{alpha}TABLE": ([*l_fit_half, "--alpha", alpha], False) for alpha in ("2", "3")},
+        # The same joint fit with the epsilon route's threshold at epsilon = 0.8 (5 deg steps) in, as a
+        # persistence time (the mapping's tau): phi, v and tau at once.
+        "LEROWSTABLE": lambda: ([PY, f"{EXP}/thetac_fit_rows.py", *l_tables(), f"{out}/thetac_eps08.csv", "--tau",
+                                 L_TAU], True, f"{out}/thetac_fit_rows_eps.csv"),
+        "LEFITTABLE": ([*l_fit[:3], f"{out}/thetac_fit_rows_eps.csv", *l_fit[4:], "--fit-alpha"], False),
+        "LEHROWSTABLE": lambda: ([PY, f"{EXP}/thetac_fit_rows.py", *l_tables(), f"{out}/thetac_eps08.csv", "--tau",
+                                  L_TAU, "--estimator", "half"], True, f"{out}/thetac_fit_rows_eps_half.csv"),
+        "LEHFITTABLE": ([*l_fit[:3], f"{out}/thetac_fit_rows_eps_half.csv", *l_fit[4:], "--fit-alpha"], False),
         "IKTABLE": (["scripts/abrods-thetac", f"{out}/kick_friction_events.csv", "--param",
                      "epsilon", "--eta-column", "filled_fraction_last_two_thirds", "--trapped-min", "0.5"], True),
     }

@@ -11,6 +11,9 @@ propagated into phi). Rows by the table's param:
 
   box.side, fill          param = phi, value = phi at the threshold
   v                       param = v, value = v, phi column = phi at the threshold
+  epsilon                 param = tau, value = the free rod's persistence at epsilon
+                          (kick-persistence = friction, docs/data/noise/kick_mapping.csv,
+                          as thetac_eps_plot.py reads it), phi column = phi at the threshold
   other (e.g. friction)   left out, and said: the theory has no such parameter
 
 --estimator picks the threshold: plateau (thetac_deg, the default: where
@@ -19,8 +22,9 @@ eta crosses halfway between the trapped and free plateaus) or half
 reading, with its binomial interval; for runs that start full, whose free
 side need not reach a plateau). A half threshold whose interval is open at
 one end (no angle where every run, or none, ended filled) is left out and
-said: the fit weighs rows by their intervals. Every row gets --tau (the
-persistence time of the runs' noise) in a tau column. Rows without a threshold ("no threshold in range") are left out and
+said: the fit weighs rows by their intervals. Every row gets its persistence time in
+a tau column: --tau (that of the runs' noise) where the table holds the noise
+fixed, the mapping's where it sweeps epsilon. Rows without a threshold ("no threshold in range") are left out and
 said (there is no phi at a threshold that was not seen). A threshold that two
 tables share (the families' common point at the defaults, e.g. box 8.685 cm,
 fill 1.2 and v 0.34 cm/s) gives the same phi, v and theta_c twice: it is kept
@@ -40,6 +44,7 @@ import os
 import sys
 
 from csv_out import write_rows
+from thetac_eps_plot import persistence_of
 
 
 def phi_at(theta_deg, fill, side, arm):
@@ -64,6 +69,7 @@ def main():
         sys.exit("thetac_fit_rows: --tau, --box-side, --fill, --arm and --v must be positive")
     out = []
     seen = {}
+    tau_of = persistence_of()
     for path in a.table:
         if not os.path.exists(path):
             sys.exit(f"thetac_fit_rows: {path}: no such file")
@@ -72,11 +78,16 @@ def main():
             for r in csv.DictReader(f):
                 p, value = r["param"], r["value"]
                 th = r.get(col, "")
-                side, fill = a.box_side, a.fill
+                side, fill, tau = a.box_side, a.fill, a.tau
                 if p == "box.side":
                     side = float(value)
                 elif p == "fill":
                     fill = float(value)
+                elif p == "epsilon":
+                    tau = tau_of(float(value))
+                    if math.isnan(tau):
+                        sys.exit(f"thetac_fit_rows: {name}: epsilon={value} is outside the measured mapping "
+                                 "(docs/data/noise/kick_mapping.csv)")
                 elif p != "v":
                     print(f"thetac_fit_rows: {name}: param {p} left out (not a parameter of the "
                           "theory)", file=sys.stderr)
@@ -90,16 +101,17 @@ def main():
                           "at one end, left out", file=sys.stderr)
                     continue
                 phi = f"{phi_at(float(th), fill, side, a.arm):.6g}"
-                key = (phi, f"{float(value) if p == 'v' else a.v:g}", th)
+                key = (phi, f"{float(value) if p == 'v' else a.v:g}", f"{tau:.6g}", th)
                 if key in seen:
                     print(f"thetac_fit_rows: {name}: {p}={value}: the threshold of {seen[key]} "
-                          "(same phi, v and theta_c), kept once", file=sys.stderr)
+                          "(same phi, v, tau and theta_c), kept once", file=sys.stderr)
                     continue
                 seen[key] = f"{os.path.basename(path)}:{p}={value}"
-                row = {"param": "v" if p == "v" else "phi",
-                       "value": value if p == "v" else phi,
+                param = {"v": "v", "epsilon": "tau"}.get(p, "phi")
+                row = {"param": param,
+                       "value": {"v": value, "tau": f"{tau:.6g}"}.get(param, phi),
                        "thetac_deg": th, "thetac_lo_deg": r[lo_col], "thetac_hi_deg": r[hi_col],
-                       "phi": phi if p == "v" else "", "tau": f"{a.tau:g}",
+                       "phi": "" if param == "phi" else phi, "tau": f"{tau:.6g}",
                        "source": f"{os.path.basename(path)}:{p}={value}"}
                 out.append(row)
     if not out:

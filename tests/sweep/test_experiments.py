@@ -660,6 +660,30 @@ class ThetacFitRows(unittest.TestCase):
             # The plateau estimator has none of them.
             assert_refused(self, "no rows", "thetac_fit_rows.py", path, "--tau", "0.216")
 
+    def test_an_epsilon_sweep_gives_rows_of_its_persistence(self):
+        import thetac_eps_plot
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "eps.csv")
+            with open(path, "w") as f:
+                f.write("param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg,eta_trapped,eta_free,seeds,"
+                        "thetac_half_deg,thetac_half_lo_deg,thetac_half_hi_deg,note\n"
+                        "epsilon,0.7,126,119,128,0.8,0,8,,,,\nepsilon,0.8,101,94,103,0.2,0,8,,,,\n")
+            p = script("thetac_fit_rows.py", path, "--tau", "0.216")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            rows = list(csv.DictReader(p.stdout.splitlines()))
+            tau = thetac_eps_plot.persistence_of()
+            self.assertEqual([r["param"] for r in rows], ["tau", "tau"])
+            for r, eps, theta in zip(rows, (0.7, 0.8), (126, 101)):
+                # the mapping's persistence, not --tau, in both the value and the tau column
+                self.assertAlmostEqual(float(r["value"]), tau(eps), places=4)
+                self.assertEqual(r["value"], r["tau"])
+                self.assertAlmostEqual(float(r["phi"]), 1.2 * 4.5 ** 2 * math.sin(math.radians(theta)) / 2
+                                       / 8.685 ** 2, places=5)
+            with open(path, "a") as f:
+                f.write("epsilon,5,90,85,95,0.8,0,8,,,,\n")
+            assert_refused(self, "epsilon=5 is outside the measured mapping", "thetac_fit_rows.py", path,
+                           "--tau", "0.216")
+
 
 
 class ThetacV2Tau(unittest.TestCase):
