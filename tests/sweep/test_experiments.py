@@ -598,11 +598,15 @@ class FluxBalance(unittest.TestCase):
             self.assertEqual(p.returncode, 0, p.stderr)  # the placement file alone differs
 
 
+# abrods-thetac's table header.
+THRESHOLD_HEAD = ("param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg,eta_trapped,eta_free,seeds,"
+                  "thetac_half_deg,thetac_half_lo_deg,thetac_half_hi_deg,note\n")
+
+
 class ThetacFitRows(unittest.TestCase):
     def test_phi_at_each_threshold_friction_left_out_shared_point_once(self):
         with tempfile.TemporaryDirectory() as d:
-            head = ("param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg,eta_trapped,eta_free,seeds,"
-                    "thetac_half_deg,thetac_half_lo_deg,thetac_half_hi_deg,note\n")
+            head = THRESHOLD_HEAD
             tables = {"fill": "fill,0.6,110,105,115,0.8,0,4,,,,\nfill,1.2,126,120,128,0.8,0,8,,,,\n"
                               "fill,2.4,,,,0.9,0.3,4,,,,no threshold in range: no free plateau\n",
                       "box": "box.side,8.685,126,119,129,0.8,0,8,,,,\nbox.side,17.55,100,95,104,0.8,0,4,,,,\n",
@@ -645,9 +649,7 @@ class ThetacFitRows(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             path = os.path.join(d, "box_plug.csv")
             with open(path, "w") as f:
-                f.write("param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg,eta_trapped,eta_free,seeds,"
-                        "thetac_half_deg,thetac_half_lo_deg,thetac_half_hi_deg,note\n"
-                        "box.side,12.285,,,,0.8,0.2,4,133,120,,no threshold in range\n"
+                f.write(THRESHOLD_HEAD + "box.side,12.285,,,,0.8,0.2,4,133,120,,no threshold in range\n"
                         "box.side,17.55,,,,0.8,0.2,4,131,121,139,no threshold in range\n")
             p = script("thetac_fit_rows.py", path, "--tau", "0.216", "--estimator", "half")
             self.assertEqual(p.returncode, 0, p.stderr)
@@ -665,9 +667,7 @@ class ThetacFitRows(unittest.TestCase):
         with tempfile.TemporaryDirectory() as d:
             path = os.path.join(d, "eps.csv")
             with open(path, "w") as f:
-                f.write("param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg,eta_trapped,eta_free,seeds,"
-                        "thetac_half_deg,thetac_half_lo_deg,thetac_half_hi_deg,note\n"
-                        "epsilon,0.7,126,119,128,0.8,0,8,,,,\nepsilon,0.8,101,94,103,0.2,0,8,,,,\n")
+                f.write(THRESHOLD_HEAD + "epsilon,0.7,126,119,128,0.8,0,8,,,,\nepsilon,0.8,101,94,103,0.2,0,8,,,,\n")
             p = script("thetac_fit_rows.py", path, "--tau", "0.216")
             self.assertEqual(p.returncode, 0, p.stderr)
             rows = list(csv.DictReader(p.stdout.splitlines()))
@@ -689,8 +689,7 @@ class ThetacFitRows(unittest.TestCase):
 class ThetacV2Tau(unittest.TestCase):
     def test_both_routes_on_one_axis_with_the_theory_through_a_row(self):
         with tempfile.TemporaryDirectory() as d:
-            head = ("param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg,eta_trapped,eta_free,seeds,"
-                    "thetac_half_deg,thetac_half_lo_deg,thetac_half_hi_deg,note\n")
+            head = THRESHOLD_HEAD
             eps, speed = os.path.join(d, "eps.csv"), os.path.join(d, "speed.csv")
             with open(eps, "w") as f:
                 f.write(head + "epsilon,0.7,125,120,128,0.8,0.006,8,131.25,126,135,\n"
