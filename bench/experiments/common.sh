@@ -35,8 +35,11 @@ sharded_sweep() {
   fi
   # A shard whose runs left to make do not fill JOBS cores evenly (one run a shard, or 5 angles
   # on 2 cores: 2 + 2 + 1) would leave cores idle, so shards then run side by side, JOBS at
-  # once, each on one core; shards touch disjoint runs. The runs left, not the shard's runs:
-  # a sweep grown by an angle has one run a shard to make.
+  # once, each on one core; shards touch disjoint runs. So do shards of fewer than 2 x JOBS
+  # runs: with one round or two, a core idles while the round's longest run finishes (120 and
+  # 140 deg, the wider trap holding fewer rods), where side by side it idles only while two
+  # shards' totals differ, each holding the same angles. The runs left, not the shard's runs: a
+  # sweep grown by an angle has one run a shard to make.
   local parts=() per=0 left together=1 jobs k j pid pids first=0 last=$((shards - 1))
   if [ -n "${SHARDS:-}" ]; then
     if ! [[ "$SHARDS" =~ ^([0-9]+)-([0-9]+)$ ]] || [ "${BASH_REMATCH[1]}" -gt "${BASH_REMATCH[2]}" ] ||
@@ -51,7 +54,7 @@ sharded_sweep() {
            sed -n 's/.*: \([0-9]*\) of \([0-9]*\) runs finished.*/\2 \1/p' | awk '{ print $1 - $2 }')
     [ "${left:-0}" -le "$per" ] || per=$left
   done
-  if [ "$per" -ge 1 ] && [ $((per % JOBS)) -ne 0 ]; then together=$JOBS; fi
+  if [ "$per" -ge 1 ] && { [ $((per % JOBS)) -ne 0 ] || [ "$per" -lt $((2 * JOBS)) ]; }; then together=$JOBS; fi
   jobs=$((JOBS / together))
   for ((k = first; k <= last; k += together)); do
     pids=()
