@@ -187,6 +187,18 @@ def kept(files, key, values):
     return [f for f in files if params_of(f).get(key) in values]
 
 
+def k2_whole():
+    """(k2)'s sweeps once merged whole (their seeds are run a few at a time)."""
+    return [d for d in K2_DIRS if whole(d)]
+
+
+def k2_points(extra):
+    """summarize_points.py over the taper's epsilon = 0.7 runs of (i2) and (k2)'s outlines, or None
+    before (k2) has a whole sweep."""
+    k2 = k2_whole()
+    return [PY, f"{EXP}/summarize_points.py", *STRONG, *k2, "--only", "epsilon=0.7", *K2_LABELS, *extra] if k2 else None
+
+
 def v2tau(out, extra):
     """thetac_v2tau.py over the epsilon sweeps at v = 0.34 cm/s and the v family at epsilon = 0.7 (the
     threshold tables in `out`, as CSV:fixed=value), the theory through epsilon = 0.7's 5 deg steps;
@@ -218,9 +230,9 @@ def blocks(out):
     i2_eps = collected(STRONG[0], "epsilon")
     i2_only = ["--only", "epsilon=" + ",".join(i2_eps)]
     i2z_only = ["--only", f"epsilon={I2Z}"]
-    # (k2)'s sweeps once merged whole (their seeds are run a few at a time), and (h4)'s.
-    k2 = [d for d in started(K2_DIRS) if whole(d)]
-    h4 = {k: d for k, d in H4_DIRS.items() if os.path.isdir(d) and whole(d)}
+    # (k2)'s and (h4)'s sweeps once merged whole.
+    k2 = k2_whole()
+    h4 = {k: d for k, d in H4_DIRS.items() if whole(d)}
 
     def l_tables():
         """The family tables the blocks above wrote (evaluated when rendered)."""
@@ -291,8 +303,7 @@ def blocks(out):
         **{f"H4X{'S' if setting.startswith('substeps') else 'D'}TABLE":
            ([PY, f"{EXP}/compare_points.py", *I3, H4_DIRS[setting], *H4_THETAS, "--window", "1800", "2700"], False)
            if setting in h4 else None for setting in H4_DIRS},
-        "K2TABLE": ([PY, f"{EXP}/summarize_points.py", *STRONG, *k2, "--only", "epsilon=0.7", *K2_LABELS,
-                     "--columns", "eta_mean,trap_smectic_mean,trap_tilt_mean,rods"], True) if k2 else None,
+        "K2TABLE": block(k2_points(["--columns", "eta_mean,trap_smectic_mean,trap_tilt_mean,rods"])),
         "K2STABLE": ([PY, f"{EXP}/stationarity.py", *k2, "--out", f"{out}/outline_kick07_stationarity.csv",
                       "--by-point", f"{out}/outline_kick07_stationarity_points.csv"], True) if k2 else None,
         "K2PTABLE": (["scripts/abrods-thetac", f"{out}/outline_kick07_stationarity.csv", "--param", "workdir",
@@ -411,9 +422,7 @@ def all_figures():
     sizes = [c for c in (plug_sizes(side, ["--plot", f"docs/figures/plug_growth_box{side}.png"])
                          for side in PLUG_SIZES) if c]
     balance = [c for c in [flux_balance(["--plot", "docs/figures/flux_balance_box8.685_140.png"])] if c]
-    k2 = [d for d in started(K2_DIRS) if whole(d)]
-    outlines = [[PY, f"{EXP}/summarize_points.py", *STRONG, *k2, "--only", "epsilon=0.7", *K2_LABELS, "--plot",
-                 "docs/figures/outline_eta_theta_kick07.png"]] if k2 else []
+    outlines = [c for c in [k2_points(["--plot", "docs/figures/outline_eta_theta_kick07.png"])] if c]
     return figures() + both + sizes + balance + outlines
 
 

@@ -146,7 +146,7 @@ TEST(KickNoise, FrictionAboveItsThresholdKicksAddUp) {
 // between 1 s and 8 s, long after the spin's correlation time (0.06 s at epsilon 0.7, 0.13 s
 // at 1.0) and its start from a single kick, which the slope leaves out (the angle itself lags
 // 2 D_r t by a few percent). The limit is not exact: a direct simulation of the spin's walk
-// (docs/noise-models.md) puts the exact D_r within 3 % +- 2 % of it at these epsilon, so the
+// (docs/noise-models.md) puts the exact D_r within 1 % +- 2 % of it at these epsilon, so the
 // tolerance is 4 standard errors (of each rod's slope, over rods) plus 5 %.
 TEST(KickNoise, FrictionMappingInTheDiffusiveLimit) {
   const double t1 = 1.0, t2 = 8.0;
