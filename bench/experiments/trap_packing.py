@@ -185,56 +185,74 @@ def checkpoint_point(checkpoint):
     return workdir, ", ".join(kv for kv in name.split(",") if not kv.startswith("seed="))
 
 
-def table(path):
+def table(path, columns=TABLE_COLUMNS, digits=3):
+    """Prints the CSV's columns as mean +- SE over the runs of each point (markdown)."""
     groups = defaultdict(list)
     with open(path, newline="") as f:
         for r in csv.DictReader(f):
             groups[checkpoint_point(r["checkpoint"])].append(r)
-    print("| workdir | point | runs | " + " | ".join(TABLE_COLUMNS) + " |")
-    print("| --- | --- | --- |" + " --- |" * len(TABLE_COLUMNS))
+    print("| workdir | point | runs | " + " | ".join(columns) + " |")
+    print("| --- | --- | --- |" + " --- |" * len(columns))
     for (workdir, point), rows in sorted(groups.items(), key=lambda g: (g[0][0], float(g[1][0]["trap_theta_deg"]), g[0][1])):
         cells = []
-        for c in TABLE_COLUMNS:
+        for c in columns:
             x = [float(r[c]) for r in rows]
             se = statistics.stdev(x) / math.sqrt(len(x)) if len(x) > 1 else float("nan")
-            cells.append(f"{statistics.fmean(x):.3f} ± {se:.3f}")
+            cells.append(f"{statistics.fmean(x):.{digits}f} ± {se:.{digits}f}")
         print(f"| {workdir} | {point} | {len(rows)} | " + " | ".join(cells) + " |")
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("checkpoint", nargs="*")
-    ap.add_argument("--out", help="CSV to write [stdout]")
-    ap.add_argument("--table", metavar="CSV", help="print the CSV's means per point instead")
-    ap.add_argument("--pixel", type=float, default=PIXEL, help=f"raster spacing of covered_fraction [{PIXEL} cm]")
-    args = ap.parse_args()
-    if args.table:
-        if args.checkpoint:
-            sys.exit("trap_packing: --table reads a CSV; give no checkpoints with it")
-        if not os.path.isfile(args.table):
-            sys.exit(f"trap_packing: --table {args.table}: no such file")
-        table(args.table)
-        return
-    if not args.checkpoint:
-        sys.exit("trap_packing: give checkpoints, or --table CSV")
-    if not 0 < args.pixel <= 0.01:
-        sys.exit(f"trap_packing: --pixel {args.pixel}: give 0 < pixel <= 0.01 cm (a rod's tip is 0.035 cm)")
+def checkpoint_rows(paths, measure_sim, tool):
+    """One row per checkpoint: its workdir/name, time and trap angle, then measure_sim(sim)'s
+    columns (floats rounded to 6 digits); exits naming the file when one cannot be read."""
     try:
         import abrods
     except ImportError:
-        sys.exit("trap_packing: the abrods module is not on PYTHONPATH (build it; PYTHONPATH=build)")
+        sys.exit(f"{tool}: the abrods module is not on PYTHONPATH (build it; PYTHONPATH=build)")
     rows = []
-    for path in args.checkpoint:
+    for path in paths:
         if not os.path.isfile(path):
-            sys.exit(f"trap_packing: {path}: no such checkpoint")
+            sys.exit(f"{tool}: {path}: no such checkpoint")
         try:
             sim = abrods.resume(path)
-            row = packing(sim, args.pixel)
+            row = measure_sim(sim)
         except (ValueError, RuntimeError) as e:
-            sys.exit(f"trap_packing: {path}: {e}")
+            sys.exit(f"{tool}: {path}: {e}")
         rows.append({"checkpoint": os.path.join(os.path.basename(os.path.dirname(path)), os.path.basename(path)),
                      "time_s": round(sim.time, 6), "trap_theta_deg": round(math.degrees(2 * sim.trap["half_angle"]), 6),
                      **{k: (round(v, 6) if isinstance(v, float) else v) for k, v in row.items()}})
+    return rows
+
+
+def checkpoint_args(doc, tool, columns, digits, add_options):
+    """The command line shared by the checkpoint tools: checkpoints and --out, or --table CSV
+    (which is printed here, and None returned); add_options(parser) adds the tool's own."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("checkpoint", nargs="*")
+    ap.add_argument("--out", help="CSV to write [stdout]")
+    ap.add_argument("--table", metavar="CSV", help="print the CSV's means per point instead")
+    add_options(ap)
+    args = ap.parse_args()
+    if args.table:
+        if args.checkpoint:
+            sys.exit(f"{tool}: --table reads a CSV; give no checkpoints with it")
+        if not os.path.isfile(args.table):
+            sys.exit(f"{tool}: --table {args.table}: no such file")
+        table(args.table, columns, digits)
+        return None
+    if not args.checkpoint:
+        sys.exit(f"{tool}: give checkpoints, or --table CSV")
+    return args
+
+
+def main():
+    args = checkpoint_args(__doc__, "trap_packing", TABLE_COLUMNS, 3, lambda ap: ap.add_argument(
+        "--pixel", type=float, default=PIXEL, help=f"raster spacing of covered_fraction [{PIXEL} cm]"))
+    if args is None:
+        return
+    if not 0 < args.pixel <= 0.01:
+        sys.exit(f"trap_packing: --pixel {args.pixel}: give 0 < pixel <= 0.01 cm (a rod's tip is 0.035 cm)")
+    rows = checkpoint_rows(args.checkpoint, lambda sim: packing(sim, args.pixel), "trap_packing")
     write_rows(args.out, rows)
 
 
