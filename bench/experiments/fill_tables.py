@@ -263,6 +263,8 @@ def blocks(out):
                      f"{out}/thetac_kick_strong.csv"),
         "PACKTABLE": ([PY, f"{EXP}/trap_packing.py", "--table", "docs/data/trap_packing.csv"], False),
         "PACKVTABLE": ([PY, f"{EXP}/trap_packing.py", "--table", "docs/data/trap_packing_v.csv"], False),
+        "ISPLITTABLE": ([PY, f"{EXP}/compare_points.py", *KICK, *STRONG, "--only", "epsilon=0.5,0.6", "--window",
+                         "600", "900"], False),
         "I2OTABLE": ([PY, f"{EXP}/overlap_tails.py", *STRONG, *i2_only, "--by", "epsilon"], False),
         "I2STABLE": ([PY, f"{EXP}/stationarity.py", *STRONG, *i2_only, "--out",
                       f"{out}/kick_strong_stationarity.csv", "--by-point",
