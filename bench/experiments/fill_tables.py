@@ -29,7 +29,7 @@ import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
-from stationarity import params_of
+from stationarity import params_of, run_summaries
 
 PY = "/usr/bin/python3"
 EXP = "bench/experiments"
@@ -212,7 +212,7 @@ def v2tau(out, extra):
 
 def runs(workdir):
     """A workdir's per-run summaries (NAME.csv), which abrods-thetac pools."""
-    return sorted(glob.glob(f"{workdir}/*.csv"))
+    return run_summaries(workdir)
 
 
 def blocks(out):

@@ -68,6 +68,13 @@ def params_of(name):
     return dict(kv.split("=", 1) for kv in base.split(","))
 
 
+def run_summaries(workdir):
+    """A workdir's finished runs' summaries (NAME.csv): not the time series, and not the
+    temporaries of a run in progress (abrods-sweep names them tmp*)."""
+    return [f for f in sorted(glob.glob(os.path.join(workdir, "*.csv")))
+            if not f.endswith(".ts.csv") and not os.path.basename(f).startswith("tmp")]
+
+
 def only_values(items, tool):
     """The --only KEY=V1,V2 options (repeatable) as {key: {values}}; exits,
     naming the tool and the option, on one that is not KEY=V1,V2."""

@@ -18,13 +18,12 @@ name KEY (the others are kept whole).
 """
 import argparse
 import csv
-import glob
 import math
 import os
 import sys
 from collections import defaultdict
 
-from stationarity import only_values, params_of, point_kept
+from stationarity import only_values, params_of, point_kept, run_summaries
 
 
 def stat(xs):
@@ -49,7 +48,7 @@ def main():
     data = defaultdict(lambda: defaultdict(list))  # (workdir, other params) -> theta -> [row]
     for d in a.workdir:
         name = os.path.basename(os.path.normpath(d))
-        files = [f for f in sorted(glob.glob(os.path.join(d, "*.csv"))) if not f.endswith(".ts.csv")]
+        files = run_summaries(d)
         # --only filters a workdir by the keys its runs name: the outlines' sweeps, which sweep no
         # epsilon, sit beside the taper's runs at one epsilon of a sweep over several.
         named = {k: vs for k, vs in only.items() if any(k in params_of(f) for f in files)}

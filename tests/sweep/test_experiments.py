@@ -742,6 +742,10 @@ class SummarizePoints(unittest.TestCase):
             for seed, x in enumerate((0.2, 0.4, 0.6), 1):
                 with open(os.path.join(bullet, f"trap.theta=100,seed={seed}.csv"), "w") as f:
                     f.write(f"eta_mean,rods\n{x},280\n")
+            # A run in progress: abrods-sweep's temporaries (tmp*) are no finished run.
+            for tmp in ("tmpab12cd.csv", "tmpab12cd.ts.csv"):
+                with open(os.path.join(bullet, tmp), "w") as f:
+                    f.write("eta_mean,rods\n0.9,280\n")
             # The taper's epsilon = 0.8 runs are left out; the bullet's, naming no epsilon, are kept.
             p = script("summarize_points.py", taper, bullet, "--only", "epsilon=0.7", "--label", "bullet.d=b")
             self.assertEqual(p.returncode, 0, p.stderr)
