@@ -262,6 +262,7 @@ def blocks(out):
         "I2PTABLE": (["scripts/abrods-thetac", *kept(runs(STRONG[0]), "epsilon", i2_eps), "--param", "epsilon"], True,
                      f"{out}/thetac_kick_strong.csv"),
         "PACKTABLE": ([PY, f"{EXP}/trap_packing.py", "--table", "docs/data/trap_packing.csv"], False),
+        "ROSTABLE": ([PY, f"{EXP}/trap_rosettes.py", "--table", "docs/data/trap_rosettes.csv"], False),
         "PACKVTABLE": ([PY, f"{EXP}/trap_packing.py", "--table", "docs/data/trap_packing_v.csv"], False),
         "ISPLITTABLE": ([PY, f"{EXP}/compare_points.py", *KICK, *STRONG, "--only", "epsilon=0.5,0.6", "--window",
                          "600", "900"], False),
