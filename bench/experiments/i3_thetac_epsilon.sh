@@ -11,6 +11,10 @@
 # between 100 and 120 deg (its 2700 s runs, (i2y)); 0.75 between them; 0.65
 # above 131 deg, up to the widest trap the 19.3-rod-length box holds (~145).
 # TURN_SWEEP= sets engine.turn-sweep (cm).
+# LONG=1 runs into thetac_eps<epsilon>_<DURATION>s_19l.d instead: runs longer than a
+# workdir's finished ones cannot extend them without end checkpoints, which the
+# epsilon = 0.7 runs of sessions 8-9 did not keep (issue 12's stationarity at the
+# threshold: WINDOWS=0.7:115:135 DURATION=8100 LONG=1, ~5.3 core-hours).
 # Resumable; shard k holds seed k+1 of every point of a window.
 source "$(dirname "$0")/common.sh"
 extra=()
@@ -18,7 +22,7 @@ extra=()
 IFS=, read -r -a windows <<< "${WINDOWS:-0.8:95:125,0.75:105:135,0.65:125:145}"
 for w in "${windows[@]}"; do
   IFS=: read -r eps first last <<< "$w"
-  sharded_sweep "thetac_eps${eps}${TURN_SWEEP:+_sweep$TURN_SWEEP}_19l" 8 --timeseries --checkpoint-every 300 --keep-checkpoints \
+  sharded_sweep "thetac_eps${eps}${TURN_SWEEP:+_sweep$TURN_SWEEP}${LONG:+_${DURATION:-2700}s}_19l" 8 --timeseries --checkpoint-every 300 --keep-checkpoints \
     --grid "epsilon=$eps" --grid "trap.theta=$first:$last:5" --seeds 8 \
     -- --tau inf --kick-persistence friction --duration "${DURATION:-2700}" --output.sample-every 2 \
        --output.average-last 0.3333333333 --output.overlaps true "${extra[@]}"
