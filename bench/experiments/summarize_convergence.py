@@ -15,6 +15,7 @@ import os
 import sys
 from collections import defaultdict
 
+from stationarity import run_summaries
 from summarize_points import stat
 
 ORDER = ["default", "substeps48", "dt001", "inertial"]
@@ -27,7 +28,7 @@ def main():
     settings = [s for s in ORDER if s in found] + sorted(s for s in found if s not in ORDER)
     eta = defaultdict(lambda: defaultdict(list))  # setting -> theta -> [eta per seed]
     for s in settings:
-        for path in glob.glob(os.path.join(data, f"conv_{s}.d", "*.csv")):
+        for path in run_summaries(os.path.join(data, f"conv_{s}.d")):
             with open(path) as f:
                 row = next(csv.DictReader(f))
             eta[s][float(row["trap.theta"])].append(float(row["eta_mean"]))

@@ -39,9 +39,10 @@ MEET = 0.06  # cm: tips closer than this meet (the taper's tip is 0.035 cm, ever
 TABLE_COLUMNS = ["n_in", "polar_apex", "tip_gap_median", "in_rosettes", "rosettes", "rods_per_rosette"]
 
 
-def groups(tips, meet):
-    """The groups of tips linked by gaps below meet (single linkage), as lists of indices."""
-    n = len(tips)
+def groups(meets):
+    """The groups of tips linked by meetings (single linkage), as lists of indices; meets[i, j]
+    says whether tips i and j meet."""
+    n = len(meets)
     parent = list(range(n))
 
     def root(i):
@@ -50,8 +51,7 @@ def groups(tips, meet):
             i = parent[i]
         return i
 
-    gap = np.hypot(*(tips[:, None, :] - tips[None, :, :]).transpose(2, 0, 1))
-    for i, j in zip(*np.nonzero(np.triu(gap < meet, 1))):
+    for i, j in zip(*np.nonzero(np.triu(meets, 1))):
         parent[root(i)] = root(j)
     out = {}
     for i in range(n):
@@ -73,7 +73,7 @@ def measure(tri, apex_heading, pos, ang, reach, meet=MEET):
     gap = np.hypot(*(tips[:, None, :] - tips[None, :, :]).transpose(2, 0, 1))
     np.fill_diagonal(gap, np.inf)
     near = np.sort(gap, axis=1)
-    fans = [g for g in groups(tips, meet) if len(g) >= 3]
+    fans = [g for g in groups(gap < meet) if len(g) >= 3]
     return {
         "n_in": n_in,
         "polar_apex": float(np.mean(np.cos(a - apex_heading))),
