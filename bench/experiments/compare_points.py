@@ -4,7 +4,10 @@ time window of each run (from its kept time series, so that runs of
 different lengths, or runs extended since, are read over the same window),
 mean and standard error over seeds per point and sweep, and whether the two
 agree within two combined standard errors (z = difference / combined SE).
-Only points both sweeps hold are compared, each over the seeds it has.
+Only points both sweeps hold are compared, each over the seeds it has, or with
+--same-seeds over the seeds both have finished: a sweep continued as another
+(i3_thetac_epsilon.sh LONG=1 reruns a window for longer, the same seeds) is read
+run for run while it is under way.
 --ignore KEY leaves a key out of the points of both sweeps: one that a sweep
 holds at a single value but names in its grid where the other does not
 (box.side in the runs from a full trap); a sweep with two values of it is
@@ -19,7 +22,7 @@ import math
 import os
 import sys
 
-from stationarity import only_values, point_kept, point_of, series_of
+from stationarity import only_values, params_of, point_kept, point_of, series_of
 from summarize_points import stat
 
 
@@ -30,13 +33,13 @@ def window_mean(path, t0, t1, column):
 
 def runs_of(workdir, only, t0, t1, column, need=None, ignore=()):
     """point (its parameters but the seed and the ignored keys, as a sorted tuple) ->
-    [window mean per run]; with need = (t0, t1), only runs that also have samples in that
+    {seed: window mean}; with need = (t0, t1), only runs that also have samples in that
     window."""
     out, seen = {}, {}
     for path in sorted(glob.glob(os.path.join(workdir, "*.ts.csv.gz"))):
         if not os.path.exists(path[:-len(".ts.csv.gz")] + ".csv"):
             continue  # a run under way: its series is not final
-        p = point_of(path)
+        p, seed = point_of(path), params_of(path).get("seed")
         if not point_kept(p, only):
             continue
         for k in ignore:
@@ -46,7 +49,7 @@ def runs_of(workdir, only, t0, t1, column, need=None, ignore=()):
         if need is not None and window_mean(path, *need, column) is None:
             continue
         if m is not None:
-            out.setdefault(tuple(sorted(p.items())), []).append(m)
+            out.setdefault(tuple(sorted(p.items())), {})[seed] = m
     for k, values in seen.items():
         if len(values) > 1:
             sys.exit(f"compare_points: --ignore {k}: {workdir} has {len(values)} values of it "
@@ -68,6 +71,8 @@ def main():
                          "lengths: each sweep over its own last third); one workdir given twice "
                          "keeps only runs with samples in both windows, to compare each run's "
                          "early and late eta, seed by seed")
+    ap.add_argument("--same-seeds", action="store_true",
+                    help="compare each point over the seeds both sweeps have finished")
     ap.add_argument("--column", default="eta[1]")
     ap.add_argument("--ignore", action="append", default=[], metavar="KEY",
                     help="leave KEY out of both sweeps' points (each must hold one value of it)")
@@ -79,7 +84,13 @@ def main():
     paired = bool(a.other_window) and os.path.realpath(a.reference) == os.path.realpath(a.other)
     ref = runs_of(a.reference, only, t0, t1, a.column, w2 if paired else None, a.ignore)
     oth = runs_of(a.other, only, *w2, a.column, (t0, t1) if paired else None, a.ignore)
-    common = sorted(set(ref) & set(oth), key=lambda k: [(n, float(v)) for n, v in k])
+    if a.same_seeds:
+        for key in set(ref) & set(oth):
+            both = ref[key].keys() & oth[key].keys()
+            ref[key] = {s: m for s, m in ref[key].items() if s in both}
+            oth[key] = {s: m for s, m in oth[key].items() if s in both}
+    common = sorted((k for k in set(ref) & set(oth) if ref[k] and oth[k]),
+                    key=lambda k: [(n, float(v)) for n, v in k])
     if not common:
         print("compare_points: no point is in both sweeps yet", file=sys.stderr)
         return 2
@@ -89,7 +100,7 @@ def main():
     print(f"| point | {names[0]}: η (seeds) | {names[1]}: η (seeds) | difference | agree (z) |")
     print("| --- | --- | --- | --- | --- |")
     for key in common:
-        (m1, s1), (m2, s2) = stat(ref[key]), stat(oth[key])
+        (m1, s1), (m2, s2) = stat(list(ref[key].values())), stat(list(oth[key].values()))
         se = math.hypot(s1, s2)
         z = (m2 - m1) / se if se > 0 else float("nan")
         verdict = "undecided" if math.isnan(z) else ("yes" if abs(z) < 2 else "no")

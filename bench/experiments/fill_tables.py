@@ -49,6 +49,10 @@ K2_DIRS = [f"{SW}/outline_bullet_kick07_19l.d", f"{SW}/outline_rounded_kick07_19
 K2_LABELS = ["--label", "kick_friction_strong_19l.d=taper", "--label", "outline_bullet_kick07_19l.d=bullet",
              "--label", "outline_rounded_kick07_19l.d=disc chain"]
 I3 = [f"{SW}/thetac_eps0.7_19l.d"]
+# (i3)'s epsilon = 0.7 window again at 8100 s (i3_thetac_epsilon.sh LONG=1): the same seeds, whose
+# first 2700 s are (i3)'s runs to the last digit; read with its own runs only, (i2)'s 2700 s
+# plateau below 115 deg being another run length.
+I3_LONG = f"{SW}/thetac_eps0.7_8100s_19l.d"
 # (i2)'s epsilon = 0.7 runs below (i3)'s window: the trapped plateau beside (i3)'s angles.
 I2_BELOW = [f"{STRONG[0]}/epsilon=0.7,trap.theta={t},seed={s}.csv" for t in (60, 80, 100)
             for s in range(1, 9)]
@@ -170,6 +174,28 @@ def i3_window(eps, out):
         (["scripts/abrods-thetac", *below, *runs(workdir), "--param", "epsilon"], True, f"{stem}.csv"),
         ([PY, f"{EXP}/stationarity.py", workdir, "--out", f"{stem}_stationarity.csv", "--by-point",
           f"{stem}_stationarity_points.csv"], True)]))
+
+
+def i3_long(out):
+    """The blocks of (i3)'s 8100 s window: filled counts, both thresholds, stationarity,
+    relaxation, its 1800-2700 s against the 2700 s runs' (the same runs, so equal) and its last
+    third against theirs (None each before a run has finished). Shown with the seeds finished
+    so far: the tables give each angle's runs."""
+    names = [f"I3L{kind}TABLE" for kind in ("", "P", "K", "S", "R", "I", "X")]
+    if not runs(I3_LONG):
+        return dict.fromkeys(names)
+    stem = f"{out}/thetac_eps07_8100s"
+    return dict(zip(names, [
+        ([PY, f"{EXP}/plug_events.py", I3_LONG, "--out", f"{stem}_events.csv"], True),
+        (["scripts/abrods-thetac", *runs(I3_LONG), "--param", "epsilon"], True, f"{stem}.csv"),
+        (["scripts/abrods-thetac", f"{stem}_events.csv", "--param", "epsilon", "--eta-column",
+          "filled_fraction_last_two_thirds", "--trapped-min", "0.5"], True),
+        ([PY, f"{EXP}/stationarity.py", I3_LONG, "--out", f"{stem}_stationarity.csv", "--by-point",
+          f"{stem}_stationarity_points.csv"], True),
+        ([PY, f"{EXP}/relaxation.py", I3_LONG, "--out", f"{stem}_relaxation.csv"], True),
+        ([PY, f"{EXP}/compare_points.py", *I3, I3_LONG, "--window", "1800", "2700", "--same-seeds"], False),
+        ([PY, f"{EXP}/compare_points.py", *I3, I3_LONG, "--window", "1800", "2700", "--other-window",
+          "5400", "8100", "--same-seeds"], False)]))
 
 
 def collected(workdir, key):
@@ -329,6 +355,7 @@ def blocks(out):
                       "--by-point", f"{out}/thetac_eps07_stationarity_points.csv"], True),
         "I3RTABLE": ([PY, f"{EXP}/relaxation.py", *I3, "--out", f"{out}/thetac_eps07_relaxation.csv"], True),
         **{k: v for eps in I3_WINDOWS for k, v in i3_window(eps, out).items()},
+        **i3_long(out),
         "I3XTABLE": ([PY, f"{EXP}/compare_points.py", *STRONG, *I3, "--only", "epsilon=0.7", "--only",
                       "trap.theta=120,140", "--window", "1800", "2700"], False),
         "LBTABLE": l_table("box", out),

@@ -185,6 +185,19 @@ class ComparePoints(unittest.TestCase):
                        "600", "900")
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("| trap.theta=100 | 0.920 ± 0.006 (3) | 0.420 ± 0.006 (3) | -0.500 | no", p.stdout)
+            # --same-seeds reads a sweep continued as another while it is under way: over the
+            # seeds both have finished (2 of a's 3), not a's 3 against e's 2.
+            e = os.path.join(d, "e.d")
+            for seed in (1, 2):
+                name = f"trap.theta=100,seed={seed}"
+                write_series(e, name, t[:451], [0.4 + 0.01 * seed] * 451)
+                open(os.path.join(e, name + ".csv"), "w").close()
+            p = script("compare_points.py", a, e, "--window", "600", "900")
+            self.assertIn("| trap.theta=100 | 0.420 ± 0.006 (3) | 0.415 ± 0.005 (2) |", p.stdout)
+            p = script("compare_points.py", a, e, "--window", "600", "900", "--same-seeds")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("| trap.theta=100 | 0.415 ± 0.005 (2) | 0.415 ± 0.005 (2) | +0.000 | yes", p.stdout)
+            self.assertNotIn("trap.theta=120", p.stdout)
             # --only keeps the points asked for, and refuses what is not KEY=V1,V2 (the
             # check stationarity.only_values shares with relaxation.py and overlap_tails.py).
             p = script("compare_points.py", a, b, "--window", "600", "900", "--only", "trap.theta=120,130")
