@@ -23,7 +23,6 @@ for no sorting.
 """
 import argparse
 import csv
-import glob
 import gzip
 import math
 import os
@@ -31,6 +30,7 @@ import sys
 
 from csv_out import write_rows
 from plug_events import order
+from stationarity import run_summaries
 from summarize_points import params_of, stat
 
 
@@ -110,7 +110,7 @@ def main():
     rows = []
     for d in a.workdir:
         points = {}
-        for path in sorted(glob.glob(os.path.join(d, "*.csv"))):
+        for path in run_summaries(d):
             p = run_params(path)
             if p is None:
                 print(f"sorting_purity: {path}: not a run's summary, left out", file=sys.stderr)

@@ -414,9 +414,11 @@ class SortingPurity(unittest.TestCase):
             self.assertEqual(rows["1"]["mixture_share"], "0.4")
             self.assertIn("| w.d | B.tau=5 | 2 (1 with rods at rest) |", p.stdout)
             open(os.path.join(work, "notes.csv"), "w").close()  # not a run: left out
+            open(os.path.join(work, "tmpk3x.csv"), "w").close()  # a run under way: not read
             p = script("sorting_purity.py", work, "--counts", "A=150, B=225")
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("notes.csv: not a run's summary", p.stderr)
+            self.assertNotIn("tmpk3x", p.stderr)
             assert_refused(self, "two species", "sorting_purity.py", work, "--counts", "A=150")
             assert_refused(self, "species A, B", "sorting_purity.py", work, "--counts", "A=150,RT=225")
 
