@@ -178,10 +178,10 @@ def i3_window(eps, out):
 
 def i3_long(out):
     """The blocks of (i3)'s 8100 s window: filled counts, both thresholds, stationarity,
-    relaxation, its 1800-2700 s against the 2700 s runs' (the same runs, so equal) and its last
-    third against theirs (None each before a run has finished). Shown with the seeds finished
+    relaxation, its 1800-2700 s against the 2700 s runs' (the same runs, so equal), its last
+    third against theirs and its runs' cost (None each before a run has finished). Shown with the seeds finished
     so far: the tables give each angle's runs."""
-    names = [f"I3L{kind}TABLE" for kind in ("", "P", "K", "S", "R", "I", "X")]
+    names = [f"I3L{kind}TABLE" for kind in ("", "P", "K", "S", "R", "I", "X", "C")]
     if not runs(I3_LONG):
         return dict.fromkeys(names)
     stem = f"{out}/thetac_eps07_8100s"
@@ -195,7 +195,8 @@ def i3_long(out):
         ([PY, f"{EXP}/relaxation.py", I3_LONG, "--out", f"{stem}_relaxation.csv"], True),
         ([PY, f"{EXP}/compare_points.py", *I3, I3_LONG, "--window", "1800", "2700", "--same-seeds"], False),
         ([PY, f"{EXP}/compare_points.py", *I3, I3_LONG, "--window", "1800", "2700", "--other-window",
-          "5400", "8100", "--same-seeds"], False)]))
+          "5400", "8100", "--same-seeds"], False),
+        ([PY, f"{EXP}/summarize_points.py", I3_LONG, "--columns", "wall_s"], False)]))
 
 
 def collected(workdir, key):
@@ -443,8 +444,8 @@ def figures():
 
 
 def all_figures():
-    """figures(), and those of the runs from both sides, the plug sizes, the flux balance and the
-    outlines at epsilon = 0.7 once their runs exist."""
+    """figures(), and those of the runs from both sides, the plug sizes, the flux balance, the
+    outlines at epsilon = 0.7 and (i3)'s 8100 s runs once their runs exist."""
     both = [[PY, f"{EXP}/relaxation.py", empty, full, "--plot", f"docs/figures/eta_t_box{side}_both_sides.png"]
             for side, (full, empty) in L_PLUG.items() if both_sides(full, empty)]
     both += [[PY, f"{EXP}/relaxation.py", empty, full, "--plot", f"docs/figures/eta_t_v{v}_both_sides.png"]
@@ -453,7 +454,8 @@ def all_figures():
                          for side in PLUG_SIZES) if c]
     balance = [c for c in [flux_balance(["--plot", "docs/figures/flux_balance_box8.685_140.png"])] if c]
     outlines = [c for c in [k2_points(["--plot", "docs/figures/outline_eta_theta_kick07.png"])] if c]
-    return figures() + both + sizes + balance + outlines
+    long = [[PY, f"{EXP}/relaxation.py", I3_LONG, "--plot", "docs/figures/eta_t_eps07_8100s.png"]] if runs(I3_LONG) else []
+    return figures() + both + sizes + balance + outlines + long
 
 
 def written(block):
