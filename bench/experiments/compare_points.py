@@ -22,7 +22,7 @@ import math
 import os
 import sys
 
-from stationarity import only_values, params_of, point_kept, point_of, series_of
+from stationarity import only_values, params_of, point_kept, series_of
 from summarize_points import stat
 
 
@@ -39,7 +39,8 @@ def runs_of(workdir, only, t0, t1, column, need=None, ignore=()):
     for path in sorted(glob.glob(os.path.join(workdir, "*.ts.csv.gz"))):
         if not os.path.exists(path[:-len(".ts.csv.gz")] + ".csv"):
             continue  # a run under way: its series is not final
-        p, seed = point_of(path), params_of(path).get("seed")
+        p = params_of(path)
+        seed = p.pop("seed", None)  # the rest is the run's point, as point_of reads it
         if not point_kept(p, only):
             continue
         for k in ignore:

@@ -179,8 +179,8 @@ def i3_window(eps, out):
 def i3_long(out):
     """The blocks of (i3)'s 8100 s window: filled counts, both thresholds, stationarity,
     relaxation, its 1800-2700 s against the 2700 s runs' (the same runs, so equal), its last
-    third against theirs and its runs' cost (None each before a run has finished). Shown with the seeds finished
-    so far: the tables give each angle's runs."""
+    third against theirs and its runs' cost (None each before a run has finished). Shown with
+    the seeds finished so far: the tables give each angle's runs."""
     names = [f"I3L{kind}TABLE" for kind in ("", "P", "K", "S", "R", "I", "X", "C")]
     if not runs(I3_LONG):
         return dict.fromkeys(names)
