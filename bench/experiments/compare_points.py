@@ -8,6 +8,10 @@ Only points both sweeps hold are compared, each over the seeds it has, or with
 --same-seeds over the seeds both have finished: a sweep continued as another
 (i3_thetac_epsilon.sh LONG=1 reruns a window for longer, the same seeds) is read
 run for run while it is under way.
+--paired (which implies --same-seeds) takes the difference seed by seed and its
+standard error from the spread of those differences: for runs that continue one
+another, or one workdir's two windows, where a seed's run is high or low in both
+and the two sweeps' errors combined would overstate the error of the difference.
 --ignore KEY leaves a key out of the points of both sweeps: one that a sweep
 holds at a single value but names in its grid where the other does not
 (box.side in the runs from a full trap); a sweep with two values of it is
@@ -74,6 +78,9 @@ def main():
                          "early and late eta, seed by seed")
     ap.add_argument("--same-seeds", action="store_true",
                     help="compare each point over the seeds both sweeps have finished")
+    ap.add_argument("--paired", action="store_true",
+                    help="with the seeds both have: difference and SE from the seed-by-seed "
+                         "differences (implies --same-seeds)")
     ap.add_argument("--column", default="eta[1]")
     ap.add_argument("--ignore", action="append", default=[], metavar="KEY",
                     help="leave KEY out of both sweeps' points (each must hold one value of it)")
@@ -85,7 +92,7 @@ def main():
     paired = bool(a.other_window) and os.path.realpath(a.reference) == os.path.realpath(a.other)
     ref = runs_of(a.reference, only, t0, t1, a.column, w2 if paired else None, a.ignore)
     oth = runs_of(a.other, only, *w2, a.column, (t0, t1) if paired else None, a.ignore)
-    if a.same_seeds:
+    if a.same_seeds or a.paired:
         for key in set(ref) & set(oth):
             both = ref[key].keys() & oth[key].keys()
             ref[key] = {s: m for s, m in ref[key].items() if s in both}
@@ -98,16 +105,24 @@ def main():
     names = [os.path.basename(os.path.normpath(d)) for d in (a.reference, a.other)]
     if a.other_window:
         names = [f"{names[0]} {t0:g}–{t1:g} s", f"{names[1]} {w2[0]:g}–{w2[1]:g} s"]
-    print(f"| point | {names[0]}: η (seeds) | {names[1]}: η (seeds) | difference | agree (z) |")
+    diff = "difference, seed by seed (± SE)" if a.paired else "difference"
+    print(f"| point | {names[0]}: η (seeds) | {names[1]}: η (seeds) | {diff} | agree (z) |")
     print("| --- | --- | --- | --- | --- |")
     for key in common:
         (m1, s1), (m2, s2) = stat(list(ref[key].values())), stat(list(oth[key].values()))
-        se = math.hypot(s1, s2)
-        z = (m2 - m1) / se if se > 0 else float("nan")
+        if a.paired:
+            d, se = stat([oth[key][s] - ref[key][s] for s in ref[key]])
+            shown = f"{d:+.3f} ± {se:.3f}"
+        else:
+            d, se = m2 - m1, math.hypot(s1, s2)
+            shown = f"{d:+.3f}"
+        # No spread at all (a continuation's shared start, read seed by seed): the
+        # difference is exact, so 0 agrees and anything else does not; one seed is nan.
+        z = d / se if se > 0 else (d and math.copysign(math.inf, d)) if se == 0 else math.nan
         verdict = "undecided" if math.isnan(z) else ("yes" if abs(z) < 2 else "no")
         point = ", ".join(f"{k}={v}" for k, v in key)
         print(f"| {point} | {m1:.3f} ± {s1:.3f} ({len(ref[key])}) | {m2:.3f} ± {s2:.3f} "
-              f"({len(oth[key])}) | {m2 - m1:+.3f} | {verdict} ({z:.1f}) |")
+              f"({len(oth[key])}) | {shown} | {verdict} ({z:.1f}) |")
     return 0
 
 

@@ -179,7 +179,7 @@ def i3_window(eps, out):
 def i3_long(out):
     """The blocks of (i3)'s 8100 s window: filled counts, both thresholds, stationarity,
     relaxation, its 1800-2700 s against the 2700 s runs' (the same runs, so equal), its last
-    third against theirs and its runs' cost (None each before a run has finished). Shown with
+    third against theirs (both seed by seed) and its runs' cost (None each before a run has finished). Shown with
     the seeds finished so far: the tables give each angle's runs."""
     names = [f"I3L{kind}TABLE" for kind in ("", "P", "K", "S", "R", "I", "X", "C")]
     if not runs(I3_LONG):
@@ -193,9 +193,9 @@ def i3_long(out):
         ([PY, f"{EXP}/stationarity.py", I3_LONG, "--out", f"{stem}_stationarity.csv", "--by-point",
           f"{stem}_stationarity_points.csv"], True),
         ([PY, f"{EXP}/relaxation.py", I3_LONG, "--out", f"{stem}_relaxation.csv"], True),
-        ([PY, f"{EXP}/compare_points.py", *I3, I3_LONG, "--window", "1800", "2700", "--same-seeds"], False),
+        ([PY, f"{EXP}/compare_points.py", *I3, I3_LONG, "--window", "1800", "2700", "--paired"], False),
         ([PY, f"{EXP}/compare_points.py", *I3, I3_LONG, "--window", "1800", "2700", "--other-window",
-          "5400", "8100", "--same-seeds"], False),
+          "5400", "8100", "--paired"], False),
         ([PY, f"{EXP}/summarize_points.py", I3_LONG, "--columns", "wall_s"], False)]))
 
 

@@ -198,6 +198,25 @@ class ComparePoints(unittest.TestCase):
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("| trap.theta=100 | 0.415 ± 0.005 (2) | 0.415 ± 0.005 (2) | +0.000 | yes", p.stdout)
             self.assertNotIn("trap.theta=120", p.stdout)
+            # --paired: a rise of ~0.06 shared by seeds that differ by 0.1 from one another is
+            # within the combined errors, and far outside the seed-by-seed differences' error.
+            f = os.path.join(d, "f.d")
+            for seed in (1, 2, 3):
+                name = f"trap.theta=100,seed={seed}"
+                write_series(f, name, t, [0.3 + 0.1 * seed + (0.05 + 0.002 * seed ** 2 if ti > 900 else 0)
+                                          for ti in t])
+                open(os.path.join(f, name + ".csv"), "w").close()
+            late = ("--window", "600", "900", "--other-window", "1000", "1800")
+            p = script("compare_points.py", f, f, *late)
+            self.assertIn("| +0.059 | yes (0.7) |", p.stdout)
+            p = script("compare_points.py", f, f, *late, "--paired")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("| difference, seed by seed (± SE) |", p.stdout)
+            self.assertIn("| 0.500 ± 0.058 (3) | 0.559 ± 0.062 (3) | +0.059 ± 0.005 | no (12.7) |", p.stdout)
+            # A continuation's shared start differs by exactly 0 in every seed: it agrees.
+            p = script("compare_points.py", a, e, "--window", "600", "900", "--paired")
+            self.assertIn("| trap.theta=100 | 0.415 ± 0.005 (2) | 0.415 ± 0.005 (2) | +0.000 ± 0.000 | yes (0.0) |",
+                          p.stdout)
             # --only keeps the points asked for, and refuses what is not KEY=V1,V2 (the
             # check stationarity.only_values shares with relaxation.py and overlap_tails.py).
             p = script("compare_points.py", a, b, "--window", "600", "900", "--only", "trap.theta=120,130")
