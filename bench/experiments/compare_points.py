@@ -75,7 +75,7 @@ def main():
                     help="average the other sweep over this window instead (runs of other "
                          "lengths: each sweep over its own last third); one workdir given twice "
                          "keeps only runs with samples in both windows, to compare each run's "
-                         "early and late eta, seed by seed")
+                         "early and late eta (seed by seed with --paired)")
     ap.add_argument("--same-seeds", action="store_true",
                     help="compare each point over the seeds both sweeps have finished")
     ap.add_argument("--paired", action="store_true",

@@ -21,6 +21,7 @@ in the document's order whatever order they are named in.
 """
 import collections
 import csv
+import functools
 import glob
 import os
 import re
@@ -214,9 +215,11 @@ def kept(files, key, values):
     return [f for f in files if params_of(f).get(key) in values]
 
 
+@functools.lru_cache(maxsize=None)
 def k2_whole():
-    """(k2)'s sweeps once merged whole (their seeds are run a few at a time)."""
-    return [d for d in K2_DIRS if whole(d)]
+    """(k2)'s sweeps once merged whole (their seeds are run a few at a time); read once, as the
+    table and the figure both ask and fill_tables merges no sweep."""
+    return tuple(d for d in K2_DIRS if whole(d))
 
 
 def k2_points(extra):
@@ -309,9 +312,9 @@ def blocks(out):
                       f"{out}/kick_strong_sweep035_stationarity.csv", "--by-point",
                       f"{out}/kick_strong_sweep035_stationarity_points.csv"], True),
         "I2XTABLE": ([PY, f"{EXP}/compare_points.py", *STRONG, *STRONG, "--only", "epsilon=0.7",
-                      "--window", "600", "900", "--other-window", "1800", "2700"], False),
+                      "--window", "600", "900", "--other-window", "1800", "2700", "--paired"], False),
         "I2X8TABLE": ([PY, f"{EXP}/compare_points.py", *STRONG, *STRONG, "--only", "epsilon=0.8",
-                       "--window", "600", "900", "--other-window", "1800", "2700"], False),
+                       "--window", "600", "900", "--other-window", "1800", "2700", "--paired"], False),
         "H3OTABLE": ([PY, f"{EXP}/overlap_tails.py", *STRONG, f"{SW}/kick_strong_sweep035_19l.d", *i2_only,
                       "--until", "900"], False),
         "JTABLE": ([PY, f"{EXP}/sorting_purity.py", f"{SW}/sorting_AA_19.d", "--counts", "A=150,B=225",
