@@ -720,6 +720,38 @@ class ThetacFitRows(unittest.TestCase):
 
 
 
+class TheoryBoxThreshold(unittest.TestCase):
+    def test_the_threshold_carried_solves_the_power_law_at_its_own_phi(self):
+        def row(args, alpha):
+            p = script("theory_box_threshold.py", *args)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            cells = next(l for l in p.stdout.splitlines() if l.startswith(f"| {alpha} |")).split("|")
+            return float(cells[3].strip().rstrip("°")), float(cells[4])
+
+        # The same box gives the threshold back.
+        self.assertAlmostEqual(row(("--theta", "133", "--from-side", "12.285", "--to-side", "12.285"), 2)[0],
+                               133.0, places=1)
+        # A larger box: theta_2 = theta_1 (phi_2(theta_2) / phi_1)^(1/(1+alpha)), phi from
+        # A_t = L^2 sin(theta) / 2 and fill 1.2, recomputed here rather than trusted.
+        def phi(theta, side):
+            return 1.2 * 4.5 ** 2 * math.sin(math.radians(theta)) / 2 / side ** 2
+
+        for alpha in (2, 3):
+            t2, phi2 = row(("--theta", "140", "--from-side", "8.685", "--to-side", "17.55"), alpha)
+            self.assertAlmostEqual(phi2, phi(t2, 17.55), places=4)
+            self.assertAlmostEqual(t2, 140 * (phi(t2, 17.55) / phi(140, 8.685)) ** (1 / (1 + alpha)), delta=0.06)
+            self.assertLess(t2, 140)
+        # A bound carries over: a higher threshold in one box, a higher one in the other.
+        self.assertLess(row(("--theta", "133", "--from-side", "12.285", "--to-side", "17.55"), 2)[0],
+                        row(("--theta", "140", "--from-side", "12.285", "--to-side", "17.55"), 2)[0])
+        assert_refused(self, "--theta 180: give an angle in (0, 180) degrees", "theory_box_threshold.py",
+                       "--theta", "180", "--from-side", "1", "--to-side", "2")
+        assert_refused(self, "--to-side 0: must be positive", "theory_box_threshold.py",
+                       "--theta", "100", "--from-side", "1", "--to-side", "0")
+        assert_refused(self, "--alpha -1: must be in [0, inf)", "theory_box_threshold.py",
+                       "--theta", "100", "--from-side", "1", "--to-side", "2", "--alpha", "-1")
+
+
 class ThetacV2Tau(unittest.TestCase):
     def test_both_routes_on_one_axis_with_the_theory_through_a_row(self):
         with tempfile.TemporaryDirectory() as d:
