@@ -306,6 +306,7 @@ def blocks(out):
                        f"{out}/kick_strong_eps09_stationarity.csv", "--by-point",
                        f"{out}/kick_strong_eps09_stationarity_points.csv"], True),
         "I2ZRTABLE": ([PY, f"{EXP}/relaxation.py", *STRONG, *i2z_only], True),
+        "H3FTABLE": ([PY, f"{EXP}/h3_flags.py", "--table", f"{SW}/h3_flags.csv"], True),
         "H3TABLE": ([PY, f"{EXP}/compare_points.py", *STRONG, f"{SW}/kick_strong_sweep035_19l.d",
                      "--only", "epsilon=0.7,0.8", "--window", "600", "900"], False),
         "H3STABLE": ([PY, f"{EXP}/stationarity.py", f"{SW}/kick_strong_sweep035_19l.d", "--out",

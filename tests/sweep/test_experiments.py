@@ -752,6 +752,53 @@ class TheoryBoxThreshold(unittest.TestCase):
                        "--theta", "100", "--from-side", "1", "--to-side", "2", "--alpha", "-1")
 
 
+class H3Flags(unittest.TestCase):
+    FAKE = """#!/usr/bin/env python3
+import sys
+a = sys.argv[1:]
+path = a[a.index("--output.timeseries") + 1]
+deep = 0.1 if "--substeps" in a else 0.3  # the finer setting's contacts are shallower
+with open(path, "w") as f:
+    f.write("time[s],overlap_p90[mm],overlap_max[mm]\\n")
+    for t in range(2, 21, 2):
+        f.write(f"{t},{0.01 * t},{deep if t > 10 else 0.5}\\n")
+print("turn-sweep 0.07 cm: 2.5 Box2D steps per step (this process), at most 3")
+"""
+
+    def test_contacts_after_the_skip_and_cost_ratios_over_alternated_rounds(self):
+        with tempfile.TemporaryDirectory() as d:
+            fake = os.path.join(d, "abrods")
+            with open(fake, "w") as f:
+                f.write(self.FAKE)
+            os.chmod(fake, 0o755)
+            out = os.path.join(d, "h3.csv")
+            p = script("h3_flags.py", "--binary", fake, "--out", out, "--duration", "20", "--skip", "10",
+                       "--rounds", "2")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            rows = read(out)
+            self.assertEqual(len(rows), 8)  # 4 settings x 2 rounds, in turn
+            self.assertEqual([r["round"] for r in rows], ["1"] * 4 + ["2"] * 4)
+            # The samples up to 10 s (0.5 mm) are left out: worst 0.3, all deeper than 0.2 mm.
+            self.assertEqual((rows[0]["worst_mm"], rows[0]["deeper_than_0.2mm"], rows[0]["samples"]),
+                             ("0.3", "1", "5"))
+            self.assertEqual((rows[1]["worst_mm"], rows[1]["deeper_than_0.2mm"]), ("0.1", "0"))
+            self.assertEqual(rows[0]["median_p90_mm"], "0.16")  # 0.12 ... 0.20
+            p = script("h3_flags.py", "--table", out)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("| --substeps 48 | 2.5 | 0.1 | 0 | 0.16 |", p.stdout)
+            self.assertIn("2 rounds of 4 runs of 20 s, alternated", p.stderr)
+            # A run that is not reproducible across rounds is refused.
+            rows[5]["worst_mm"] = "0.2"
+            with open(out, "w", newline="") as f:
+                w = csv.DictWriter(f, fieldnames=list(rows[0]))
+                w.writeheader()
+                w.writerows(rows)
+            assert_refused(self, "--substeps 48: the rounds' contacts differ", "h3_flags.py", "--table", out)
+            assert_refused(self, "--table nothing.csv: no such file", "h3_flags.py", "--table", "nothing.csv")
+            assert_refused(self, "--skip 20: give 0 <= skip < --duration", "h3_flags.py", "--binary", fake,
+                           "--out", out, "--duration", "20", "--skip", "20")
+
+
 class ThetacV2Tau(unittest.TestCase):
     def test_both_routes_on_one_axis_with_the_theory_through_a_row(self):
         with tempfile.TemporaryDirectory() as d:
