@@ -14,7 +14,7 @@
 # LONG=1 runs into thetac_eps<epsilon>_<DURATION>s_19l.d instead: runs longer than a
 # workdir's finished ones cannot extend them without end checkpoints, which the
 # epsilon = 0.7 runs of sessions 8-9 did not keep (issue 12's stationarity at the
-# threshold: WINDOWS=0.7:115:135 DURATION=8100 LONG=1, ~7.3 core-hours as measured,
+# threshold: WINDOWS=0.7:115:140 DURATION=8100 LONG=1, 48 runs, 7.9 core-hours as measured,
 # docs/experiments.md I3LCTABLE).
 # Resumable; shard k holds seed k+1 of every point of a window.
 source "$(dirname "$0")/common.sh"
