@@ -25,6 +25,12 @@ once. abrods-thetac reads the per-run CSV with
 --eta-column filled_fraction_last_two_thirds: theta_c is then where the trap
 is filled half the time, with a bootstrap over seeds.
 
+--label DIR=NAME names a workdir NAME in the tables, and workdirs of one NAME are pooled per
+point (a sweep's extra seeds kept in a workdir of their own; a seed in two of them is
+refused). --fisher A,B compares two workdirs (or labels) point by point: runs filled at the
+end in each, and Fisher's exact test of the two counts (two-sided: the probability, with the
+margins fixed, of tables no more likely than the one seen).
+
   bench/experiments/plug_events.py docs/data/sweeps/conv_default.d --out docs/data/sweeps/conv_default_events.csv
 """
 import argparse
@@ -33,6 +39,7 @@ import glob
 import gzip
 import importlib.machinery
 import importlib.util
+import math
 import os
 import sys
 
@@ -134,6 +141,34 @@ def order(value):
         return (1, 0.0, value)
 
 
+def fisher_exact(k1, n1, k2, n2):
+    """Two-sided p of Fisher's exact test for k1 of n1 against k2 of n2."""
+    total, filled = n1 + n2, k1 + k2
+
+    def prob(x):  # x of the filled runs in the first group, the margins fixed
+        return math.comb(n1, x) * math.comb(n2, filled - x) / math.comb(total, filled)
+
+    seen = prob(k1)
+    xs = range(max(0, filled - n2), min(n1, filled) + 1)
+    return min(1.0, sum(prob(x) for x in xs if prob(x) <= seen * (1 + 1e-9)))
+
+
+def print_fisher(groups, names):
+    """Per point that both workdirs hold: each one's runs filled at the end and Fisher's p."""
+    by = {}
+    for key, g, point in in_order(groups):
+        by.setdefault(point, {})[key[0]] = sum(r["filled_end"] == "true" for r in g), len(g)
+    common = [pt for pt, d in by.items() if all(n in d for n in names)]
+    if not common:
+        sys.exit(f"plug_events: --fisher: no point is in both {names[0]} and {names[1]}")
+    print(f"| point | {names[0]}: filled at end | {names[1]}: filled at end | Fisher's exact p (two-sided) |")
+    print("| --- | --- | --- | --- |")
+    for pt in common:
+        (k1, n1), (k2, n2) = by[pt][names[0]], by[pt][names[1]]
+        print(f"| {pt} | {k1}/{n1} | {k2}/{n2} | {fisher_exact(k1, n1, k2, n2):.3g} |")
+    return 0
+
+
 def in_order(groups):
     """Each point's key, its runs and its name ("k=v, ..."), by workdir and then by the
     values of its keys."""
@@ -183,8 +218,21 @@ def main():
                          "plugs frozen at the end, instead of the events table")
     ap.add_argument("--only", action="append", default=[], metavar="KEY=V1,V2",
                     help="only points with these values (repeatable)")
+    ap.add_argument("--label", action="append", default=[], metavar="DIR=NAME",
+                    help="call workdir DIR (its base name) NAME; one NAME pools its workdirs")
+    ap.add_argument("--fisher", metavar="A,B",
+                    help="Fisher's exact test of the filled counts of workdirs (or labels) A and B")
     a = ap.parse_args()
     only = only_values(a.only, "plug_events")
+    labels = {}
+    for x in a.label:
+        d, sep, name = x.partition("=")
+        if not (sep and d and name):
+            sys.exit(f"plug_events: --label {x!r}: give DIR=NAME")
+        labels[os.path.basename(os.path.normpath(d))] = name
+    fisher = a.fisher.split(",") if a.fisher else None
+    if fisher is not None and (len(fisher) != 2 or not all(fisher)):
+        sys.exit(f"plug_events: --fisher {a.fisher!r}: give two workdirs or labels, A,B")
     rows, points = [], []  # per run: its row, and its parameter point (seeds pooled)
     for d in a.workdir:
         files = [f for f in sorted(glob.glob(os.path.join(d, "*.ts.csv.gz"))) if point_kept(point_of(f), only)]
@@ -212,7 +260,8 @@ def main():
             last_change = max((t[k] for k in range(len(x)) if changes[k]), default=0.0)
             quiet = quiet_before_escapes(t, x, changes, a.filled_min, a.empty_max)
             p = params_of(path)
-            row = {"workdir": os.path.basename(os.path.normpath(d)), **p,
+            name = os.path.basename(os.path.normpath(d))
+            row = {"workdir": labels.get(name, name), **p,
                    "duration_s": f"{end:g}", "eta_end": f"{x[-1]:.4g}",
                    "filled_end": str(x[-1] >= a.filled_min).lower(), "fills": fills,
                    "escapes": escapes, "filled_fraction_last_third": f"{sum(last) / len(last):.3g}",
@@ -251,7 +300,12 @@ def main():
     # Per point, seeds pooled.
     groups = {}
     for point, r in zip(points, rows):
+        if any(q["seed"] == r["seed"] for q in groups.get(point, [])):
+            sys.exit(f"plug_events: {r['workdir']}: seed {r['seed']} at "
+                     f"{', '.join(f'{k}={v}' for k, v in point[1:])} is in two pooled workdirs")
         groups.setdefault(point, []).append(r)
+    if fisher is not None:
+        return print_fisher(groups, fisher)
     if a.peaks:
         return print_peaks(groups)
     print("| workdir | point | runs | filled at end (95 % Wilson) | fills | escapes | "

@@ -103,6 +103,39 @@ class PlugEvents(unittest.TestCase):
                           p.stdout)
 
 
+    def test_labels_pool_extra_seeds_and_fisher_compares_counts(self):
+        with tempfile.TemporaryDirectory() as d:
+            t = list(range(0, 301, 2))
+            full, empty = [0.0 if ti < 50 else 0.5 for ti in t], [0.0] * len(t)
+            # Setting a: seeds 1-2 in one workdir, 3-4 in another (its extra seeds), all filled.
+            # Setting b: 4 seeds, one filled.
+            for work, seeds, filled in (("a.d", (1, 2), (1, 2)), ("a_more.d", (3, 4), (3, 4)),
+                                        ("b.d", (1, 2, 3, 4), (1,))):
+                for seed in seeds:
+                    write_series(os.path.join(d, work), f"trap.theta=130,seed={seed}", t,
+                                 full if seed in filled else empty)
+            dirs = [os.path.join(d, w) for w in ("a.d", "a_more.d", "b.d")]
+            pooled = ["--label", "a.d=a", "--label", "a_more.d=a", "--label", "b.d=b"]
+            p = script("plug_events.py", *dirs, *pooled)
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("| a | trap.theta=130 | 4 | 4/4 ", p.stdout)
+            self.assertIn("| b | trap.theta=130 | 4 | 1/4 ", p.stdout)
+            # 4/4 against 1/4: p = 2 x C(4,4) C(4,1) / C(8,5) = 8/56 (the two tables as extreme).
+            p = script("plug_events.py", *dirs, *pooled, "--fisher", "a,b")
+            self.assertEqual(p.returncode, 0, p.stderr)
+            self.assertIn("| trap.theta=130 | 4/4 | 1/4 | 0.143 |", p.stdout)
+            self.assertAlmostEqual(plug_events.fisher_exact(6, 8, 3, 8), 0.31469, places=4)
+            self.assertEqual(plug_events.fisher_exact(3, 8, 3, 8), 1.0)
+            # The same seed in two pooled workdirs is one run counted twice: refused.
+            assert_refused(self, "seed 1 at trap.theta=130 is in two pooled workdirs", "plug_events.py",
+                           dirs[0], dirs[2], "--label", "a.d=x", "--label", "b.d=x")
+            assert_refused(self, "--label 'a.d': give DIR=NAME", "plug_events.py", dirs[0], "--label", "a.d")
+            assert_refused(self, "--fisher 'a': give two workdirs or labels", "plug_events.py", dirs[0],
+                           "--fisher", "a")
+            assert_refused(self, "--fisher: no point is in both a.d and c", "plug_events.py", dirs[0],
+                           "--fisher", "a.d,c")
+
+
 class OverlapTails(unittest.TestCase):
     def test_worst_sample_and_tail_fractions(self):
         with tempfile.TemporaryDirectory() as d:
