@@ -5,7 +5,7 @@
 # (i3)'s (thetac_eps0.7_19l.d), dt 0.01 s's are (h4)'s (thetac_eps0.7_dt001_19l.d); seeds 9-16
 # go into workdirs of their own, so that (i3)'s and (h4)'s tables keep their 8 seeds. (i3)'s
 # flags, 2700 s, on the a21c0cc build: BINARY=/tmp/abrods-a21c0cc/abrods. SETTINGS picks
-# the settings (default dt001 by default). ~1.3 core-hours (8 x ~200 s + 8 x ~400 s).
+# the settings (default dt001 by default). 0.56 core-hours as measured (125 s and 180 s per run).
 # Resumable; shard k holds seed k+9.
 source "$(dirname "$0")/common.sh"
 declare -A FLAGS=([default]="" [dt001]="--dt 0.01")
