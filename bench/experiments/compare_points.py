@@ -62,6 +62,17 @@ def runs_of(workdir, only, t0, t1, column, need=None, ignore=()):
     return out
 
 
+def z_of(d, se):
+    """d / se; with no spread at all (a continuation's shared start, read seed by seed) the
+    difference is exact, so 0 agrees (z 0) and anything else does not (z infinite); with one
+    seed (se nan) there is no z."""
+    if se > 0:
+        return d / se
+    if se == 0:
+        return math.copysign(math.inf, d) if d else 0.0
+    return math.nan
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -116,9 +127,7 @@ def main():
         else:
             d, se = m2 - m1, math.hypot(s1, s2)
             shown = f"{d:+.3f}"
-        # No spread at all (a continuation's shared start, read seed by seed): the
-        # difference is exact, so 0 agrees and anything else does not; one seed is nan.
-        z = d / se if se > 0 else (d and math.copysign(math.inf, d)) if se == 0 else math.nan
+        z = z_of(d, se)
         verdict = "undecided" if math.isnan(z) else ("yes" if abs(z) < 2 else "no")
         point = ", ".join(f"{k}={v}" for k, v in key)
         print(f"| {point} | {m1:.3f} ± {s1:.3f} ({len(ref[key])}) | {m2:.3f} ± {s2:.3f} "

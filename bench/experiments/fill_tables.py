@@ -45,16 +45,17 @@ OUTLINE = [f"{SW}/outline_bullet_19l.d", f"{SW}/outline_rounded_19l.d"]
 # (h4): one step up in each contact setting at (i3)'s all-or-nothing step, against (i3)'s runs.
 H4_DIRS = {"substeps48": f"{SW}/thetac_eps0.7_substeps48_19l.d", "dt001": f"{SW}/thetac_eps0.7_dt001_19l.d"}
 H4_THETAS = ["--only", "trap.theta=125,130,135"]
-# (h4) at 130 deg with seeds 9-16 in workdirs of their own, pooled with seeds 1-8 by label.
-H416 = {f"{SW}/thetac_eps0.7_19l.d": "default", f"{SW}/thetac_eps0.7_130_seeds9-16_default_19l.d": "default",
-        H4_DIRS["dt001"]: "dt001", f"{SW}/thetac_eps0.7_130_seeds9-16_dt001_19l.d": "dt001"}
-H416_ARGS = [*H416, "--only", "trap.theta=130",
-             *[x for d, name in H416.items() for x in ("--label", f"{os.path.basename(d)}={name}")]]
 # (k2): the outlines at (i2)'s epsilon = 0.7, beside the taper's (i2) runs there.
 K2_DIRS = [f"{SW}/outline_bullet_kick07_19l.d", f"{SW}/outline_rounded_kick07_19l.d"]
 K2_LABELS = ["--label", "kick_friction_strong_19l.d=taper", "--label", "outline_bullet_kick07_19l.d=bullet",
              "--label", "outline_rounded_kick07_19l.d=disc chain"]
 I3 = [f"{SW}/thetac_eps0.7_19l.d"]
+# (h4) at 130 deg with seeds 9-16 in workdirs of their own, pooled with seeds 1-8 by label.
+H416_EXTRA = {s: f"{SW}/thetac_eps0.7_130_seeds9-16_{s}_19l.d" for s in ("default", "dt001")}
+H416 = {I3[0]: "default", H416_EXTRA["default"]: "default",
+        H4_DIRS["dt001"]: "dt001", H416_EXTRA["dt001"]: "dt001"}
+H416_ARGS = [*H416, "--only", "trap.theta=130",
+             *[x for d, name in H416.items() for x in ("--label", f"{os.path.basename(d)}={name}")]]
 # (i3)'s epsilon = 0.7 window again at 8100 s (i3_thetac_epsilon.sh LONG=1): the same seeds, whose
 # first 2700 s are (i3)'s runs to the last digit; read with its own runs only, (i2)'s 2700 s
 # plateau below 115 deg being another run length.
@@ -343,7 +344,7 @@ def blocks(out):
         **({"H416TABLE": ([PY, f"{EXP}/plug_events.py", *H416_ARGS], False),
             "H416FTABLE": ([PY, f"{EXP}/plug_events.py", *H416_ARGS, "--fisher", "default,dt001"], False),
             "H416ETABLE": ([PY, f"{EXP}/summarize_points.py", *H416_ARGS, "--columns", "eta_mean,wall_s"], False)}
-           if all(whole(d) for d in list(H416)[1::2]) else dict.fromkeys(["H416TABLE", "H416FTABLE", "H416ETABLE"])),
+           if all(whole(d) for d in H416_EXTRA.values()) else dict.fromkeys(["H416TABLE", "H416FTABLE", "H416ETABLE"])),
         "H4STABLE": ([PY, f"{EXP}/stationarity.py", *h4.values(), "--out", f"{out}/thetac_eps07_h4_stationarity.csv",
                       "--by-point", f"{out}/thetac_eps07_h4_stationarity_points.csv"], True) if h4 else None,
         **{f"H4X{'S' if setting.startswith('substeps') else 'D'}TABLE":

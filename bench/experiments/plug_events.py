@@ -44,7 +44,7 @@ import os
 import sys
 
 from csv_out import write_rows
-from stationarity import only_values, params_of, point_kept, point_of
+from stationarity import only_values, params_of, point_kept, point_of, workdir_labels
 from summarize_points import stat
 
 
@@ -224,12 +224,7 @@ def main():
                     help="Fisher's exact test of the filled counts of workdirs (or labels) A and B")
     a = ap.parse_args()
     only = only_values(a.only, "plug_events")
-    labels = {}
-    for x in a.label:
-        d, sep, name = x.partition("=")
-        if not (sep and d and name):
-            sys.exit(f"plug_events: --label {x!r}: give DIR=NAME")
-        labels[os.path.basename(os.path.normpath(d))] = name
+    labels = workdir_labels(a.label, "plug_events")
     fisher = a.fisher.split(",") if a.fisher else None
     if fisher is not None and (len(fisher) != 2 or not all(fisher)):
         sys.exit(f"plug_events: --fisher {a.fisher!r}: give two workdirs or labels, A,B")

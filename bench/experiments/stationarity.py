@@ -87,6 +87,18 @@ def only_values(items, tool):
     return only
 
 
+def workdir_labels(items, tool):
+    """The --label DIR=NAME options (repeatable) as {DIR's base name: NAME}, as the tools name a
+    workdir by its base name; exits, naming the tool, on one that is not DIR=NAME."""
+    labels = {}
+    for item in items:
+        d, sep, name = item.partition("=")
+        if not (sep and d and name):
+            sys.exit(f"{tool}: --label {item!r}: give DIR=NAME")
+        labels[os.path.basename(os.path.normpath(d))] = name
+    return labels
+
+
 def point_of(path):
     """The parameters of the run at path (a time series), its seed left out."""
     p = params_of(path)

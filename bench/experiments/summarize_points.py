@@ -23,7 +23,7 @@ import os
 import sys
 from collections import defaultdict
 
-from stationarity import only_values, params_of, point_kept, run_summaries
+from stationarity import only_values, params_of, point_kept, run_summaries, workdir_labels
 
 
 def stat(xs):
@@ -44,7 +44,7 @@ def main():
     a = ap.parse_args()
     only = only_values(a.only, "summarize_points")
     cols = [c for c in a.columns.split(",") if c]
-    labels = dict(x.split("=", 1) for x in a.label)
+    labels = workdir_labels(a.label, "summarize_points")
     data = defaultdict(lambda: defaultdict(list))  # (workdir, other params) -> theta -> [row]
     for d in a.workdir:
         name = os.path.basename(os.path.normpath(d))
