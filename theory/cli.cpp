@@ -13,6 +13,11 @@ namespace abrods::theory {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Every scale is bounded on both sides by finite numbers far beyond any rod
+// or trap (1e-12 to 1e12 in cm, s, erg), so that its powers (v^2, theta^alpha,
+// t_end * points) stay finite doubles: a result is never inf or NaN.
+constexpr double kTiny = 1e-12;
+constexpr double kHuge = 1e12;
 
 Flag num(const std::string& name, const std::string& unit, const std::string& def, double lo,
          double hi, bool lo_open, bool hi_open, const std::string& help, bool allow_inf = false) {
@@ -29,31 +34,33 @@ Flag sw(const std::string& name, const std::string& help) {
 const std::vector<Flag>& all_flags() {
   static const std::vector<Flag> flags = {
       num("phi", "", "0.1", 0, 1, true, false, "bulk rod area fraction"),
-      num("v", "cm/s", "0.34", 0, kInf, true, true, "self-propulsion speed"),
-      num("tau", "s", "0.16", 0, kInf, true, true, "persistence (run) time"),
-      num("deff", "cm^2/s", "1e-3", 0, kInf, true, true, "escape diffusivity D_eff = M G"),
-      num("alpha", "", "2", 0, kInf, false, true,
+      num("v", "cm/s", "0.34", kTiny, kHuge, false, false, "self-propulsion speed"),
+      num("tau", "s", "0.16", kTiny, kHuge, false, false, "persistence (run) time"),
+      num("deff", "cm^2/s", "1e-3", kTiny, kHuge, false, false, "escape diffusivity D_eff = M G"),
+      num("alpha", "", "2", 0, 20, false, false,
           "wall-energy exponent: 2 with dislocations, 3 without (predict: both unless given)"),
-      num("w", "cm", "0.11", 0, kInf, true, true, "rod width"),
-      num("ell", "cm", "0.45", 0, kInf, true, true, "rod length (smectic layer spacing d)"),
-      num("arm", "cm", "10*ell", 0, kInf, true, false, "trap arm length L; inf = unbounded", true),
+      num("w", "cm", "0.11", kTiny, kHuge, false, false, "rod width"),
+      num("ell", "cm", "0.45", kTiny, kHuge, false, false, "rod length (smectic layer spacing d)"),
+      num("arm", "cm", "10*ell", kTiny, kInf, false, false, "trap arm length L; inf = unbounded",
+          true),
       num("theta", "deg", "100", 0, 180, true, false, "trap opening angle, in DEGREES"),
-      num("r0", "cm", "0.1", 0, kInf, false, true, "initial aggregate size r(0)"),
-      num("t-end", "s", "100", 0, kInf, true, true, "integration time"),
+      num("r0", "cm", "0.1", 0, kHuge, false, false, "initial aggregate size r(0)"),
+      num("t-end", "s", "100", 0, kHuge, true, false, "integration time"),
       num("points", "", "11", 2, 1e6, false, false, "number of output times (integer)"),
       num("tol", "", "1e-10", 1e-14, 1e-2, false, false, "relative tolerance of the ODE solver"),
       num("supply", "", "1.2", 0, kInf, true, false,
           "phi_r/F = total rod area / trap area; inf = unlimited", true),
-      num("supply-min", "", "1.01", 0, kInf, true, true, "smallest phi_r/F of the sweep"),
-      num("supply-max", "", "1000", 0, kInf, true, true, "largest phi_r/F of the sweep"),
-      num("radius", "cm", "1", 0, kInf, false, true, "aggregate size r"),
-      num("G", "erg", "1", 0, kInf, false, true, "wall-energy prefactor in E = G theta^alpha r/w"),
-      num("B", "erg/cm^2", "1", 0, kInf, true, true, "2D layer-compression modulus"),
-      num("K", "erg", "0.01", 0, kInf, true, true, "2D bend modulus"),
-      num("d", "cm", "ell", 0, kInf, true, true, "smectic layer spacing"),
-      num("mobility", "cm^2/(erg s)", "", 0, kInf, false, true,
+      num("supply-min", "", "1.01", 0, kHuge, true, false, "smallest phi_r/F of the sweep"),
+      num("supply-max", "", "1000", 0, kHuge, true, false, "largest phi_r/F of the sweep"),
+      num("radius", "cm", "1", 0, kHuge, false, false, "aggregate size r"),
+      num("G", "erg", "1", 0, kHuge, false, false,
+          "wall-energy prefactor in E = G theta^alpha r/w"),
+      num("B", "erg/cm^2", "1", kTiny, kHuge, false, false, "2D layer-compression modulus"),
+      num("K", "erg", "0.01", kTiny, kHuge, false, false, "2D bend modulus"),
+      num("d", "cm", "ell", kTiny, kHuge, false, false, "smectic layer spacing"),
+      num("mobility", "cm^2/(erg s)", "", 0, kHuge, false, false,
           "mobility M; if given, prints D_eff = M G"),
-      num("noise-coef", "", "1", 0, kInf, true, true,
+      num("noise-coef", "", "1", kTiny, kHuge, false, false,
           "fit, param=noise: D_r = coef * value^power (1/s)"),
       num("noise-power", "", "1", 0, 10, true, false, "fit, param=noise: see --noise-coef"),
       str("stepper", "rk8pd",
@@ -98,18 +105,25 @@ std::string range_text(const Flag& f) {
 
 double parse_number(const Flag& f, const std::string& text) {
   const std::string where = "--" + f.name + ": ";
+  const std::string shown = text.size() > 80 ? text.substr(0, 80) + "..." : text;
+  const bool inf_word = text == "inf" || text == "infinity";
   errno = 0;
   char* end = nullptr;
-  const double x = std::strtod(text.c_str(), &end);
-  if (text.empty() || end == text.c_str() || *end != '\0' || std::isnan(x) ||
-      (std::isinf(x) && !f.allow_inf) || errno == ERANGE)
-    throw UsageError(where + "'" + text + "' is not a number; valid range " + range_text(f));
+  const double x = inf_word ? kInf : std::strtod(text.c_str(), &end);
+  // Decimal only: strtod alone would take hex ("0x1p-2"), "nan" and leading blanks.
+  const bool decimal =
+      !text.empty() && text.find_first_not_of("0123456789+-.eE") == std::string::npos;
+  if ((!inf_word && (!decimal || end == text.c_str() || *end != '\0')) ||
+      (std::isinf(x) && !f.allow_inf))
+    throw UsageError(where + "'" + shown + "' is not a number; valid range " + range_text(f));
+  if (errno == ERANGE)
+    throw UsageError(where + shown + " is out of range; valid range " + range_text(f));
   const bool ok_lo = f.lo_open ? x > f.lo : x >= f.lo;
   const bool ok_hi = f.hi_open ? x < f.hi : x <= f.hi;
   if (!ok_lo || !ok_hi)
-    throw UsageError(where + text + " is out of range; valid range " + range_text(f));
+    throw UsageError(where + shown + " is out of range; valid range " + range_text(f));
   if (f.name == "points" && x != std::floor(x))
-    throw UsageError(where + "'" + text + "' is not an integer; valid range " + range_text(f));
+    throw UsageError(where + "'" + shown + "' is not an integer; valid range " + range_text(f));
   return x;
 }
 

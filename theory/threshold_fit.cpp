@@ -94,6 +94,10 @@ ThresholdData read_thresholds(std::istream& in) {
     ++n;
     if (line.find_first_not_of(" \r") == std::string::npos) continue;
     const auto cells = split_csv_cells(line);
+    const std::string where = "line " + std::to_string(n) + ": ";
+    if (cells.size() != header.size())
+      throw std::runtime_error(where + std::to_string(cells.size()) +
+                               " fields, but the header has " + std::to_string(header.size()));
     auto cell = [&cells](int j) { return (j >= 0 && j < (int)cells.size()) ? cells[j] : ""; };
     const SweepParam sp = param_from(cell(c_param), n);
     if (d.param_name.empty()) d.param = sp;
@@ -110,13 +114,26 @@ ThresholdData read_thresholds(std::istream& in) {
       *dst = x;
     }
     if (!to_number(cell(c_value), pt.value))
-      throw std::runtime_error("line " + std::to_string(n) + ": value is not a number");
-    if (!to_number(cell(c_th), pt.thetac_deg)) {
+      throw std::runtime_error(where + "value '" + cell(c_value) + "' is not a number");
+    // An empty threshold is a point with none measured (none in range); any
+    // other text is a slip to name, not a row to drop.
+    if (cell(c_th).empty()) {
       ++d.skipped;
       continue;
     }
-    double lo, hi;
-    if (to_number(cell(c_lo), lo) && to_number(cell(c_hi), hi) && hi > lo) {
+    if (!to_number(cell(c_th), pt.thetac_deg))
+      throw std::runtime_error(where + "thetac_deg '" + cell(c_th) + "' is not a number");
+    double lo = 0, hi = 0;
+    const bool has_lo = !cell(c_lo).empty(), has_hi = !cell(c_hi).empty();
+    if (has_lo && !to_number(cell(c_lo), lo))
+      throw std::runtime_error(where + "thetac_lo_deg '" + cell(c_lo) + "' is not a number");
+    if (has_hi && !to_number(cell(c_hi), hi))
+      throw std::runtime_error(where + "thetac_hi_deg '" + cell(c_hi) + "' is not a number");
+    if (has_lo && has_hi && !(hi > lo))
+      throw std::runtime_error(where + "thetac_lo_deg " + cell(c_lo) +
+                               " is not below thetac_hi_deg " + cell(c_hi) +
+                               ": an interval's bounds go low, then high");
+    if (has_lo && has_hi) {
       pt.sigma_deg = 0.5 * (hi - lo);
       const bool inside = lo < pt.thetac_deg && pt.thetac_deg < hi;
       pt.sigma_lo_deg = inside ? pt.thetac_deg - lo : pt.sigma_deg;

@@ -46,7 +46,7 @@ TEST(Cli, NumbersAndRanges) {
     FAIL();
   } catch (const UsageError& e) {
     EXPECT_NE(std::string(e.what()).find("--tau"), std::string::npos);
-    EXPECT_NE(std::string(e.what()).find("(0, inf) s"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("[1e-12, 1e+12] s"), std::string::npos);
   }
 }
 
