@@ -70,11 +70,18 @@ int Integrator::split(const Sim& sim, const Rods& rods) const {
   return std::max(1, int(parts));
 }
 
-void Integrator::apply(const Sim& sim, const Rods& rods, Engine& engine, int part,
-                       int split) const {
+void Integrator::apply(const Sim& sim, const Rods& rods, Engine& engine, int part, int split) {
+  // Every part drives along the axis the rod had at the step's start, as an
+  // unsplit step does: along the axis of each part, a free rod would follow
+  // a smoother path than the scheme whose statistics are exact (its MSD
+  // ~0.2 % high where steps split in two or three).
+  if (split > 1 && part == 0) {
+    start_axis_.resize(rods.size());
+    for (size_t i = 0; i < rods.size(); ++i) start_axis_[i] = rods.axis(i);
+  }
   for (size_t i = 0; i < rods.size(); ++i) {
     const RodPush& p = rods.push[i];
-    const Vec2d v = p.axial * rods.axis(i) + p.velocity;
+    const Vec2d v = p.axial * (split > 1 ? start_axis_[i] : rods.axis(i)) + p.velocity;
     const int rod = int(i);
     if (inertial_) {
       if (v.x != 0.0 || v.y != 0.0 || p.turn != 0.0)

@@ -22,8 +22,8 @@
 // near. With a sweep limit s, a step whose largest solver turn sweeps
 // |da| r > s (r the rod's reach) is run as k = ceil(|da| r / s) parts of
 // dt/k, each given the same request: the same angular velocity da / dt and
-// the axial speed along the rod's current axis (overdamped), or 1/k of the
-// impulses (inertial). The noise is drawn once per step: an overdamped rod
+// the axial speed along the rod's axis at the start of the step (overdamped),
+// or 1/k of the impulses along it (inertial). The noise is drawn once per step: an overdamped rod
 // that touches nothing turns by exactly da either way, and an inertial one
 // receives the same impulse spread over the step. Rods
 // that touch nothing (rods-collide false, no trap, no walls) are never split.
@@ -45,9 +45,10 @@ class Integrator {
   // and exceeded).
   int split(const Sim& sim, const Rods& rods) const;
   // Hands this step's requests to the engine, for part `part` of `split`.
-  void apply(const Sim& sim, const Rods& rods, Engine& engine, int part = 0, int split = 1) const;
+  void apply(const Sim& sim, const Rods& rods, Engine& engine, int part = 0, int split = 1);
 
  private:
+  std::vector<Vec2d> start_axis_;  // each rod's axis at the start of a split step
   bool inertial_;
   double gamma_;
   double dt_;

@@ -149,3 +149,46 @@ TEST(Inertial, FreeRodRelaxesToItsSpeedAndDiffusesInAngle) {
   // stationary variance by O(dt / tau_m) = 2 %: allowed for on top of 4 SE.
   EXPECT_NEAR(c.mean, exact, 4.0 * c.se + 0.02 * exact);
 }
+
+// Where engine.turn-sweep splits steps (walls make contacts possible; fast
+// turns of 0.3-0.8 rad sweep past 0.07 cm), a free rod still follows the
+// scheme whose MSD msd_euler gives exactly: every part drives along the axis
+// the rod had at the step's start. Driving along each part's own axis gave
+// an MSD 1.7 % low at one step and 1 % high at five (23 and 5 SE off).
+// Rods within 1 cm of a wall at the start are left out (they may touch it).
+TEST(ActiveBrownian, SplitStepsKeepTheSchemesExactMsd) {
+  const double tau = 0.25, dt = 0.02, v = 0.34;
+  auto sc =
+      scene_from({"--trap.enabled", "false", "--box.type", "square", "--box.side", "60", "--count",
+                  "3000", "--tau", "0.25", "--dt", "0.02", "--contact.rods-collide", "false",
+                  "--placement", "overlapping", "--seed", "5"});
+  Sim sim(sc);
+  const size_t n = sim.rods().size();
+  std::vector<abrods::Vec2d> r0;
+  for (size_t i = 0; i < n; ++i) r0.push_back(sim.unwrapped_position(int(i)));
+  const abrods::Vec2d lo = sim.box().lo(), size = sim.box().size();
+  const double margin = abrods::units::to_internal(1.0);
+  std::vector<size_t> inner;
+  for (size_t i = 0; i < n; ++i)
+    if (r0[i].x > lo.x + margin && r0[i].x < lo.x + size.x - margin && r0[i].y > lo.y + margin &&
+        r0[i].y < lo.y + size.y - margin)
+      inner.push_back(i);
+  ASSERT_GT(inner.size(), n * 9 / 10);
+  int done = 0;
+  for (int lag : {1, 2, 5, 10, 20}) {
+    sim.run_for((lag - done) * dt);
+    done = lag;
+    std::vector<double> sq;
+    for (size_t i : inner) {
+      const abrods::Vec2d p = sim.unwrapped_position(int(i));
+      const double dx = abrods::units::to_cm(p.x - r0[i].x),
+                   dy = abrods::units::to_cm(p.y - r0[i].y);
+      sq.push_back(dx * dx + dy * dy);
+    }
+    const Moments m = moments(sq);
+    const double exact = msd_euler(lag, dt, v, tau, 0.0);
+    // 1e-4: Box2D's float positions (a step of 0.07 mm at 30 cm from the origin).
+    EXPECT_NEAR(m.mean, exact, 4.0 * m.se + 1e-4 * exact) << "MSD after " << lag << " steps";
+  }
+  EXPECT_GE(sim.largest_split(), 2) << "no step was split: the test tests nothing";
+}
