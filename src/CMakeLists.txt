@@ -1,6 +1,7 @@
 find_package(Threads REQUIRED)
 find_package(Boost REQUIRED COMPONENTS program_options)
 find_package(GSL REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
@@ -15,6 +16,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 
 add_library(abrods_core STATIC
   atomic_file.cpp
+  output_path.cpp
   box/circular_cell.cpp
   box/periodic.cpp
   box/registry.cpp
@@ -60,7 +62,7 @@ add_library(abrods_core STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
 target_include_directories(abrods_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 # Box2D is private to the engine (engine/*.cpp): no other file includes it.
-target_link_libraries(abrods_core PUBLIC Boost::program_options GSL::gsl PkgConfig::CAIRO Threads::Threads
+target_link_libraries(abrods_core PUBLIC Boost::program_options GSL::gsl ZLIB::ZLIB PkgConfig::CAIRO Threads::Threads
                       PRIVATE box2d::box2d gsd)
 set_source_files_properties(engine/box2d_engine.cpp PROPERTIES
                             COMPILE_DEFINITIONS ABRODS_BOX2D_SIMD="${ABRODS_BOX2D_SIMD}")

@@ -5,11 +5,13 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "output_path.h"
+
 namespace abrods {
 
-AtomicFile::AtomicFile(const std::string& path)
-    : path_(path), tmp_(path + ".tmp." + std::to_string(::getpid())) {
-  out_.open(tmp_, std::ios::out | std::ios::trunc);
+AtomicFile::AtomicFile(const std::string& path) : path_(path), target_(output_target(path)) {
+  if (!written_in_place(target_)) tmp_ = target_ + ".tmp." + std::to_string(::getpid());
+  out_.open(tmp_.empty() ? target_ : tmp_, std::ios::out | std::ios::trunc);
   if (!out_) throw std::runtime_error(path_ + ": cannot write (does its directory exist?)");
   out_.precision(9);
 }
@@ -17,7 +19,7 @@ AtomicFile::AtomicFile(const std::string& path)
 AtomicFile::~AtomicFile() {
   if (!committed_) {
     out_.close();
-    std::remove(tmp_.c_str());
+    if (!tmp_.empty()) std::remove(tmp_.c_str());
   }
 }
 
@@ -25,8 +27,8 @@ void AtomicFile::commit() {
   out_.flush();
   const bool ok = bool(out_);
   out_.close();
-  if (!ok || std::rename(tmp_.c_str(), path_.c_str()) != 0) {
-    std::remove(tmp_.c_str());
+  if (!ok || (!tmp_.empty() && std::rename(tmp_.c_str(), target_.c_str()) != 0)) {
+    if (!tmp_.empty()) std::remove(tmp_.c_str());
     throw std::runtime_error(path_ + ": writing failed (disk full or not writable?)");
   }
   committed_ = true;

@@ -19,6 +19,7 @@ void on_signal(int) { g_stop = 1; }
 
 struct Interrupted {
   std::string checkpoint;
+  std::vector<std::string> kept;  // files written all the same (PNG frames)
 };
 
 void report_progress(const abrods::Sim& sim, double duration, double wall) {
@@ -55,6 +56,9 @@ int main(int argc, char** argv) {
                 << n.wall_beads << " frozen wall beads\n";
       return 0;
     }
+    std::string note;
+    abrods::steps_in("--duration", scene->duration, scene->dt, note);
+    if (!note.empty()) std::cerr << "abrods: " << note << "\n";
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     abrods::Sim sim(*scene);
@@ -72,8 +76,8 @@ int main(int argc, char** argv) {
     for (long k = 0; k < total; ++k) {
       sim.step();
       if (g_stop) {
-        sim.interrupt();
-        throw Interrupted{scene->output.checkpoint};
+        auto kept = sim.interrupt();
+        throw Interrupted{scene->output.checkpoint, std::move(kept)};
       }
       if (progress && (k & 63) == 0 && wall() > next_report) {
         report_progress(sim, scene->duration, wall());
@@ -91,11 +95,16 @@ int main(int argc, char** argv) {
     std::cerr << "abrods: " << e.what() << "\n";
     return 2;
   } catch (const Interrupted& i) {
+    std::cerr << "\nabrods: interrupted; ";
     if (i.checkpoint.empty())
-      std::cerr << "\nabrods: interrupted; no output files were written\n";
+      std::cerr << "no checkpoint";
     else
-      std::cerr << "\nabrods: interrupted; wrote the checkpoint " << i.checkpoint
-                << " (abrods --resume " << i.checkpoint << " continues the run)\n";
+      std::cerr << "wrote the checkpoint " << i.checkpoint << " (abrods --resume " << i.checkpoint
+                << " continues the run)";
+    if (!i.kept.empty())
+      std::cerr << "; kept the " << i.kept.size() << " PNG frames written (" << i.kept.front()
+                << (i.kept.size() > 1 ? " to " + i.kept.back() : "") << ")";
+    std::cerr << "; no other output files were written\n";
     return 130;
   } catch (const std::exception& e) {
     std::cerr << "abrods: " << e.what() << "\n";

@@ -60,6 +60,11 @@ void Recorder::sample(const Sim& sim) {
   rows_.push_back(std::move(row));
 }
 
+void Recorder::outputs(const Scene& sc, std::vector<OutputTarget>& out) const {
+  out.push_back({"output.timeseries", sc.output.timeseries});
+  out.push_back({"output.summary", sc.output.summary});
+}
+
 void Recorder::finish(const Sim& sim) {
   const OutputDef& o = sim.scene().output;
   if (!o.timeseries.empty()) write_csv(o.timeseries);

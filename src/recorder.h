@@ -31,6 +31,7 @@ class Recorder : public Observer {
   bool due(long step) const override { return every_ > 0 && step % every_ == 0; }
   void observe(const Sim& sim) override { sample(sim); }
   void finish(const Sim& sim) override;
+  void outputs(const Scene& sc, std::vector<OutputTarget>& out) const override;
   void save(CheckpointOut& out) const override;
   void load(CheckpointIn& in) override;
 

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <boost/program_options/parsers.hpp>
 #include <boost/version.hpp>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -42,20 +43,33 @@ std::vector<std::string> split_names(const std::string& s) {
   while (std::getline(ss, item, ',')) {
     const auto b = item.find_first_not_of(" \t");
     const auto e = item.find_last_not_of(" \t");
-    if (b == std::string::npos) continue;
-    out.push_back(item.substr(b, e - b + 1));
+    out.push_back(b == std::string::npos ? std::string() : item.substr(b, e - b + 1));
   }
+  // "A," names an empty species after A: getline drops it, check_species_name refuses it.
+  if (!s.empty() && s.back() == ',') out.emplace_back();
   return out;
 }
 
 void read_ini(const std::string& ini, const std::string& source, std::vector<Entry>& out) {
-  std::istringstream in(ini);
+  // A byte-order mark (editors on Windows write one) is not part of the first key.
+  const std::string bom = "\xEF\xBB\xBF";
+  std::istringstream in(ini.compare(0, bom.size(), bom) == 0 ? ini.substr(bom.size()) : ini);
+  const size_t first = out.size();
   try {
     const po::options_description none;
     for (const auto& o : po::parse_config_file(in, none, true).options)
       out.push_back({o.string_key, o.value.empty() ? "" : o.value[0], &source, false});
   } catch (const po::error& e) {
-    scene_fail(source + ": " + e.what());
+    scene_fail(source + ": " + shown_value(e.what()));
+  }
+  // A key given twice in one file is a slip, not an override.
+  std::map<std::string, const Entry*> seen;
+  for (size_t i = first; i < out.size(); ++i) {
+    const auto [it, fresh] = seen.emplace(out[i].key, &out[i]);
+    if (!fresh)
+      scene_fail(source + ": key '" + shown_value(out[i].key) +
+                 "' is given twice (= " + shown_value(it->second->value) +
+                 " and = " + shown_value(out[i].value) + "); give it once");
   }
 }
 
@@ -117,8 +131,11 @@ void apply_level(Target& target, const std::vector<KeyGroup>& groups, const Leve
 }
 
 void check_species_name(const std::string& n) {
-  if (n.empty() || n.find_first_of(".= []") != std::string::npos)
-    scene_fail("--species: '" + n + "' is not a valid species name (letters, digits, - or _)");
+  if (n.empty())
+    scene_fail("--species: an empty species name (a stray comma?): give names such as A,B");
+  if (n.find_first_of(".= []") != std::string::npos)
+    scene_fail("--species: '" + shown_value(n) +
+               "' is not a valid species name (letters, digits, - or _)");
   for (const auto& g : scene_key_groups())
     for (const auto& k : g.keys)
       if (k.name().compare(0, n.size() + 1, n + ".") == 0)
@@ -171,11 +188,25 @@ SpeciesDef species_defaults(const std::string& name) {
 }
 
 std::string read_scene_file(const std::string& path) {
+  // A scene is a few hundred bytes; far larger is not a scene (and a
+  // million repeated lines would be read into memory before any check).
+  constexpr std::uintmax_t kLargest = 1 << 20;
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status))
+    scene_fail("--config " + path + ": cannot open the scene file (no such file)");
+  if (std::filesystem::is_directory(status))
+    scene_fail("--config " + path + ": is a directory, not a scene file");
+  if (std::filesystem::is_regular_file(status) && std::filesystem::file_size(path, ec) > kLargest)
+    scene_fail("--config " + path + ": over 1 MiB, which no scene file is");
   std::ifstream f(path);
   if (!f) scene_fail("--config " + path + ": cannot open the scene file");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
+  std::string text(kLargest + 1, '\0');
+  f.read(text.data(), std::streamsize(text.size()));
+  text.resize(size_t(f.gcount()));
+  if (text.size() > kLargest)
+    scene_fail("--config " + path + ": over 1 MiB, which no scene file is");
+  return text;
 }
 
 Scene build_scene(const std::string& ini, const std::string& source,
@@ -210,9 +241,11 @@ Scene build_scene(const std::string& ini, const std::string& source,
                find_species_key(e.key.substr(dot + 1))) {
       species_own[e.key.substr(0, dot)][e.key.substr(dot + 1)].push_back(&e);
     } else if (e.cli) {
-      scene_fail(*e.source + ": unrecognised key --" + e.key + " (abrods --help lists the keys)");
+      scene_fail(*e.source + ": unrecognised key --" + shown_value(e.key) +
+                 " (abrods --help lists the keys)");
     } else {
-      scene_fail(*e.source + ": unrecognised key '" + e.key + "' (abrods --help lists the keys)");
+      scene_fail(*e.source + ": unrecognised key '" + shown_value(e.key) +
+                 "' (abrods --help lists the keys)");
     }
   }
 
@@ -299,8 +332,18 @@ Scene resume_scene(const std::string& checkpoint, const std::vector<KeySetting>&
     if (s.key != "duration" && s.key != "threads" && s.key.compare(0, 7, "output.") != 0)
       scene_fail("--resume " + checkpoint + ": --" + s.key +
                  " would change the run; only --duration, --threads and --output.* may be given");
-  std::ifstream file;
-  CheckpointScene c = read_checkpoint_scene(checkpoint, file);
+  CheckpointScene c = read_checkpoint_scene(checkpoint);
+  // The checkpoint path recorded in the file is where the run that made it
+  // wrote: a resumed run (perhaps of a copy) writes checkpoints only where its
+  // own command line says, at the recorded interval unless it gives another.
+  const auto given = [&](const char* key) {
+    return std::any_of(settings.begin(), settings.end(),
+                       [key](const KeySetting& s) { return s.key == key; });
+  };
+  if (given("output.checkpoint-every") && !given("output.checkpoint"))
+    scene_fail("--resume " + checkpoint +
+               ": --output.checkpoint-every needs --output.checkpoint FILE (a resumed run writes "
+               "checkpoints only where its own command line says)");
   for (const LateKey& k : kLateKeys) {
     if (records_key(c.settings, k.key)) continue;
     // Made before the key: continue the run as it began.
@@ -324,15 +367,18 @@ Scene resume_scene(const std::string& checkpoint, const std::vector<KeySetting>&
         << made << ", and a resumed run keeps its time series' columns and what they count";
     scene_fail(msg.str());
   }
+  if (!given("output.checkpoint")) {
+    sc.output.checkpoint.clear();
+    sc.output.checkpoint_every = 0.0;
+  }
   sc.resume = checkpoint;
   return sc;
 }
 
 std::optional<Scene> parse_scene(int argc, const char* const argv[]) {
   std::vector<KeySetting> settings;
-  std::optional<std::string> config, lammps, resume;
+  std::optional<std::string> config, lammps, resume, format;
   bool quiet = false, list = false, print = false;
-  std::string format = "text";
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "-h" || a == "--help") {
@@ -357,7 +403,8 @@ std::optional<Scene> parse_scene(int argc, const char* const argv[]) {
     }
     if (a == "-c") a = "--config";
     if (a.compare(0, 2, "--") != 0 || a.size() == 2)
-      scene_fail("command line: unexpected argument '" + a + "' (keys are given as --key value)");
+      scene_fail("command line: unexpected argument '" + shown_value(a) +
+                 "' (keys are given as --key value)");
     std::string key = a.substr(2), value;
     const auto eq = key.find('=');
     if (eq != std::string::npos) {
@@ -368,26 +415,40 @@ std::optional<Scene> parse_scene(int argc, const char* const argv[]) {
     } else {
       scene_fail("command line: --" + key + " needs a value");
     }
-    if (key == "config")
-      config = value;
-    else if (key == "resume")
-      resume = value;
-    else if (key == "export-lammps")
-      lammps = value;
-    else if (key == "format")
-      format = value;
-    else
+    auto once = [&](std::optional<std::string>& slot) {
+      if (slot)
+        scene_fail("command line: --" + key + " is given twice (" + shown_value(*slot) + " and " +
+                   shown_value(value) + "); give it once");
+      slot = value;
+    };
+    if (key == "config") {
+      once(config);
+    } else if (key == "resume") {
+      once(resume);
+    } else if (key == "export-lammps") {
+      once(lammps);
+    } else if (key == "format") {
+      once(format);
+    } else {
+      for (const auto& s : settings)
+        if (s.key == key)
+          scene_fail("command line: --" + shown_value(key) + " is given twice (" +
+                     shown_value(s.value) + " and " + shown_value(value) + "); give it once");
       settings.push_back({key, value});
+    }
   }
+  if (format && !list)
+    scene_fail("--format " + shown_value(*format) + ": goes with --list-keys only");
   if (list) {
-    if (format == "json")
+    const std::string f = format.value_or("text");
+    if (f == "json")
       print_keys_json(std::cout);
-    else if (format == "markdown")
+    else if (f == "markdown")
       print_keys_markdown(std::cout);
-    else if (format == "text")
+    else if (f == "text")
       print_key_help(std::cout);
     else
-      scene_fail("--format = '" + format + "' is not a choice: use text | json | markdown");
+      scene_fail("--format = '" + shown_value(f) + "' is not a choice: use text | json | markdown");
     return std::nullopt;
   }
   Scene sc;

@@ -11,6 +11,7 @@
 #include "keys/catalog.h"
 #include "observables/checkpoint.h"
 #include "observables/observer.h"
+#include "output_path.h"
 #include "placement.h"
 #include "spatial_order.h"
 #include "units.h"
@@ -25,21 +26,45 @@ KeyGroup run_keys() {
           .above(0.0)
           .at_most(0.1)
           .to(&Scene::dt),
-      Key::number("duration", "s", "300", "simulated time").range(0.0, 1e7).to(&Scene::duration),
+      Key::number("duration", "s", "300",
+                  "simulated time, rounded to whole steps of dt (with a note when that changes "
+                  "it)")
+          .range(0.0, 1e7)
+          .to(&Scene::duration),
       Key::integer("seed", "", "1", "random seed; the same seed and keys give the same run")
           .range(0.0, 1.8446744073709552e19)
           .to(&Scene::seed),
   };
   g.check = [](const Scene& sc) {
-    // A run of more steps than this would not end in any reasonable time.
-    if (sc.duration / sc.dt > 1e9) {
-      std::ostringstream os;
-      os << "--duration " << sc.duration << " s at --dt " << sc.dt << " s is "
-         << sc.duration / sc.dt << " steps, more than 1e9: use a larger dt or a shorter duration";
-      scene_fail(os.str());
-    }
+    std::string note;
+    steps_in("--duration", sc.duration, sc.dt, note);
   };
   return g;
+}
+
+long steps_in(const std::string& what, double seconds, double dt, std::string& note) {
+  std::ostringstream os;
+  os << what << " = " << number_text(seconds) << " s ";
+  if (!std::isfinite(seconds) || seconds < 0.0) {
+    os << "is out of range: a finite time >= 0";
+    scene_fail(os.str());
+  }
+  const double n = seconds / dt;
+  if (n > kMostSteps) {
+    os << "at --dt " << number_text(dt) << " s is " << number_text(n)
+       << " steps, more than 1e9: use a larger dt or a shorter time";
+    scene_fail(os.str());
+  }
+  const double whole = std::round(n);
+  note.clear();
+  // Decimal times are rarely exact multiples in binary (2700 / 0.02 is
+  // 135000.00000000003): a part in 1e9 of a step is rounding, not a request.
+  if (std::fabs(n - whole) > 1e-9 * std::max(1.0, whole)) {
+    os << "is " << number_text(n) << " steps of --dt " << number_text(dt) << " s: simulating "
+       << number_text(whole) << " steps, " << number_text(whole * dt) << " s";
+    note = os.str();
+  }
+  return long(whole);
 }
 
 bool TrapGeometry::contains(Vec2d p) const {
@@ -83,11 +108,12 @@ Sim::Sim(const Scene& scene)
   observers_ = make_observers(scene_);
   for (auto& o : observers_)
     if (auto* r = dynamic_cast<Recorder*>(o.get())) recorder_ = r;
-  std::ifstream resume;
+  check_outputs();
   if (!scene_.resume.empty()) {
-    read_checkpoint_scene(scene_.resume, resume);  // the scene was read from it already
-    CheckpointIn in(resume, scene_.resume);
+    const CheckpointScene c = read_checkpoint_scene(scene_.resume);  // its scene was read already
+    CheckpointIn in(*c.state, scene_.resume);
     load_state(in);  // rods, then the effects' and observers' state
+    if (c.layout) in.expect_end(*c.layout);
   } else {
     new_engine();
     place_rods(*this);
@@ -101,6 +127,15 @@ Sim::Sim(const Scene& scene)
     if (e->acts_before_step()) before_.push_back(e.get());
     if (e->acts_after_step()) after_.push_back(e.get());
   }
+}
+
+void Sim::check_outputs() const {
+  std::vector<OutputTarget> outputs;
+  for (const auto& o : observers_) o->outputs(scene_, outputs);
+  std::vector<InputPath> inputs = {{"resume", scene_.resume},
+                                   {"placement-file", scene_.placement_file}};
+  if (scene_.source != "<built-in default>") inputs.push_back({"config", scene_.source});
+  check_output_paths(outputs, inputs);
 }
 
 void Sim::new_engine() {
@@ -212,8 +247,10 @@ EngineDef Sim::engine_def() const {
   d.push_speed = scene_.contact.push_speed > 0.0 ? units::to_internal(scene_.contact.push_speed)
                                                  : std::max(units::to_internal(2.0), 3.0 * fastest);
   d.length_units = scene_.length_units;
-  d.threads =
-      scene_.threads > 0 ? scene_.threads : std::max(1, int(std::thread::hardware_concurrency()));
+  // Box2D keeps at most B2_MAX_WORKERS (64) workers' contexts.
+  d.threads = scene_.threads > 0
+                  ? scene_.threads
+                  : std::clamp(int(std::thread::hardware_concurrency()), 1, kMostThreads);
   d.continuous = scene_.continuous;
   d.rods_collide = scene_.contact.rods_collide;
   d.momentum_time = scene_.dynamics == "inertial" ? scene_.momentum_time : 0.0;
@@ -254,7 +291,9 @@ void Sim::build_species() {
       for (const auto& r : scene_.initial_rods) s.count += r.species == int(species_.size());
     } else if (def.count) {
       s.count = *def.count;
-    } else if (def.fill || trap_) {
+    } else if (def.fill || (trap_ && !def.area_fraction)) {
+      // Given an area fraction, a scene with a trap takes it (count, fill and
+      // area-fraction are one choice: the one given is the one that runs).
       if (!trap_)
         throw SceneError("--" + def.name + ".fill needs a trap: give --trap.theta, or use --" +
                          def.name + ".count");
@@ -324,12 +363,16 @@ void Sim::finish() {
   for (auto& o : observers_) o->finish(*this);
 }
 
-void Sim::interrupt() {
-  for (auto& o : observers_) o->interrupted(*this);
+std::vector<std::string> Sim::interrupt() {
+  std::vector<std::string> kept;
+  for (auto& o : observers_)
+    for (auto& f : o->interrupted(*this)) kept.push_back(std::move(f));
+  return kept;
 }
 
 void Sim::run_for(double seconds) {
-  const long n = std::lround(seconds / scene_.dt);
+  std::string note;
+  const long n = steps_in("run_for", seconds, scene_.dt, note);
   for (long k = 0; k < n; ++k) step();
 }
 

@@ -30,6 +30,18 @@ class Observer;
 class CheckpointOut;
 class CheckpointIn;
 
+// Box2D keeps at most B2_MAX_WORKERS (64) workers' contexts.
+inline constexpr int kMostThreads = 64;
+// More steps than this would not end in any reasonable time.
+inline constexpr double kMostSteps = 1e9;
+
+// The number of dt steps in `seconds`, which must be finite, >= 0 and at
+// most kMostSteps steps (SceneError otherwise). A time that is not a whole
+// number of steps is rounded to the nearest, and `note` says so ("" when
+// whole): 1.011 s at dt 0.02 s runs 51 steps, 1.02 s, and the run says it.
+// `what` names the input in messages ("--duration", "run: seconds").
+long steps_in(const std::string& what, double seconds, double dt, std::string& note);
+
 struct Species {
   SpeciesDef def;
   RodShape shape;
@@ -70,7 +82,8 @@ class Sim {
   // End of run: the observers write and commit their files.
   void finish();
   // Stopped by a signal: observers write what they still may (a checkpoint).
-  void interrupt();
+  // Returns the files that stay written all the same (PNG frames).
+  std::vector<std::string> interrupt();
   // The time series (always kept; observables/registry.cpp).
   const Recorder& recorder() const { return *recorder_; }
 
@@ -130,6 +143,9 @@ class Sim {
   void set_poses(const std::vector<Vec2d>& position, const std::vector<double>& angle);
 
  private:
+  // Before any work: every output can be written, none is an input
+  // (output_path.h).
+  void check_outputs() const;
   void build_species();
   EngineDef engine_def() const;
   void load_state(CheckpointIn& in);

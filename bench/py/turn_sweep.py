@@ -37,8 +37,10 @@ def one(ctx, scene, sweep):
     flags, duration = SCENES[scene]
     if ctx.quick:
         duration = 0.4
-        flags = flags + (["--count", "40", "--box.side", "3"] if scene == "dense" else
-                         ["--trap.arm", "2", "--box.side", "4"])
+        # A flag may be given once: the small scene's values replace the full one's.
+        small = {"--count": "40", "--box.side": "3"} if scene == "dense" else {"--trap.arm": "2", "--box.side": "4"}
+        flags = [small.get(flags[i - 1], f) if i % 2 else f for i, f in enumerate(flags)]
+        flags += [x for k, v in small.items() if k not in flags for x in (k, v)]
     limit, _, part = sweep.partition(" p")
     if part:
         flags = flags + ["--engine.part-substeps", part]

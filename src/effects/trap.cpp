@@ -4,6 +4,7 @@
 // A_t = L^2 sin(theta) / 2. The trap sits at the centre of the box with its
 // opening toward +x. The inner faces of the arms lie exactly on the triangle's
 // sides, so a rod against an arm is inside the region.
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -102,6 +103,21 @@ KeyGroup trap_keys() {
       scene_fail("--trap.thickness = " + number_text(sc.trap.thickness) +
                  " is out of range: 0.02 cm up to the arm length (" + number_text(sc.trap.arm) +
                  " cm)");
+    if (!sc.trap.enabled) return;
+    // The joint behind the apex is a triangle of height t sin(theta/2); Box2D
+    // drops a hull point within 2 linear slops (0.005 length units each) of a
+    // line, so a thinner one cannot be built. 2.5 slops keeps a margin.
+    const double slop_cm = units::to_cm(0.005 * sc.length_units);
+    const double smallest =
+        2.0 * std::asin(std::min(1.0, 2.5 * slop_cm / sc.trap.thickness)) * 180.0 / units::kPi;
+    if (sc.trap.theta_deg < smallest) {
+      std::ostringstream os;
+      os << "--trap.theta = " << number_text(sc.trap.theta_deg)
+         << " is out of range: " << number_text(std::ceil(smallest * 100.0) / 100.0)
+         << " <= theta < 180 degrees at --trap.thickness " << number_text(sc.trap.thickness)
+         << " cm (the arms' joint behind the apex would be thinner than Box2D resolves)";
+      scene_fail(os.str());
+    }
   };
   return g;
 }

@@ -17,8 +17,8 @@ KeyGroup engine_keys() {
                    "worker threads for Box2D's step; results are the same for any count "
                    "(1: two were slower than one on the 2-core test machine, "
                    "docs/performance.md (d))")
-          .range(0, 256)
-          .note("0 = the machine's cores")
+          .range(0, 64)  // Box2D's B2_MAX_WORKERS
+          .note("0 = the machine's cores, at most 64")
           .to(&Scene::threads),
       Key::number(
           "engine.length-units", "per mm", "10",

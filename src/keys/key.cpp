@@ -10,6 +10,12 @@ namespace abrods {
 
 void scene_fail(const std::string& message) { throw SceneError(message); }
 
+std::string shown_value(const std::string& text) {
+  constexpr size_t kShown = 80;
+  if (text.size() <= kShown) return text;
+  return text.substr(0, kShown) + "... (" + std::to_string(text.size()) + " characters)";
+}
+
 std::string number_text(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   std::string text;
@@ -113,12 +119,41 @@ std::string Key::range_text() const {
 
 namespace {
 
-bool parse_double(const std::string& text, double& out) {
-  if (text.empty()) return false;
-  char* end = nullptr;
+// Decimal numbers only, as a person writes them: strtod alone would also take
+// hex ("0x1p-2"), "nan", "infinity" and leading spaces.
+bool decimal_text(const std::string& t) {
+  size_t i = 0;
+  if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+  const size_t int_digits = t.find_first_not_of("0123456789", i);
+  size_t j = int_digits == std::string::npos ? t.size() : int_digits;
+  bool digits = j > i;
+  if (j < t.size() && t[j] == '.') {
+    const size_t f = t.find_first_not_of("0123456789", j + 1);
+    const size_t end = f == std::string::npos ? t.size() : f;
+    digits = digits || end > j + 1;
+    j = end;
+  }
+  if (!digits) return false;
+  if (j < t.size() && (t[j] == 'e' || t[j] == 'E')) {
+    size_t k = j + 1;
+    if (k < t.size() && (t[k] == '+' || t[k] == '-')) ++k;
+    const size_t f = t.find_first_not_of("0123456789", k);
+    const size_t end = f == std::string::npos ? t.size() : f;
+    if (end == k) return false;
+    j = end;
+  }
+  return j == t.size();
+}
+
+enum class Parsed { kOk, kNotNumber, kOutOfRange };
+
+Parsed parse_double(const std::string& text, double& out) {
+  if (!decimal_text(text)) return Parsed::kNotNumber;
   errno = 0;
-  out = std::strtod(text.c_str(), &end);
-  return end == text.c_str() + text.size() && errno != ERANGE;
+  out = std::strtod(text.c_str(), nullptr);
+  // Beyond a double's range (1e999) or below its smallest normal (1e-320):
+  // a number, but none that any key takes.
+  return errno == ERANGE ? Parsed::kOutOfRange : Parsed::kOk;
 }
 
 }  // namespace
@@ -135,14 +170,15 @@ KeyValue Key::parse(const std::string& flag, const std::string& text) const {
     case Type::kChoice:
       for (const auto& c : choices_)
         if (c == text) return v;
-      scene_fail("--" + flag + " = '" + text + "' is not a choice: use " + range_text());
+      scene_fail("--" + flag + " = '" + shown_value(text) + "' is not a choice: use " +
+                 range_text());
     case Type::kFlag:
       if (text == "true" || text == "1" || text == "yes" || text == "on") {
         v.flag = true;
       } else if (text == "false" || text == "0" || text == "no" || text == "off") {
         v.flag = false;
       } else {
-        scene_fail("--" + flag + " = '" + text + "' is invalid: use true or false");
+        scene_fail("--" + flag + " = '" + shown_value(text) + "' is invalid: use true or false");
       }
       return v;
     case Type::kInteger: {
@@ -150,15 +186,15 @@ KeyValue Key::parse(const std::string& flag, const std::string& text) const {
       const bool negative = !text.empty() && text[0] == '-';
       const std::string digits = negative ? text.substr(1) : text;
       if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos)
-        scene_fail("--" + flag + " = '" + text + "' is invalid: give a whole number, " +
-                   range_text());
+        scene_fail("--" + flag + " = '" + shown_value(text) +
+                   "' is invalid: give a whole number, " + range_text());
       errno = 0;
       const unsigned long long magnitude = std::strtoull(digits.c_str(), nullptr, 10);
       const long double x = negative ? -static_cast<long double>(magnitude) : magnitude;
       if (errno == ERANGE || (lo_ && x < static_cast<long double>(*lo_)) ||
           (hi_ && x > static_cast<long double>(*hi_)) ||
           (negative && magnitude > uint64_t(std::numeric_limits<long long>::max())))
-        out_of_range(text);
+        out_of_range(shown_value(text));
       v.unsigned_integer = negative ? 0 : magnitude;
       v.integer = negative ? -static_cast<long long>(magnitude) : static_cast<long long>(magnitude);
       v.number = double(x);
@@ -170,15 +206,17 @@ KeyValue Key::parse(const std::string& flag, const std::string& text) const {
           v.number = w.second;
           return v;
         }
-      if (!parse_double(text, v.number)) {
+      const Parsed parsed = parse_double(text, v.number);
+      if (parsed == Parsed::kOutOfRange) out_of_range(shown_value(text));
+      if (parsed == Parsed::kNotNumber) {
         std::string expect = unit_.empty() || unit_ == "1" ? "a number" : unit_;
         for (const auto& w : words_) expect += ", or " + w.first;
-        scene_fail("--" + flag + " = '" + text + "' is not a number: give " + expect);
+        scene_fail("--" + flag + " = '" + shown_value(text) + "' is not a number: give " + expect);
       }
       const double x = v.number;
       const bool ok = std::isfinite(x) && (!lo_ || (lo_open_ ? x > *lo_ : x >= *lo_)) &&
                       (!hi_ || (hi_open_ ? x < *hi_ : x <= *hi_));
-      if (!ok) out_of_range(text);
+      if (!ok) out_of_range(shown_value(text));
       return v;
     }
   }

@@ -25,6 +25,9 @@ struct SceneError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 [[noreturn]] void scene_fail(const std::string& message);
+// A value as messages echo it: cut to about 80 characters, so that a
+// megabyte of junk gives one readable line.
+std::string shown_value(const std::string& text);
 
 // The shortest decimal text that reads back as exactly v (8.685, not
 // 8.6850000000000005), for messages and defaults.

@@ -13,8 +13,13 @@
 // without checkpoints follows a (statistically equivalent) other trajectory.
 #include "observables/checkpoint.h"
 
+#include <zlib.h>
+
 #include <algorithm>
+#include <cstring>
 #include <fstream>
+#include <iostream>
+#include <sstream>
 
 #include "atomic_file.h"
 #include "checkpoint_io.h"
@@ -25,7 +30,21 @@
 namespace abrods {
 namespace {
 
-constexpr char kMagic[] = "abrods checkpoint 1\n";
+constexpr char kMagic[] = "abrods checkpoint 2\n";
+constexpr char kMagicV1[] = "abrods checkpoint 1\n";
+// Read back as another value on a machine of the other byte order.
+constexpr uint32_t kByteOrder = 0x01020304;
+
+uint32_t crc32_of(const char* data, size_t n) {
+  uLong crc = crc32(0L, Z_NULL, 0);
+  // zlib takes lengths as uInt: feed a large state in pieces.
+  for (size_t done = 0; done < n;) {
+    const size_t piece = std::min<size_t>(n - done, size_t(1) << 30);
+    crc = crc32(crc, reinterpret_cast<const Bytef*>(data + done), uInt(piece));
+    done += piece;
+  }
+  return uint32_t(crc);
+}
 
 class Checkpoint : public Observer {
  public:
@@ -35,7 +54,13 @@ class Checkpoint : public Observer {
   bool due(long step) const override { return schedule_.due(step); }
   void observe(const Sim& sim) override { write_checkpoint(sim, path_); }
   bool restarts_engine() const override { return true; }
-  void interrupted(const Sim& sim) override { write_checkpoint(sim, path_); }
+  std::vector<std::string> interrupted(const Sim& sim) override {
+    write_checkpoint(sim, path_);
+    return {};
+  }
+  void outputs(const Scene&, std::vector<OutputTarget>& out) const override {
+    out.push_back({"output.checkpoint", path_});
+  }
   // The end state too, so that a finished run can be continued.
   void finish(const Sim& sim) override { write_checkpoint(sim, path_); }
 
@@ -53,35 +78,73 @@ bool records_key(const std::vector<KeySetting>& settings, const char* key) {
 }
 
 void write_checkpoint(const Sim& sim, const std::string& path) {
-  AtomicFile f(path);
-  CheckpointOut out(f.out());
-  f.out().write(kMagic, sizeof kMagic - 1);
+  // Made whole in memory first: its checksum covers every byte before it.
+  std::ostringstream body(std::ios::binary);
+  body.write(kMagic, sizeof kMagic - 1);
+  CheckpointOut head(body);
+  head.put(kByteOrder);
   const Scene& sc = sim.scene();
-  out.put(sc.source);
-  out.put(sc.ini_text);
+  head.put(sc.source);
+  head.put(sc.ini_text);
   // The late keys are written resolved (as --print-scene shows them), so that
   // a build with other defaults resumes the run as it was made.
   std::vector<KeySetting> settings = sc.settings;
   for (const LateKey& k : kLateKeys)
     if (!records_key(settings, k.key))
       settings.push_back({k.key, find_scene_key(k.key)->text_of(sc)});
-  out.put(uint64_t(settings.size()));
+  head.put(uint64_t(settings.size()));
   for (const auto& s : settings) {
-    out.put(s.key);
-    out.put(s.value);
+    head.put(s.key);
+    head.put(s.value);
   }
-  sim.save_state(out);
+  CheckpointOut state(body);
+  sim.save_state(state);
+  const std::string bytes = body.str();
+  AtomicFile f(path);
+  f.out().write(bytes.data(), std::streamsize(bytes.size()));
+  CheckpointOut trailer(f.out());
+  trailer.put(state.layout());
+  trailer.put(uint64_t(bytes.size()));
+  trailer.put(crc32_of(bytes.data(), bytes.size()));
   f.commit();
 }
 
-CheckpointScene read_checkpoint_scene(const std::string& path, std::ifstream& file) {
-  file.open(path, std::ios::binary);
+CheckpointScene read_checkpoint_scene(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
   if (!file) scene_fail("--resume " + path + ": cannot open the checkpoint");
-  std::string magic(sizeof kMagic - 1, '\0');
-  file.read(magic.data(), std::streamsize(magic.size()));
-  CheckpointIn in(file, path);
-  if (!file || magic != kMagic) in.fail("it does not start as one");
+  std::ostringstream whole(std::ios::binary);
+  whole << file.rdbuf();
+  std::string bytes = whole.str();
   CheckpointScene c;
+  c.state = std::make_shared<std::istringstream>(std::string(), std::ios::binary);
+  CheckpointIn in(*c.state, path);
+  const std::string magic(kMagic, sizeof kMagic - 1), old(kMagicV1, sizeof kMagicV1 - 1);
+  if (bytes.compare(0, old.size(), old) == 0) {
+    // Written before checkpoints carried a checksum: read as it was written.
+    std::cerr << "abrods: --resume " << path
+              << ": a checkpoint of format 1, without a checksum; resumed unverified\n";
+    bytes.erase(0, old.size());
+  } else {
+    if (bytes.compare(0, magic.size(), magic) != 0) in.fail("it does not start as one");
+    constexpr size_t kTrailer = 2 * sizeof(uint64_t) + sizeof(uint32_t);
+    if (bytes.size() < magic.size() + kTrailer) in.fail("it is truncated");
+    const size_t length = bytes.size() - kTrailer;
+    uint64_t layout = 0, recorded_length = 0;
+    uint32_t crc = 0;
+    std::memcpy(&layout, bytes.data() + length, sizeof layout);
+    std::memcpy(&recorded_length, bytes.data() + length + 8, sizeof recorded_length);
+    std::memcpy(&crc, bytes.data() + length + 16, sizeof crc);
+    if (recorded_length != length || crc != crc32_of(bytes.data(), length))
+      in.fail("its checksum does not match: it is damaged or truncated");
+    c.layout = layout;
+    bytes.resize(length);
+    bytes.erase(0, magic.size());
+  }
+  c.state->str(bytes);
+  if (c.layout) {
+    if (in.get<uint32_t>() != kByteOrder)
+      in.fail("it was written on a machine of another byte order");
+  }
   in.get(c.source);
   in.get(c.ini);
   c.settings.resize(in.size(1 << 20));

@@ -9,6 +9,8 @@
 #include <memory>
 #include <vector>
 
+#include "output_path.h"
+
 namespace abrods {
 
 class Sim;
@@ -27,7 +29,10 @@ class Observer {
   // End of run: write and commit files.
   virtual void finish(const Sim&) {}
   // The run is stopped by a signal: what may still be written (a checkpoint).
-  virtual void interrupted(const Sim&) {}
+  // Returns the files it leaves written all the same (PNG frames, each whole).
+  virtual std::vector<std::string> interrupted(const Sim&) { return {}; }
+  // The files it will write, checked before the first step (output_path.h).
+  virtual void outputs(const Scene&, std::vector<OutputTarget>&) const {}
   // After this observer has observed, the engine is rebuilt from the rods'
   // state alone (a checkpoint: the run continues from exactly what it wrote).
   virtual bool restarts_engine() const { return false; }

@@ -4,7 +4,8 @@
 //
 // Frames are written as they come, each one atomically, so that a movie can
 // be assembled while a long run goes on. A run that does not finish (an
-// error, an interrupt) removes the frames it wrote, like its other outputs.
+// error, an interrupt) keeps the frames it wrote: each is whole, and one may
+// have replaced a frame of an earlier run, which removing it would lose.
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -25,12 +26,12 @@ class PngFrames : public Observer {
     style_.width = o.png_size;
     style_.color_by_orientation = o.png_color == "orientation";
   }
-  ~PngFrames() override {
-    if (!finished_)
-      for (const auto& p : written_) std::remove(p.c_str());
-  }
   const char* name() const override { return "png-frames"; }
   bool due(long step) const override { return schedule_.due(step); }
+  void outputs(const Scene&, std::vector<OutputTarget>& out) const override {
+    out.push_back({"output.png", frame_path(0)});
+  }
+  std::vector<std::string> interrupted(const Sim&) override { return written_; }
 
   void start(const Sim& sim) override {
     schedule_.start(def_.png_every, sim.dt());
@@ -39,14 +40,16 @@ class PngFrames : public Observer {
   void observe(const Sim& sim) override { write_frame(sim); }
   void finish(const Sim& sim) override {
     if (!schedule_.wrote_at(sim.steps())) write_frame(sim);
-    finished_ = true;
   }
 
  private:
-  void write_frame(const Sim& sim) {
+  std::string frame_path(int frame) const {
     std::vector<char> buf(def_.png.size() + 32);
-    std::snprintf(buf.data(), buf.size(), def_.png.c_str(), frame_++);
-    written_.emplace_back(buf.data());
+    std::snprintf(buf.data(), buf.size(), def_.png.c_str(), frame);
+    return buf.data();
+  }
+  void write_frame(const Sim& sim) {
+    written_.push_back(frame_path(frame_++));
     render_png(sim, style_, written_.back());
     schedule_.wrote(sim.steps());
   }
@@ -55,7 +58,6 @@ class PngFrames : public Observer {
   PngStyle style_;
   FrameSchedule schedule_;
   int frame_ = 0;
-  bool finished_ = false;
   std::vector<std::string> written_;
 };
 

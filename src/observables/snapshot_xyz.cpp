@@ -24,6 +24,9 @@ class Snapshots : public Observer {
   explicit Snapshots(const OutputDef& o) : def_(o) {}
   const char* name() const override { return "snapshots"; }
   bool due(long step) const override { return schedule_.due(step); }
+  void outputs(const Scene&, std::vector<OutputTarget>& out) const override {
+    out.push_back({"output.snapshot", def_.snapshot});
+  }
 
   void start(const Sim& sim) override {
     file_ = std::make_unique<AtomicFile>(def_.snapshot);

@@ -13,8 +13,10 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -98,13 +100,18 @@ class GsdTrajectory : public Observer {
   }
   const char* name() const override { return "gsd-trajectory"; }
   bool due(long step) const override { return schedule_.due(step); }
+  void outputs(const Scene&, std::vector<OutputTarget>& out) const override {
+    out.push_back({"output.gsd", def_.gsd, true});
+  }
 
   void start(const Sim& sim) override {
-    tmp_ = def_.gsd + ".partial-" + std::to_string(getpid());
+    target_ = output_target(def_.gsd);
+    tmp_ = target_ + ".partial-" + std::to_string(getpid());
     const int rc = gsd_create_and_open(&handle_, tmp_.c_str(), "abrods", "hoomd",
                                        gsd_make_version(1, 4), GSD_OPEN_APPEND, 0);
     if (rc != GSD_SUCCESS)
-      throw std::runtime_error(def_.gsd + ": cannot write the GSD trajectory (gsd error " +
+      throw std::runtime_error(def_.gsd + ": cannot write the GSD trajectory " + tmp_ + " (" +
+                               (rc == GSD_ERROR_IO ? std::strerror(errno) : "gsd error") + ", " +
                                std::to_string(rc) + ")");
     open_ = true;
     schedule_.start(def_.gsd_every, sim.dt());
@@ -115,7 +122,7 @@ class GsdTrajectory : public Observer {
     if (!schedule_.wrote_at(sim.steps())) write_frame(sim);
     check(gsd_close(&handle_), "close");
     open_ = false;
-    if (std::rename(tmp_.c_str(), def_.gsd.c_str()) != 0)
+    if (std::rename(tmp_.c_str(), target_.c_str()) != 0)
       throw std::runtime_error(def_.gsd + ": cannot rename the finished GSD trajectory into place");
     committed_ = true;
   }
@@ -189,7 +196,7 @@ class GsdTrajectory : public Observer {
   OutputDef def_;
   gsd_handle handle_{};
   bool open_ = false, committed_ = false;
-  std::string tmp_;
+  std::string target_, tmp_;  // where it goes (a symlink's target), and its temporary
   FrameSchedule schedule_;
   long frames_ = 0;
 };

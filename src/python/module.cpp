@@ -123,9 +123,14 @@ class PySimulation {
 
   // Steps for `seconds` with the GIL released; Ctrl-C stops it between steps.
   void run(double seconds) {
-    if (!(seconds >= 0.0) || !std::isfinite(seconds))
-      throw py::value_error("run: seconds = " + number_text(seconds) + " must be >= 0");
-    const long n = std::lround(seconds / sim_->dt());
+    if (finished_)
+      throw py::value_error("run: the simulation is finished (finish() wrote its outputs)");
+    // The command line's checks on --duration: finite, >= 0, at most 1e9 steps;
+    // rounded to whole steps with a warning, as the command line notes it.
+    std::string note;
+    const long n = refusing([&] { return steps_in("run: seconds", seconds, sim_->dt(), note); });
+    if (!note.empty() && PyErr_WarnEx(PyExc_UserWarning, note.c_str(), 1) != 0)
+      throw py::error_already_set();
     for (long done = 0; done < n;) {
       const long chunk = std::min(n - done, 64L);
       {
@@ -262,8 +267,10 @@ PYBIND11_MODULE(abrods, m) {
       .def(py::init<const PyScene&>(), py::arg("scene"),
            "Place the scene's rods and trap; the run starts at time 0.")
       .def("run", &PySimulation::run, py::arg("seconds"),
-           "Advance by `seconds` (rounded to whole steps); releases the GIL; Ctrl-C stops "
-           "between steps with KeyboardInterrupt.")
+           "Advance by `seconds`, rounded to whole steps of dt (a UserWarning when that "
+           "changes it; ValueError for a time that is not finite and >= 0, for more than 1e9 "
+           "steps, and after finish()); releases the GIL; Ctrl-C stops between steps with "
+           "KeyboardInterrupt.")
       .def("finish", &PySimulation::finish,
            "Write and commit the scene's outputs (time series, summary, XYZ, GSD, PNG, "
            "checkpoint) as the command line does at the end of a run.")

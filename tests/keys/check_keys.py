@@ -6,7 +6,6 @@ docs/keys.md is exactly what --list-keys --format markdown prints."""
 import json
 import os
 import subprocess
-import sys
 import unittest
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -14,7 +13,9 @@ BINARY = os.environ.get("ABRODS_BIN", os.path.join(ROOT, "build", "src", "abrods
 
 
 def abrods(*args):
-    p = subprocess.run([BINARY, "-q", "--duration", "0", *args], capture_output=True, text=True)
+    # A key may be given once: a zero duration unless the caller gives one.
+    duration = [] if "--duration" in args else ["--duration", "0"]
+    p = subprocess.run([BINARY, "-q", *duration, *args], capture_output=True, text=True)
     return p.returncode, p.stdout + p.stderr
 
 

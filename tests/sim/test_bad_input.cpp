@@ -64,7 +64,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"--seed -1", "--seed", "0 to 18446744073709551615"},
         Case{"--seed 1.5", "--seed", "whole number"},
         Case{"--dt 1e-12 --duration 1", "--dt", "more than 1e9"},
-        Case{"--threads -1", "--threads", "0 to 256 (0 = the machine's cores)"},
+        Case{"--threads -1", "--threads", "0 to 64 (0 = the machine's cores, at most 64)"},
         Case{"--contact.hertz 500", "--contact.hertz", "Box2D's cap"},
         Case{"--contact.hertz soft", "--contact.hertz", "not a number"},
         Case{"--contact.push-speed 0", "--contact.push-speed", "0.01 to 1000 cm/s"},

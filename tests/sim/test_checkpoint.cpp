@@ -4,6 +4,7 @@
 // fluctuations) and the observables' memory between samples; SIGINT writes a
 // checkpoint that resumes; bad resumes are refused.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cstdint>
 #include <cstdio>
@@ -13,6 +14,7 @@
 #include <string>
 #include <utility>
 
+#include "checkpoint_bytes.h"
 #include "run_binary.h"
 
 using abrods::testing::run_abrods;
@@ -30,19 +32,8 @@ std::string slurp(const std::string& path) {
 // source, INI text, settings), which differs between the two runs.
 std::string saved_state(const std::string& path) {
   const std::string f = slurp(path);
-  size_t at = f.find('\n') + 1;
-  auto skip_string = [&] {
-    uint64_t n = 0;
-    std::memcpy(&n, f.data() + at, sizeof n);
-    at += sizeof n + n;
-  };
-  skip_string();
-  skip_string();
-  uint64_t settings = 0;
-  std::memcpy(&settings, f.data() + at, sizeof settings);
-  at += sizeof settings;
-  for (uint64_t k = 0; k < 2 * settings; ++k) skip_string();
-  return f.substr(at);
+  const size_t at = abrods::testing::state_start(f);
+  return f.substr(at, f.size() - abrods::testing::kTrailer - at);
 }
 
 // A mixture with every effect that carries state from step to step, a trap,
@@ -61,8 +52,9 @@ TEST(Checkpoint, ResumedRunIsBitIdentical) {
   ASSERT_EQ(r.code, 0) << r.out;
   r = run_abrods(kScene + " --duration 6.3 --output.checkpoint " + part + ".ckpt");
   ASSERT_EQ(r.code, 0) << r.out;
-  r = run_abrods("-q --resume " + part + ".ckpt --duration 12.6 --output.timeseries " + part +
-                 ".csv --output.snapshot " + part + ".xyz");
+  // Continued in place, at the interval the checkpoint records.
+  r = run_abrods("-q --resume " + part + ".ckpt --duration 12.6 --output.checkpoint " + part +
+                 ".ckpt --output.timeseries " + part + ".csv --output.snapshot " + part + ".xyz");
   ASSERT_EQ(r.code, 0) << r.out;
   const std::string a = slurp(whole + ".csv"), b = slurp(part + ".csv");
   EXPECT_GT(std::count(a.begin(), a.end(), '\n'), 15);
@@ -129,31 +121,112 @@ TEST(Checkpoint, BadResumesAreRefused) {
   }
   r = run_abrods("--resume ck_cut.ckpt --duration 2");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.out.find("ends too early"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ck_cut.ckpt: not a usable abrods checkpoint (its checksum does not match"),
+            std::string::npos)
+      << r.out;
+}
+
+// Any damage is caught by the checksum: one bit anywhere, the last byte, a
+// few bytes. Nothing is written, and the damaged file is left as it was.
+TEST(Checkpoint, DamagedOnesAreRefusedByTheirChecksum) {
+  ASSERT_EQ(run_abrods("-q --duration 1 --output.checkpoint ck_crc.ckpt").code, 0);
+  const std::string good = slurp("ck_crc.ckpt");
+  for (const size_t at : {good.size() / 2, good.size() - 1, size_t(30), good.size() - 10}) {
+    std::string bad = good;
+    bad[at] = char(bad[at] ^ 0x10);
+    std::ofstream("ck_bad.ckpt", std::ios::binary) << bad;
+    std::remove("ck_bad.csv");
+    const auto r =
+        run_abrods("-q --resume ck_bad.ckpt --duration 2 --output.timeseries ck_bad.csv");
+    EXPECT_EQ(r.code, 2) << "byte " << at << ": " << r.out;
+    EXPECT_NE(r.out.find("--resume ck_bad.ckpt: not a usable abrods checkpoint"), std::string::npos)
+        << r.out;
+    EXPECT_EQ(slurp("ck_bad.ckpt"), bad);
+    EXPECT_FALSE(std::ifstream("ck_bad.csv").good()) << "byte " << at;
+  }
+}
+
+// Intact bytes in another build's layout (here: a state one value longer,
+// with a checksum made to match) are refused by the layout signature.
+TEST(Checkpoint, AnotherLayoutIsRefused) {
+  ASSERT_EQ(run_abrods("-q --duration 1 --output.checkpoint ck_lay.ckpt").code, 0);
+  const std::string f = slurp("ck_lay.ckpt");
+  std::string body = abrods::testing::body_of(f);
+  body.append(sizeof(double), '\0');
+  std::ofstream("ck_lay2.ckpt", std::ios::binary)
+      << abrods::testing::with_trailer(body, abrods::testing::layout_of(f));
+  const auto r = run_abrods("-q --resume ck_lay2.ckpt --duration 2");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("another layout"), std::string::npos) << r.out;
+}
+
+// A checkpoint of format 1 (no byte-order mark, no trailer) still resumes,
+// to the same end state as the one it was made from, and says it is unverified.
+TEST(Checkpoint, FormatOneStillResumes) {
+  ASSERT_EQ(run_abrods("-q --duration 1 --output.checkpoint ck_v2.ckpt").code, 0);
+  const std::string f = slurp("ck_v2.ckpt");
+  const std::string v1 = "abrods checkpoint 1\n" + f.substr(abrods::testing::scene_start(f),
+                                                            f.size() - abrods::testing::kTrailer -
+                                                                abrods::testing::scene_start(f));
+  std::ofstream("ck_v1.ckpt", std::ios::binary) << v1;
+  auto r = run_abrods("-q --resume ck_v1.ckpt --duration 2 --output.checkpoint ck_v1_end.ckpt");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(r.out.find("format 1, without a checksum"), std::string::npos) << r.out;
+  r = run_abrods("-q --resume ck_v2.ckpt --duration 2 --output.checkpoint ck_v2_end.ckpt");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(saved_state("ck_v1_end.ckpt"), saved_state("ck_v2_end.ckpt"));
+}
+
+// A resumed run writes checkpoints only where its own command line says:
+// not to the path recorded in the file it resumes (here a copy's original,
+// made read-only), and never over a read-only file.
+TEST(Checkpoint, ResumeWritesOnlyTheCheckpointItIsGiven) {
+  std::remove("ck_base.ckpt");
+  ASSERT_EQ(run_abrods("-q --duration 1 --output.checkpoint ck_base.ckpt "
+                       "--output.checkpoint-every 0.5")
+                .code,
+            0);
+  std::ofstream("ck_copy.ckpt", std::ios::binary) << slurp("ck_base.ckpt");
+  const std::string base = slurp("ck_base.ckpt");
+  auto r = run_abrods("-q --resume ck_copy.ckpt --duration 2");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_EQ(slurp("ck_base.ckpt"), base) << "the recorded checkpoint path was written";
+  r = run_abrods("-q --resume ck_copy.ckpt --duration 2 --output.checkpoint-every 0.5");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("--output.checkpoint-every needs --output.checkpoint FILE"),
+            std::string::npos)
+      << r.out;
+  // Continued in place, as abrods-sweep does: the state was read whole first.
+  r = run_abrods("-q --resume ck_copy.ckpt --duration 2 --output.checkpoint ck_copy.ckpt");
+  ASSERT_EQ(r.code, 0) << r.out;
+  EXPECT_NE(slurp("ck_copy.ckpt"), base);
+  chmod("ck_base.ckpt", 0444);
+  r = run_abrods("-q --resume ck_copy.ckpt --duration 3 --output.checkpoint ck_base.ckpt");
+  EXPECT_EQ(r.code, 2) << r.out;
+  EXPECT_NE(r.out.find("--output.checkpoint ck_base.ckpt: is read-only"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(slurp("ck_base.ckpt"), base);
+  chmod("ck_base.ckpt", 0644);
 }
 
 }  // namespace
 
 // The checkpoint at `path` as a build before `key` wrote it: the setting taken out.
 std::string without_setting(const std::string& path, const std::string& key) {
+  using abrods::testing::u64_at;
   const std::string f = slurp(path);
-  size_t at = f.find('\n') + 1;
-  auto read_u64 = [&f](size_t pos) {
-    uint64_t n = 0;
-    std::memcpy(&n, f.data() + pos, sizeof n);
-    return n;
-  };
-  auto skip_string = [&] { at += sizeof(uint64_t) + read_u64(at); };
+  size_t at = abrods::testing::scene_start(f);
+  auto skip_string = [&] { at += sizeof(uint64_t) + u64_at(f, at); };
   skip_string();
   skip_string();
   const size_t count_at = at;
-  const uint64_t settings = read_u64(at);
+  const uint64_t settings = u64_at(f, at);
   at += sizeof settings;
   std::string kept;
   uint64_t left = 0;
   for (uint64_t k = 0; k < settings; ++k) {
     const size_t start = at;
-    const std::string name = f.substr(at + sizeof(uint64_t), read_u64(at));
+    const std::string name = f.substr(at + sizeof(uint64_t), u64_at(f, at));
     skip_string();
     skip_string();
     if (name != key) {
@@ -164,7 +237,8 @@ std::string without_setting(const std::string& path, const std::string& key) {
   EXPECT_EQ(left + 1, settings) << "the checkpoint recorded " << key << " once";
   std::string old = f.substr(0, count_at);
   old.append(reinterpret_cast<const char*>(&left), sizeof left);
-  return old + kept + f.substr(at);
+  const std::string body = abrods::testing::body_of(f);
+  return abrods::testing::with_trailer(old + kept + body.substr(at), abrods::testing::layout_of(f));
 }
 
 // engine.turn-sweep and engine.part-substeps came after the first
