@@ -21,8 +21,8 @@ if [ -n "${STATUS:-}" ]; then THETAC=true; PY=true; fi
 # SHARDS, shard k holds seed k+1 of every point, so a whole curve exists after
 # the first shard), resumable from $DATA/NAME.d, and merges them into
 # $DATA/NAME.csv.
-# SHARDS=A-B runs only shards A to B (seeds A+1 to B+1: a sweep's first seeds in one session, the
-# rest later) and writes NAME.csv from every run the workdir has finished (abrods-sweep --collect).
+# SHARDS=A-B runs only shards A to B (seeds A+1 to B+1: a sweep's first seeds in one call, the
+# rest in another) and writes NAME.csv from every run the workdir has finished (abrods-sweep --collect).
 # speed_dt V: the step for rod speed V (cm/s): the default 0.02 s where the speed bound
 # (docs/model.md: dt <= 0.0294 s x 0.34 / V) allows it, else 0.01 s.
 speed_dt() { awk -v v="$1" 'BEGIN { print (0.0294 * 0.34 / v >= 0.02) ? 0.02 : 0.01 }'; }

@@ -3,7 +3,7 @@
 point (epsilon = 0.8, 100 deg, kick noise with impact friction) per contact
 setting, its contacts read from the time series (--output.overlaps true) over
 t > --skip, and its cost in CPU seconds. The settings run in turn, --rounds
-times, so that the cost ratios come from runs alternated in one session; the
+times, so that the cost ratios come from runs alternated back to back; the
 load average at the start of each run is kept beside it. The contact columns
 are the same in every round (a run is reproducible), which the table checks.
 

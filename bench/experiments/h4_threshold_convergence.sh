@@ -8,7 +8,7 @@
 # 8 seeds, 2700 s. The default setting's runs are (i3)'s (thetac_eps0.7_19l.d): run this with
 # BINARY=/tmp/abrods-a21c0cc/abrods, the build of those runs. SETTINGS picks the settings
 # (substeps48 dt001 by default). Resumable; shard k holds seed k+1 of every point (SHARDS=A-B
-# for some seeds). 1.7 core-hours for substeps48 and 1.4 for dt001 (session 17, the sums of wall_s).
+# for some seeds). 1.7 core-hours for substeps48 and 1.4 for dt001 (the sums of wall_s, a21c0cc build).
 source "$(dirname "$0")/common.sh"
 declare -A FLAGS=([substeps48]="--substeps 48" [dt001]="--dt 0.01")
 for s in ${SETTINGS:-substeps48 dt001}; do

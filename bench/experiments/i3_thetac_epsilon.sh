@@ -7,13 +7,13 @@
 # (thetac_eps<epsilon>_19l.d), so that a window widened later reuses every
 # run already made. Runs last DURATION (2700 s unless given: the filling's relaxation
 # takes ~1000 s at these noises, (i2)). The default windows bracket what is
-# known (session 9): epsilon 0.7 done at 115-140 (theta_c 131 deg); 0.8
+# known: epsilon 0.7 done at 115-140 (theta_c 131 deg); 0.8
 # between 100 and 120 deg (its 2700 s runs, (i2y)); 0.75 between them; 0.65
 # above 131 deg, up to the widest trap the 19.3-rod-length box holds (~145).
 # TURN_SWEEP= sets engine.turn-sweep (cm).
 # LONG=1 runs into thetac_eps<epsilon>_<DURATION>s_19l.d instead: runs longer than a
 # workdir's finished ones cannot extend them without end checkpoints, which the
-# epsilon = 0.7 runs of sessions 8-9 did not keep (issue 12's stationarity at the
+# 2700 s epsilon = 0.7 runs (thetac_eps0.7_19l.d) did not keep (issue 12's stationarity at the
 # threshold: WINDOWS=0.7:115:140 DURATION=8100 LONG=1, 48 runs, 7.9 core-hours as measured,
 # docs/experiments.md I3LCTABLE).
 # Resumable; shard k holds seed k+1 of every point of a window.

@@ -144,7 +144,7 @@ def sections(data, figdir, quick=False):
               "sqrt(N a / phi) (a = 0.032625 cm^2, `bench/py/common.py` side_for), warm-up 1 s, then "
               "~2e6 rod-steps (N = 1e3), 5e5 (1e4) or 10 steps (1e5) measured; v3 one thread at its "
               "defaults, 2.4.1 at its defaults for N <= 1e4; two rounds alternating (1e5 once; 1e5 at phi 0.4 "
-              "in the separate part port_bulk_big, later in the session), median. "
+              "in the separate part port_bulk_big), median. "
               + loads(bk) + ".", ""]
         rows = []
         for n in sorted({int(r["n"]) for r in bk}):
@@ -169,7 +169,7 @@ def sections(data, figdir, quick=False):
                 if o == o and v == v:
                     rat.append(f"N = {n}, phi {phi}: {v / o:.2f}x")
         if rat:
-            L += ["- v3 cost per rod-step / 2.4.1's (medians, same session): " + "; ".join(rat) +
+            L += ["- v3 cost per rod-step / 2.4.1's (medians, runs alternated back to back): " + "; ".join(rat) +
                   ". In the dilute bulk v3 is the costlier engine per step; cost per unit of accuracy was "
                   "compared only in the trap ((a), (f)), where v3's overlaps are far smaller (2.4.1's "
                   "bench-step has no p90 column).", ""]

@@ -132,7 +132,7 @@ def machine(data, engines):
             f"{engines.format(box2d=sw['box2d_debian'])}{unrecorded}\n"
             f"- **Load.** 1-minute load average at the start and end of each part: {loads}. " + shared +
             "Costs are CPU time of the process (getrusage; LAMMPS: loop time x its CPU share) unless a "
-            "table says wall, and comparisons are ratios of runs alternated in one session.")
+            "table says wall, and comparisons are ratios of runs alternated back to back.")
 
 
 # Why the accuracy tables have no substep rows, and where the ODE's work-precision is.

@@ -107,7 +107,7 @@ def section(data):
             "the samples (1 s apart) after the first third, not only the end. Two rounds, the second in "
             "reverse order; medians of the rounds; cost = the process's CPU time, relative to the same "
             f"scene unsplit. 1-minute load before the runs {min(xs):.2f}-{max(xs):.2f} (two sweeps ran "
-            "beside them: the ratios, taken within one session, are the comparison, and a ratio within "
+            "beside them: the ratios, of runs alternated back to back, are the comparison, and a ratio within "
             "~10 % of 1 where no step was split is that load's noise). \"p1\": with "
             "`--engine.part-substeps 1` (each of k parts gets ceil(24/k) substeps, as builds before the "
             "key); the other rows at its default 8, which binds only where a step has 4 or more parts. "
