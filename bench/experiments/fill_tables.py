@@ -1,26 +1,35 @@
 #!/usr/bin/python3
-"""Refills the generated tables of docs/experiments.md from the committed
-runs: each block between <!-- NAME --> and <!-- /NAME --> is replaced by
-what its command prints (stdout; with "+stderr", the tool's summary lines
-too, as a quoted block after the table), and the figures of (h) and (i) are
-remade (figures()). The commands are the ones the
-document shows next to each table; run from the repository's root:
+"""Refills the generated tables of the docs from the committed runs: each block
+between <!-- NAME --> and <!-- /NAME --> in any page under docs/ (docs/*.md,
+docs/experiments/*.md, docs/results.md) is replaced by what its command prints
+(stdout; with "+stderr", the tool's summary lines too, as a quoted block after
+the table), and the figures of the experiment pages are remade (all_figures()).
+A block lives in exactly one page and may move between pages: the page is
+found by its markers. A block whose markers sit on one line is a cell (the
+numbers of docs/results.md): its command prints one line, kept inline. The
+commands are the ones the pages show next to each table; run from the
+repository's root:
 
   /usr/bin/python3 bench/experiments/fill_tables.py [--check]
 
 --check changes nothing (the CSVs the commands write go to a scratch
 directory) and exits 1 if a block differs from what its command prints now
-(the committed tables are out of date); a block missing from the document
-is an error either way.
+(the committed tables are out of date); a block missing from the pages, or
+in two of them, is an error either way.
 
 --blocks NAME,NAME refills (or checks) only those blocks and remakes no
-figure: a sweep in progress (the (i2z) blocks, or (k2)'s five) is brought up
-to date in seconds, not the whole document's minutes. A block that reads
-another's output is refused unless that block is named too; the blocks run
-in the document's order whatever order they are named in.
+figure: a sweep in progress is brought up to date in seconds, not the whole
+docs' minutes. A block that reads another's output is refused unless that
+block is named too; the blocks run in the table's order whatever order they
+are named in.
+
+--cell KIND ARGS prints one of docs/results.md's numbers from a committed CSV
+(cell(); the cells' blocks run it), --index the table of which page holds
+which block (the BLOCKINDEX block of docs/experiments/README.md).
 """
 import collections
 import csv
+import decimal
 import functools
 import glob
 import os
@@ -435,7 +444,63 @@ def blocks(out):
         "LEHFITTABLE": ([*l_fit[:3], f"{out}/thetac_fit_rows_eps_half.csv", *l_fit[4:], "--fit-alpha"], False),
         "IKTABLE": (["scripts/abrods-thetac", f"{out}/kick_friction_events.csv", "--param",
                      "epsilon", "--eta-column", "filled_fraction_last_two_thirds", "--trapped-min", "0.5"], True),
+        **result_cells(out),
+        "BLOCKINDEX": ([PY, f"{EXP}/fill_tables.py", "--index"], False),
     }
+
+
+def result_cells(out):
+    """docs/results.md's numbers, each a cell (cell()) over a CSV a block above writes to OUT (so
+    they run after it) or a committed one. R prefixes them; the rest of the name says the row."""
+    c = [PY, f"{EXP}/fill_tables.py", "--cell"]
+    long, e7, e8 = f"{out}/thetac_eps07_8100s", f"{out}/thetac_eps07", f"{out}/thetac_eps08"
+    ros = "docs/data/trap_rosettes.csv"
+    cells = {
+        # theta_c: the 8100 s runs at epsilon = 0.7, 5 deg steps; the 2700 s runs beside them.
+        "RTC": ["thetac", f"{long}.csv", "0.7", "plateau"],
+        "RTCI": ["thetac", f"{long}.csv", "0.7", "plateau", "interval"],
+        "RTCSEEDS": ["seeds", f"{long}.csv", "0.7"],
+        "RTCSTEP": ["step", f"{long}_events.csv"],
+        "RTCST": ["stationary", f"{long}_stationarity_points.csv"],
+        "RTCETA": ["thetac", f"{long}.csv", "0.7", "eta01"],
+        "RTCETAI": ["thetac", f"{long}.csv", "0.7", "eta01", "interval"],
+        "RTCETACOUNT": ["eta01", I3_LONG],
+        "RTC27": ["thetac", f"{e7}.csv", "0.7", "plateau"],
+        "RTC27I": ["thetac", f"{e7}.csv", "0.7", "plateau", "interval"],
+        "RTC27ETA": ["thetac", f"{e7}.csv", "0.7", "eta01"],
+        "RTC27ETAI": ["thetac", f"{e7}.csv", "0.7", "eta01", "interval"],
+        "RTC27END": ["ended", f"{e7}_events.csv"],
+        "RTC27ETACOUNT": ["eta01", I3[0]],
+        # The fall with noise: epsilon = 0.8 at 5 deg steps; epsilon = 0.9's 40 runs.
+        "RNOISE": ["thetac", f"{e8}.csv", "0.8", "plateau"],
+        "RNOISEI": ["thetac", f"{e8}.csv", "0.8", "plateau", "interval"],
+        "RNOISESEEDS": ["seeds", f"{e8}.csv", "0.8"],
+        "RNOISEST": ["stationary", f"{e8}_stationarity_points.csv"],
+        "RNOISE09": ["ended-pooled", f"{out}/kick_strong_events.csv", "epsilon=0.9"],
+        # All or nothing: (i2)'s epsilon = 0.7 runs, 20 deg steps, 2700 s.
+        "RAON": ["ended", f"{out}/kick_strong_events.csv", "epsilon=0.7"],
+        "RAONP": ["plateaus", f"{e7}.csv", "0.7"],
+        "RAONST": ["stationary", f"{out}/kick_strong_stationarity_points.csv", "epsilon=0.7"],
+        # Long runs: the 8100 s runs; tau = 20 s's 2700 s runs.
+        "RLONG": ["ended", f"{long}_events.csv"],
+        "RLONGF": ["fills", f"{long}_events.csv"],
+        "RLONGB2": ["ended-pooled", f"{out}/long_events.csv"],
+        # Smectic order: the end states of (k2) and of the taper's plug sources.
+        "RSMB": ["order", ros, "outline_bullet_kick07_19l.d", "60,80,100"],
+        "RSMT": ["order", ros, "plug_sources_19l.d", "80,100,120"],
+        "RSMD": ["order", ros, "outline_rounded_kick07_19l.d", "60,80,100,120"],
+        # Sorting: (j)'s purities.
+        "RSORTRT": ["purity", f"{out}/sorting_A_RT_purity.csv", "RT.run-time", "0.5"],
+        "RSORTAA": ["purity", f"{out}/sorting_AA_purity.csv", "B.tau", "0.2"],
+        "RSORTAA20": ["purity", f"{out}/sorting_AA_purity.csv", "B.tau", "1"],
+        "RSORTSH": ["purity", f"{out}/sorting_A_RT_purity.csv", "RT.run-time", "inf"],
+        # The theory's parts: speed and rod count (20 deg steps, 4 seeds).
+        "RV25": ["thetac", f"{out}/thetac_v_19l_table.csv", "0.25", "eta01"],
+        "RV25I": ["thetac", f"{out}/thetac_v_19l_table.csv", "0.25", "eta01", "interval"],
+        "RFILL06": ["thetac", f"{out}/thetac_fill_19l_table.csv", "0.6", "plateau"],
+        "RFILL06I": ["thetac", f"{out}/thetac_fill_19l_table.csv", "0.6", "plateau", "interval"],
+    }
+    return {name: ([*c, *args], False) for name, args in cells.items()}
 
 
 def figures():
@@ -514,6 +579,8 @@ def render(name, table, done=None):
             f.write(p.stdout)
         os.replace(keep[0] + ".tmp", keep[0])
     out = p.stdout.rstrip("\n")
+    if "--cell" in cmd:  # one of docs/results.md's numbers: kept inline, as printed
+        return out
     if out.startswith("param,"):  # abrods-thetac's CSV: shown as a table
         rows = list(csv.reader(out.splitlines()))
         out = "\n".join(["| " + " | ".join(rows[0]) + " |", "|" + " --- |" * len(rows[0])] +
@@ -525,6 +592,134 @@ def render(name, table, done=None):
     return out
 
 
+def rounded(x, places):
+    """X (a number or its CSV text) to PLACES decimals, halves up: 131.25 reads 131.3."""
+    q = decimal.Decimal(1).scaleb(-places)
+    return str(decimal.Decimal(str(x)).quantize(q, rounding=decimal.ROUND_HALF_UP))
+
+
+def rows_of(path, only=()):
+    """A CSV's rows, those whose KEY=VALUE filters (KEY=V1,V2) all hold."""
+    keep = [o.split("=", 1) for o in only]
+    with open(path) as f:
+        return [r for r in csv.DictReader(f) if all(r.get(k) in v.split(",") for k, v in keep)]
+
+
+def by_angle(rows):
+    """Rows grouped by trap.theta, in angle order."""
+    groups = collections.defaultdict(list)
+    for r in rows:
+        groups[r["trap.theta"]].append(r)
+    return dict(sorted(groups.items(), key=lambda kv: float(kv[0])))
+
+
+def angles(groups):
+    ts = list(groups)
+    return f"{ts[0]}°" if len(ts) == 1 else f"{ts[0]}–{ts[-1]}°"
+
+
+def counted(groups, hit):
+    """Per angle, the runs for which HIT holds, as k/n, and the angles."""
+    return ", ".join(f"{sum(map(hit, rs))}/{len(rs)}" for rs in groups.values()) + f" at {angles(groups)}"
+
+
+def wilson(k, n):
+    """The 95 % Wilson score interval of k successes in n (scipy's binomtest)."""
+    from scipy import stats  # only here: the other cells and blocks need no scipy
+    ci = stats.binomtest(k, n).proportion_ci(confidence_level=0.95, method="wilson")
+    return f"[{rounded(ci.low, 2)}, {rounded(ci.high, 2)}]"
+
+
+def ended_filled(r):
+    return r["filled_end"] == "true"
+
+
+def threshold_row(path, value):
+    rows = [r for r in rows_of(path) if r["value"] == value]
+    if len(rows) != 1:
+        sys.exit(f"fill_tables: --cell: {path} has {len(rows)} rows with value {value}, not one")
+    return rows[0]
+
+
+def cell(args):
+    """One number of docs/results.md, from a committed CSV (each kind's definition below):
+
+    thetac FILE VALUE plateau|eta01 [interval]: abrods-thetac's threshold for VALUE, the plateau
+      crossing (thetac_deg) or the angle where half the runs' last-third mean eta exceeds 0.1
+      (thetac_half_deg, which abrods-thetac calls half filled); with `interval`, its 95 % bounds;
+    plateaus FILE VALUE: that row's trapped and free plateaus of eta;
+    seeds FILE VALUE: the fewest seeds at an angle of that row;
+    ended FILE [K=V ...]: per angle, the runs of a plug_events CSV that end filled (filled_end);
+    ended-pooled FILE [K=V ...]: the same pooled over angles, with its Wilson interval;
+    fills FILE [K=V ...]: per angle, the fills and escapes of a plug_events CSV;
+    step FILE [K=V ...]: the two angles between which the share of runs ending filled falls
+      through one half;
+    eta01 WORKDIR: per angle, the runs whose last-third mean eta (eta_mean) exceeds 0.1;
+    stationary FILE [K=V ...]: of a stationarity.py --by-point CSV, the angles where the middle and
+      last thirds agree (z within ±2), and the others' z;
+    purity FILE KEY VALUE: sorting_purity.py's purity ± SE for KEY = VALUE, and whether its drift
+      is within its error;
+    order FILE WORKDIR THETAS: of trap_rosettes.csv, the range over THETAS (comma-separated) of
+      the per-angle means of in_rosettes (%) and polar_apex for WORKDIR's end states."""
+    kind, rest = args[0], args[1:]
+    if kind == "thetac":
+        r = threshold_row(rest[0], rest[1])
+        col = {"plateau": "thetac", "eta01": "thetac_half"}[rest[2]]
+        if not r[f"{col}_deg"]:
+            return "none in range (" + r["note"] + ")"
+        if rest[3:] == ["interval"]:
+            return f"[{rounded(r[f'{col}_lo_deg'], 1)}, {rounded(r[f'{col}_hi_deg'], 1)}]"
+        return f"{rounded(r[f'{col}_deg'], 1)}°"
+    if kind == "plateaus":
+        r = threshold_row(rest[0], rest[1])
+        return f"trapped {rounded(r['eta_trapped'], 3)}, free {rounded(r['eta_free'], 4)}"
+    if kind == "seeds":
+        return threshold_row(rest[0], rest[1])["seeds"]
+    if kind in ("ended", "ended-pooled", "fills", "step"):
+        groups = by_angle(rows_of(rest[0], rest[1:]))
+        if kind == "ended":
+            return counted(groups, ended_filled)
+        if kind == "ended-pooled":
+            rs = [r for g in groups.values() for r in g]
+            k = sum(map(ended_filled, rs))
+            return f"{k}/{len(rs)} {wilson(k, len(rs))} at {angles(groups)}"
+        if kind == "fills":
+            return (", ".join(str(sum(int(r["fills"]) for r in g)) for g in groups.values()) + " fills; " +
+                    ", ".join(str(sum(int(r["escapes"]) for r in g)) for g in groups.values()) +
+                    f" escapes at {angles(groups)}")
+        share = [(t, sum(map(ended_filled, g)) / len(g)) for t, g in groups.items()]
+        steps = [(a, b) for (a, x), (b, y) in zip(share, share[1:]) if x >= 0.5 > y]
+        return ", ".join(f"{a}–{b}°" for a, b in steps) or "none in range"
+    if kind == "eta01":
+        groups = by_angle([{**params_of(p), **next(csv.DictReader(open(p)))} for p in runs(rest[0])])
+        return counted(groups, lambda r: float(r["eta_mean"]) > 0.1)
+    if kind == "stationary":
+        groups = by_angle(rows_of(rest[0], rest[1:]))
+        still = [t for t, g in groups.items() if g[0]["stationary"] == "true"]
+        moving = [f"{t}° (z {g[0]['z']})" for t, g in groups.items() if g[0]["stationary"] != "true"]
+        return (f"stationary (z within ±2) at {len(still)} of {len(groups)} angles" +
+                (f"; drifting at {', '.join(moving)}" if moving else ""))
+    if kind == "purity":
+        r = [r for r in rows_of(rest[0]) if r[rest[1]] == rest[2]][0]
+        drift = "drift within error" if r["purity_drift_within_error"] == "true" else (
+            f"still falling ({rounded(r['purity_drift'], 3)} ± {rounded(r['purity_drift_se'], 3)})")
+        return f"{rounded(r['purity'], 3)} ± {rounded(r['purity_se'], 3)}, {drift}"
+    if kind == "order":
+        thetas = rest[2].split(",")
+        groups = collections.defaultdict(list)
+        for r in rows_of(rest[0]):
+            if r["checkpoint"].startswith(rest[1] + "/") and f"{float(r['trap_theta_deg']):g}" in thetas:
+                groups[r["trap_theta_deg"]].append(r)
+        if not groups:
+            sys.exit(f"fill_tables: --cell order: {rest[0]} has no end state of {rest[1]} at {rest[2]}")
+        def span(col, scale, places):
+            means = [scale * sum(float(r[col]) for r in g) / len(g) for g in groups.values()]
+            return f"{rounded(min(means), places)}–{rounded(max(means), places)}"
+        return f"{span('in_rosettes', 100, 1)} % of rods in fans, polar order {span('polar_apex', 1, 2)}"
+    sys.exit(f"fill_tables: --cell: no kind {kind} (give thetac, plateaus, seeds, ended, ended-pooled, "
+             "fills, step, eta01, stationary, purity or order)")
+
+
 def chosen(args, table):
     """The blocks --blocks NAME,NAME names (all without it); exits on a name the table lacks."""
     if "--blocks" not in args:
@@ -534,7 +729,7 @@ def chosen(args, table):
     unknown = [n for n in names if n not in table] or ([] if names else ["(none given)"])
     if unknown:
         sys.exit(f"fill_tables: --blocks: no block {', '.join(unknown)}; give names of blocks in "
-                 f"docs/experiments.md, comma-separated (e.g. I2ZTABLE,I2ZSTABLE)")
+                 f"the pages under docs/, comma-separated (e.g. I2ZTABLE,I2ZSTABLE)")
     # A block that reads another's output needs that block chosen too: left out, it would not
     # write it (late blocks are judged by the command they would give now).
     evaluated = {n: (b() if callable(b) else b) for n, b in table.items()}
@@ -550,17 +745,69 @@ def chosen(args, table):
     return names
 
 
+def pages():
+    """The pages that may hold blocks: every Markdown file under docs/ but the data's."""
+    return sorted(p for p in glob.glob("docs/**/*.md", recursive=True) if not p.startswith("docs/data/"))
+
+
+def pattern(name):
+    """A block's markers and body: on lines of their own (a table), or on one line (a cell)."""
+    return re.compile(rf"(<!-- {name} -->\n?)(.*?)(<!-- /{name} -->)", re.S)
+
+
+def located(names, texts):
+    """The page that holds each block; exits on a block in no page or in two."""
+    where = {}
+    for name in names:
+        holders = [p for p, text in texts.items() if pattern(name).search(text)]
+        if len(holders) != 1:
+            sys.exit(f"fill_tables: block {name} (<!-- {name} --> ... <!-- /{name} -->) is in "
+                     f"{len(holders)} pages under docs/ ({', '.join(holders) or 'none'}); it must be in one")
+        where[name] = holders[0]
+    return where
+
+
+def filled(text, name, body):
+    """TEXT with block NAME's body replaced: a table's on lines of its own, a cell's inline."""
+    def sub(m):
+        if m.group(1).endswith("\n"):
+            return m.group(1) + body + "\n" + m.group(3)
+        if "\n" in body:
+            sys.exit(f"fill_tables: {name} is a cell (its markers on one line) but its command "
+                     f"printed more than one line:\n{body}")
+        return m.group(1) + body + m.group(3)
+    return pattern(name).sub(sub, text)
+
+
+def block_index(texts):
+    """The BLOCKINDEX table: each block's name and the page that holds it, by page."""
+    rows = []
+    for page, text in sorted(texts.items()):
+        names = [n for n in dict.fromkeys(m.group(1) for m in re.finditer(r"<!-- ([A-Z0-9_]+) -->.*?<!-- /\1 -->", text, re.S))
+                 if n != "BLOCKINDEX"]
+        if names:
+            link = os.path.relpath(page, "docs/experiments")
+            rows.append(f"| [{os.path.basename(page)}]({link}) | {', '.join(names)} |")
+    return "\n".join(["| page | blocks |", "| --- | --- |", *rows])
+
+
 def main():
     args = sys.argv[1:]
+    if args[:1] == ["--cell"]:
+        print(cell(args[1:]))
+        return 0
+    if args[:1] == ["--index"]:
+        print(block_index({p: open(p).read() for p in pages()}))
+        return 0
     check = "--check" in args
-    path = "docs/experiments.md"
-    text = open(path).read()
-    new = text
+    texts = {p: open(p).read() for p in pages()}
+    new = dict(texts)
     with tempfile.TemporaryDirectory() as scratch:
         table = blocks(scratch if check else SW)
         names = chosen(args, table)
         if len(names) < len(table):
             table = {n: b for n, b in table.items() if n in names}
+        where = located(table, texts)
         # The blocks that depend on no other run first, two at a time (the tools are single-threaded).
         first = independent(table)
         with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
@@ -568,25 +815,21 @@ def main():
                        for n in first}
             done = {n: f.result() for n, f in futures.items()}
         for name in table:  # in order: a block that reads a CSV comes after the one writing it
-            pat = re.compile(rf"(<!-- {name} -->\n)(.*?)(<!-- /{name} -->)", re.S)
-            if not pat.search(new):
-                sys.exit(f"fill_tables: {path} has no block {name} (<!-- {name} --> ... "
-                         f"<!-- /{name} -->)")
             # A command that names the file it reads (thetac-predict fit) names the scratch copy.
             body = render(name, table, done).replace(scratch, SW)
-            new = pat.sub(lambda m: m.group(1) + body + "\n" + m.group(3), new)
+            new[where[name]] = filled(new[where[name]], name, body)
+    changed = [p for p in texts if new[p] != texts[p]]
     if check:
-        if new != text:
-            print("fill_tables: docs/experiments.md differs from its commands' output", file=sys.stderr)
-            return 1
-        return 0
+        for p in changed:
+            print(f"fill_tables: {p} differs from its commands' output", file=sys.stderr)
+        return 1 if changed else 0
     for cmd in [] if "--blocks" in args else all_figures():
         p = subprocess.run(cmd, capture_output=True, text=True)
         if p.returncode != 0:
             sys.exit(f"fill_tables: {' '.join(cmd)} failed ({p.returncode}):\n{p.stderr}")
-    if new != text:
+    for path in changed:
         with open(path + ".tmp", "w") as f:
-            f.write(new)
+            f.write(new[path])
         os.replace(path + ".tmp", path)
     return 0
 
