@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # (f) sweep (a) again with the bullet outline (full width over the rear 60 %,
 # then a pointed nose), the outline that gives the paper's smectic layers and
-# tilt wall where the default linear taper forms rosettes (docs/experiments.md,
+# tilt wall where the default linear taper forms rosettes (docs/experiments/engine-2.4.1-record.md,
 # "The rods' outline decides the trapped state's order"): theta 20..140 deg in
 # 10 deg steps plus 115 and 125, tau 20 s, 4 seeds, dt 0.02 s, 300 s per run,
 # in the paper's 19.3l box. Shard k/4 holds seed k+1 of every angle.

@@ -7,7 +7,7 @@
 # default 0.07 cm the worst contact of these rods reaches 0.4 mm in a 900 s
 # run (their (i2) time series, overlap_max), twice the 0.2 mm target; 0.035 cm
 # holds it at 0.14 mm at 1.6x the cost (a 200 s run at epsilon 0.8, 100 deg,
-# docs/experiments.md (h3)). Compared with (i2)'s runs at the default, which are
+# docs/experiments/contact-convergence-with-noise.md). Compared with (i2)'s runs at the default, which are
 # the same flags but for the turn sweep. EPSILONS= to run a subset.
 # Resumable; shard k holds seed k+1 of every point; end checkpoints kept.
 source "$(dirname "$0")/common.sh"

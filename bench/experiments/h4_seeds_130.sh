@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # (h4) at 130 deg with 8 more seeds (9-16) per setting: at dt 0.01 s the count there was 3/8
-# filled against 6/8 at the default (p = 0.31, docs/experiments.md (h4)), too few runs to say
+# filled against 6/8 at the default (p = 0.31, docs/experiments/contact-convergence-with-noise.md), too few runs to say
 # whether the finer step moves the all-or-nothing step. The default setting's seeds 1-8 are
 # (i3)'s (thetac_eps0.7_19l.d), dt 0.01 s's are (h4)'s (thetac_eps0.7_dt001_19l.d); seeds 9-16
 # go into workdirs of their own, so that (i3)'s and (h4)'s tables keep their 8 seeds. (i3)'s

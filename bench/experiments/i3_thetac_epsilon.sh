@@ -15,7 +15,7 @@
 # workdir's finished ones cannot extend them without end checkpoints, which the
 # 2700 s epsilon = 0.7 runs (thetac_eps0.7_19l.d) did not keep (issue 12's stationarity at the
 # threshold: WINDOWS=0.7:115:140 DURATION=8100 LONG=1, 48 runs, 7.9 core-hours as measured,
-# docs/experiments.md I3LCTABLE).
+# docs/experiments/long-runs.md I3LCTABLE).
 # Resumable; shard k holds seed k+1 of every point of a window.
 source "$(dirname "$0")/common.sh"
 extra=()

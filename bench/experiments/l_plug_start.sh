@@ -39,7 +39,7 @@
 # output.trap-flux (the rods entering and leaving the trap, joining and quitting the plug
 # between samples: influx and expulsion apart) to the runs; it needs a build
 # with that key (after a21c0cc; the series it shares with a21c0cc's are the
-# same, docs/experiments.md). EXCHANGE=1 adds output.plug-exchange (each rod's visit to the
+# same, docs/data/provenance.md). EXCHANGE=1 adds output.plug-exchange (each rod's visit to the
 # plug counted once: arrivals on it and escapes from it without the rest-speed flicker that
 # dominates joined and released); it needs a build with that key (after 35b070a). FLUX and
 # EXCHANGE are among a workdir's recorded flags: a radius whose runs were begun without

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Prints the tables of docs/experiments.md from the committed CSVs under
+"""Prints the tables of docs/experiments/engine-2.4.1-record.md from the committed CSVs under
 docs/data/sweeps (rerun after any experiment script to refresh them).
 
 usage: bench/experiments/summarize.py [a|b|cd|e|f|g ...]   (default: all)

@@ -12,7 +12,7 @@
 // (a held rod may then sit just outside it, and held_S may exceed n_trap_S):
 // a rod poking out of the mouth and back is then no escape and no arrival,
 // and at m of about a rod length that flicker is 40-60 % of the m = 0 count
-// in a plug filled to the mouth (docs/experiments.md, exchange_margin.py). These are the theory's
+// in a plug filled to the mouth (docs/experiments/plug-size.md). These are the theory's
 // two fluxes apart, influx onto the plug and its expulsion: joined and released (output.trap-flux)
 // count every rod whose speed crosses trap.rest-speed, and in a plug that flicker is tens of times
 // the net rate. Counted from the states at the samples (rest is eta's: in the triangle and slower

@@ -1,4 +1,4 @@
-// Short versions of the trapping experiments (docs/experiments.md has the
+// Short versions of the trapping experiments (docs/experiments/ has the
 // long ones): a narrow trap fills with persistent rods while a nearly flat
 // one stays empty, and in a mixture with a large noise contrast the trap holds
 // the persistent species far above its share of the bulk.

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""The readings of the sweeps' time series that docs/experiments.md quotes
+"""The readings of the sweeps' time series that docs/experiments/ quotes
 (bench/experiments/plug_events.py and stationarity.py), on synthetic series
 whose fills, escapes, plug sizes, quiet stretches and drifts are known."""
 import csv
