@@ -655,8 +655,8 @@ def cell(args):
     step FILE [K=V ...]: the two angles between which the share of runs ending filled falls
       through one half;
     eta01 WORKDIR: per angle, the runs whose last-third mean eta (eta_mean) exceeds 0.1;
-    stationary FILE [K=V ...]: of a stationarity.py --by-point CSV, the angles where the middle and
-      last thirds agree (z within ±2), and the others' z;
+    stationary FILE [K=V ...]: of a stationarity.py --by-point CSV, how many angles have their
+      middle and last thirds agreeing (z within ±2), and the others' z;
     purity FILE KEY VALUE: sorting_purity.py's purity ± SE for KEY = VALUE, and whether its drift
       is within its error;
     order FILE WORKDIR THETAS: of trap_rosettes.csv, the range over THETAS (comma-separated) of
@@ -697,8 +697,7 @@ def cell(args):
         groups = by_angle(rows_of(rest[0], rest[1:]))
         still = [t for t, g in groups.items() if g[0]["stationary"] == "true"]
         moving = [f"{t}° (z {g[0]['z']})" for t, g in groups.items() if g[0]["stationary"] != "true"]
-        return (f"stationary (z within ±2) at {len(still)} of {len(groups)} angles" +
-                (f"; drifting at {', '.join(moving)}" if moving else ""))
+        return f"{len(still)} of {len(groups)}" + (f"; not {', '.join(moving)}" if moving else "")
     if kind == "purity":
         r = [r for r in rows_of(rest[0]) if r[rest[1]] == rest[2]][0]
         drift = "drift within error" if r["purity_drift_within_error"] == "true" else (

@@ -103,7 +103,7 @@ class Cells(unittest.TestCase):
     def test_stationarity_purity_and_order(self):
         points = write(f"{self.d}/p.csv", "workdir,trap.theta,runs,z,stationary\nw,60,8,0.5,true\nw,80,8,3.1,false\n")
         self.assertEqual(self.cell("stationary", points),
-                         "stationary (z within ±2) at 1 of 2 angles; drifting at 80° (z 3.1)")
+                         "1 of 2; not 80° (z 3.1)")
         purity = write(f"{self.d}/u.csv", "B.tau,purity,purity_se,purity_drift,purity_drift_se,"
                                           "purity_drift_within_error\n0.2,0.8174,0.018,-0.0375,0.0112,false\n")
         self.assertEqual(self.cell("purity", purity, "B.tau", "0.2"), "0.817 ± 0.018, still falling (-0.038 ± 0.011)")
