@@ -181,7 +181,7 @@ TEST(HardCases, FastTurningRodsOverlapWithoutTurnSweep) {
 // more than a whole step has): with 4 per part, a jammed plug at kick noise
 // (epsilon 0.7, 100 deg trap, turn sweep 0.035 cm: 6 parts) held contacts
 // deeper than 0.2 mm in 86 % of its samples with eta > 0.2; with 8, in 44 %
-// (docs/model.md, "Fast-turning rods"; one seed, too long for a test).
+// (docs/experiments/plug-contacts.md; one seed, too long for a test).
 TEST(HardCases, SplitStepsKeepEnoughSubsteps) {
   abrods::EngineDef d;
   d.substeps = 24;

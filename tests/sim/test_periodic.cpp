@@ -149,7 +149,7 @@ std::unique_ptr<Sim> dense_run(const char* box) {
   Scene sc = scene_from({"--trap.enabled", "false", "--box.side", "5", "--area-fraction", "0.5",
                          "--tau", "1", "--placement", "lattice", "--duration", "20", "--dt", "0.01",
                          "--substeps", "16", "--box.type", box});
-  // The run as docs/model.md measured it, before the floor on a part's
+  // The run as docs/model.md measured it, with no floor on a part's
   // substeps (at 16 substeps it binds where a step has 3 parts, and the
   // run's seam contacts then fall to 88 of the 100 asked for).
   sc.part_substeps = 1;
