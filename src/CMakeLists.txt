@@ -73,32 +73,5 @@ install(TARGETS abrods RUNTIME DESTINATION bin COMPONENT tools)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/abrods-sweep ${PROJECT_SOURCE_DIR}/scripts/abrods-thetac
         DESTINATION bin COMPONENT tools)
 
-# The Python module `abrods` (docs/python.md), built into the build tree's top
-# directory so that `python3 -c "import abrods"` works there.
-if(ABRODS_BUILD_PYTHON)
-  find_package(pybind11 CONFIG QUIET)
-  if(pybind11_FOUND)
-    pybind11_add_module(abrods_python python/module.cpp)
-    set_target_properties(abrods_python PROPERTIES OUTPUT_NAME abrods
-                          LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
-    target_link_libraries(abrods_python PRIVATE abrods_core)
-    # Relative to the install prefix: Debian's python3 reads lib/python3.X/dist-packages
-    # under /usr/local (not site-packages); elsewhere the interpreter's own layout.
-    execute_process(COMMAND ${PYTHON_EXECUTABLE} -c
-                    "import sysconfig as s; v = s.get_python_version(); print(f'lib/python{v}/dist-packages' if 'dist-packages' in s.get_path('platlib') else s.get_path('platlib', 'posix_prefix', {'platbase': ''}).lstrip('/'))"
-                    OUTPUT_VARIABLE ABRODS_PYTHON_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
-    install(TARGETS abrods_python LIBRARY DESTINATION ${ABRODS_PYTHON_DIR} COMPONENT python)
-    # The type stub for editors and type checkers, generated from the built
-    # module (its keys and docstrings) so it cannot drift from it.
-    add_custom_command(
-      OUTPUT ${CMAKE_BINARY_DIR}/abrods.pyi
-      COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${CMAKE_BINARY_DIR} ${PYTHON_EXECUTABLE}
-              ${CMAKE_CURRENT_SOURCE_DIR}/python/make_stub.py ${CMAKE_BINARY_DIR}/abrods.pyi
-      DEPENDS abrods_python ${CMAKE_CURRENT_SOURCE_DIR}/python/make_stub.py
-      COMMENT "Generating abrods.pyi")
-    add_custom_target(abrods_stub ALL DEPENDS ${CMAKE_BINARY_DIR}/abrods.pyi)
-    install(FILES ${CMAKE_BINARY_DIR}/abrods.pyi DESTINATION ${ABRODS_PYTHON_DIR} COMPONENT python)
-  else()
-    message(STATUS "pybind11 not found: the Python module is not built (apt install pybind11-dev)")
-  endif()
-endif()
+# The Python package `abrods`: the module and abrods.analysis (python/CMakeLists.txt).
+add_subdirectory(python)

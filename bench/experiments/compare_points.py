@@ -26,8 +26,11 @@ import math
 import os
 import sys
 
-from stationarity import only_values, params_of, point_kept, series_of
-from summarize_points import stat
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.cli import only_values  # noqa: E402
+from abrods.analysis.runs import params_of, point_kept, series_of  # noqa: E402
+from abrods.analysis.stats import mean_se as stat  # noqa: E402
+
 
 
 def window_mean(path, t0, t1, column):

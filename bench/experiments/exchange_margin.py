@@ -29,11 +29,14 @@ import math
 import sys
 
 import numpy as np
+import os
 
-from csv_out import write_rows
-from plug_start import distance_to_triangle, keyword
-from summarize_points import stat
-from trap_packing import trap_triangle
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.cli import keyword  # noqa: E402
+from abrods.analysis.stats import mean_se as stat  # noqa: E402
+from abrods.analysis.tables import write_rows  # noqa: E402
+from abrods.analysis.trap import distance_to_triangle, trap_triangle  # noqa: E402
+
 
 
 def exchange(sim, duration, sample, margins):

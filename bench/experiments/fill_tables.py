@@ -30,7 +30,8 @@ import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
 
-from stationarity import params_of, run_summaries
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.runs import params_of, run_summaries  # noqa: E402
 
 PY = "/usr/bin/python3"
 EXP = "bench/experiments"

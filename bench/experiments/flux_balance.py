@@ -45,8 +45,11 @@ import math
 import os
 import sys
 
-from csv_out import write_rows
-from stationarity import only_values, params_of, point_kept, point_of
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.cli import only_values  # noqa: E402
+from abrods.analysis.runs import params_of, point_kept, point_of  # noqa: E402
+from abrods.analysis.tables import write_rows  # noqa: E402
+
 
 HELD, ARRIVED, ESCAPED = "held_A[rods]", "arrived_A[rods]", "escaped_A[rods]"
 

@@ -22,7 +22,10 @@ import sys
 import numpy as np
 
 import abrods
-from csv_out import write_rows
+import os
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.tables import write_rows  # noqa: E402
 
 
 def main():

@@ -21,7 +21,9 @@ import subprocess
 import sys
 import tempfile
 
-from csv_out import write_rows
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.tables import write_rows  # noqa: E402
+
 
 POINT = ["--trap.theta", "100", "--tau", "inf", "--kick-persistence", "friction", "--epsilon", "0.8",
          "--output.overlaps", "true", "--output.sample-every", "2"]

@@ -14,7 +14,10 @@ import math
 import os
 
 import abrods
-from csv_out import write_rows
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.tables import write_rows  # noqa: E402
 
 EPSILONS = [0.05, 0.1, 0.15, 0.2, 0.22, 0.25, 0.3, 0.4, 0.5, 0.6, 0.7, 0.75, 0.8, 0.9, 1.0, 1.5, 2.0]
 

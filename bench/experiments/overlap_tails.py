@@ -24,7 +24,10 @@ import gzip
 import os
 import sys
 
-from stationarity import only_values, point_kept, point_of
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.cli import only_values  # noqa: E402
+from abrods.analysis.runs import point_kept, point_of  # noqa: E402
+
 
 
 def main():

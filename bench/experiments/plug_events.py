@@ -34,58 +34,17 @@ margins fixed, of tables no more likely than the one seen).
   bench/experiments/plug_events.py docs/data/sweeps/conv_default.d --out docs/data/sweeps/conv_default_events.csv
 """
 import argparse
-import csv
 import glob
-import gzip
-import importlib.machinery
-import importlib.util
-import math
 import os
 import sys
 
-from csv_out import write_rows
-from stationarity import only_values, params_of, point_kept, point_of, workdir_labels
-from summarize_points import stat
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.cli import only_values, workdir_labels  # noqa: E402
+from abrods.analysis.events import series_events  # noqa: E402
+from abrods.analysis.runs import params_of, point_kept, point_of, value_order as order  # noqa: E402
+from abrods.analysis.stats import fisher_exact, mean_se as stat, wilson  # noqa: E402
+from abrods.analysis.tables import write_rows  # noqa: E402
 
-
-def _load_thetac():
-    """abrods-thetac (no .py suffix) as a module: its Wilson interval is the one used here."""
-    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts",
-                        "abrods-thetac")
-    loader = importlib.machinery.SourceFileLoader("abrods_thetac", path)
-    spec = importlib.util.spec_from_loader(loader.name, loader)
-    module = importlib.util.module_from_spec(spec)
-    loader.exec_module(module)
-    return module
-
-
-wilson = _load_thetac().wilson
-
-
-def events(x, in_trap, filled_min, empty_max):
-    """Fills, escapes, filled flag per sample, the rods inside the trap (at
-    rest or not) at each escape (a plug that unjams in place leaves its rods
-    there when eta falls), and the highest eta of each filled spell that
-    ended in an escape: how big a plug grew before it left."""
-    state, fills, escapes, filled_time, left, peaks, peak = None, 0, 0, [], [], [], 0.0
-    for xi, ni in zip(x, in_trap):
-        if xi >= filled_min:
-            if state != "filled":
-                peak = 0.0
-            if state == "empty":
-                fills += 1
-            state = "filled"
-            peak = max(peak, xi)
-        elif xi < empty_max:
-            if state == "filled":
-                escapes += 1
-                left.append(ni)
-                peaks.append(peak)
-            state = "empty"
-        if state == "filled":
-            peak = max(peak, xi)
-        filled_time.append(state == "filled")
-    return fills, escapes, filled_time, left, peaks
 
 
 def frozen_hours(row, frozen):
@@ -99,58 +58,6 @@ def frozen_hours(row, frozen):
 def late_escapes(row, frozen):
     """Escapes of a run that came after a quiet stretch of `frozen` seconds."""
     return sum(float(q) >= frozen for q in row["quiet_before_escapes_s"].split(";") if q)
-
-
-def changed_samples(x, step):
-    """Which samples moved eta by more than `step` from its value at the last
-    change: measured from a reference, so that a plug draining a rod at a time
-    counts as changing, not as quiet."""
-    out, ref = [False] * len(x), x[0] if x else 0.0
-    for k in range(1, len(x)):
-        if abs(x[k] - ref) > step:
-            out[k], ref = True, x[k]
-    return out
-
-
-def quiet_before_escapes(t, x, changes, filled_min, empty_max):
-    """For each escape, the longest stretch of its filled spell in which eta
-    stayed within `step` of itself (changed_samples): a plug that had frozen
-    (hundreds of seconds quiet) and then left was not held for good."""
-    out, state, quiet, since = [], None, 0.0, None
-    for k in range(len(x)):
-        changed = changes[k]
-        if x[k] >= filled_min:
-            if state != "filled":
-                quiet, since = 0.0, t[k]
-            state = "filled"
-        elif x[k] < empty_max and state == "filled":
-            out.append(max(quiet, t[k] - since if not changed else 0.0))
-            state = "empty"
-        if state == "filled":
-            if changed:
-                since = t[k]
-            quiet = max(quiet, t[k] - since)
-    return out
-
-
-def order(value):
-    """Numbers by value, then words ("inf", "off"): never a float against a string."""
-    try:
-        return (0, float(value), "")
-    except ValueError:
-        return (1, 0.0, value)
-
-
-def fisher_exact(k1, n1, k2, n2):
-    """Two-sided p of Fisher's exact test for k1 of n1 against k2 of n2."""
-    total, filled = n1 + n2, k1 + k2
-
-    def prob(x):  # x of the filled runs in the first group, the margins fixed
-        return math.comb(n1, x) * math.comb(n2, filled - x) / math.comb(total, filled)
-
-    seen = prob(k1)
-    xs = range(max(0, filled - n2), min(n1, filled) + 1)
-    return min(1.0, sum(prob(x) for x in xs if prob(x) <= seen * (1 + 1e-9)))
 
 
 def print_fisher(groups, names):
@@ -236,38 +143,23 @@ def main():
                   file=sys.stderr)
             continue
         for path in files:
-            with gzip.open(path, "rt") as f:
-                series = list(csv.DictReader(f))
-            t = [float(r["time[s]"]) for r in series]
-            x = [float(r["eta[1]"]) for r in series]
-            n_rest = [float(r["n_rest_A[rods]"]) if "n_rest_A[rods]" in r else float("nan")
-                      for r in series]
-            in_trap = [float(r["n_trap_A[rods]"]) if "n_trap_A[rods]" in r else float("nan")
-                       for r in series]
-            # eta per rod at rest: the run's own ratio (rod area / trap area).
-            per_rod = next((xi / ni for xi, ni in zip(x, n_rest) if ni > 0), float("nan"))
-            fills, escapes, filled, left, peaks = events(x, in_trap, a.filled_min, a.empty_max)
-            end = t[-1]
-            last = [fi for ti, fi in zip(t, filled) if ti > 2 * end / 3]
-            late = [fi for ti, fi in zip(t, filled) if ti > end / 3]
-            step = a.rods * per_rod if per_rod == per_rod else 0.01
-            changes = changed_samples(x, step)
-            last_change = max((t[k] for k in range(len(x)) if changes[k]), default=0.0)
-            quiet = quiet_before_escapes(t, x, changes, a.filled_min, a.empty_max)
+            e = series_events(path, filled_min=a.filled_min, empty_max=a.empty_max,
+                              rods=a.rods, frozen=a.frozen)
             p = params_of(path)
             name = os.path.basename(os.path.normpath(d))
             row = {"workdir": labels.get(name, name), **p,
-                   "duration_s": f"{end:g}", "eta_end": f"{x[-1]:.4g}",
-                   "filled_end": str(x[-1] >= a.filled_min).lower(), "fills": fills,
-                   "escapes": escapes, "filled_fraction_last_third": f"{sum(last) / len(last):.3g}",
-                   "filled_fraction_last_two_thirds": f"{sum(late) / len(late):.3g}",
-                   "filled_s": f"{sum(filled) * (t[1] - t[0]):g}" if len(t) > 1 else "0",
-                   "last_change_s": f"{last_change:g}",
-                   "frozen_end": str(x[-1] >= a.filled_min and end - last_change >= a.frozen).lower(),
-                   "in_trap_at_escapes": ";".join(f"{n:g}" for n in left),
-                   "quiet_before_escapes_s": ";".join(f"{q:g}" for q in quiet),
-                   "peak_eta_before_escapes": ";".join(f"{q:.3g}" for q in peaks),
-                   "eta_max": f"{max(x):.4g}"}
+                   "duration_s": f"{e.duration:g}", "eta_end": f"{e.eta_end:.4g}",
+                   "filled_end": str(e.filled_end).lower(), "fills": e.fills,
+                   "escapes": e.escapes,
+                   "filled_fraction_last_third": f"{e.filled_fraction_last_third:.3g}",
+                   "filled_fraction_last_two_thirds": f"{e.filled_fraction_last_two_thirds:.3g}",
+                   "filled_s": f"{e.filled_s:g}",
+                   "last_change_s": f"{e.last_change_s:g}",
+                   "frozen_end": str(e.frozen_end).lower(),
+                   "in_trap_at_escapes": ";".join(f"{n:g}" for n in e.in_trap_at_escapes),
+                   "quiet_before_escapes_s": ";".join(f"{q:g}" for q in e.quiet_before_escapes_s),
+                   "peak_eta_before_escapes": ";".join(f"{q:.3g}" for q in e.peak_eta_before_escapes),
+                   "eta_max": f"{e.eta_max:.4g}"}
             rows.append(row)
             points.append((row["workdir"],) + tuple((k, v) for k, v in p.items() if k != "seed"))
     if not rows:
@@ -309,7 +201,7 @@ def main():
     print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
     for key, g, point in in_order(groups):
         k = sum(r["filled_end"] == "true" for r in g)
-        lo, hi = wilson(k, len(g), 1.96)  # groups are never empty
+        lo, hi = wilson(k, len(g), 0.95)  # groups are never empty
         hours = sum(float(r["filled_s"]) for r in g) / 3600
         esc = sum(r["escapes"] for r in g)
         rate = f"{esc / hours:.2g}" if hours > 0 else "-"

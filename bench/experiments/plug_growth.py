@@ -45,9 +45,12 @@ import math
 import os
 import sys
 
-from csv_out import write_rows
-from stationarity import only_values, point_kept, point_of
-from summarize_points import stat
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.cli import only_values  # noqa: E402
+from abrods.analysis.runs import point_kept, point_of  # noqa: E402
+from abrods.analysis.stats import mean_se as stat  # noqa: E402
+from abrods.analysis.tables import write_rows  # noqa: E402
+
 
 COLUMN = "n_trap_A[rods]"
 # Per sample, the rods that (output.trap-flux) became and stopped being at rest in the trap, and

@@ -36,25 +36,11 @@ import sys
 
 import numpy as np
 
-from csv_out import write_rows
-from trap_packing import in_triangle, reach, trap_triangle
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.cli import keyword  # noqa: E402
+from abrods.analysis.tables import write_rows  # noqa: E402
+from abrods.analysis.trap import distance_to_triangle, frame, in_triangle, reach, trap_triangle  # noqa: E402
 
-
-def frame(t):
-    """The trap's apex and its axis' angle from +x."""
-    ax = np.array(t["axis"])
-    return np.array(t["apex"]), math.atan2(ax[1], ax[0])
-
-
-def distance_to_triangle(p, tri):
-    if in_triangle(p, tri):
-        return 0.0
-    d = []
-    for i in range(3):
-        a, b = tri[i], tri[(i + 1) % 3]
-        u = np.clip(np.dot(p - a, b - a) / np.dot(b - a, b - a), 0.0, 1.0)
-        d.append(float(np.hypot(*(p - (a + u * (b - a))))))
-    return min(d)
 
 
 def plug_placement(source, target, margin, radius=math.inf):
@@ -104,18 +90,6 @@ def plug_placement(source, target, margin, radius=math.inf):
         raise ValueError(f"too few of the target's rods lie {margin:g} cm or more from the trap "
                          f"to fill the bulk ({sum(left.values())} short): give a smaller --margin")
     return rows, plug
-
-
-def keyword(text):
-    key, sep, value = text.partition("=")
-    if not sep or not key:
-        raise argparse.ArgumentTypeError(f"'{text}': give KEY=VALUE (an abrods.Scene keyword)")
-    for conv in (int, float):
-        try:
-            return key, conv(value)
-        except ValueError:
-            pass
-    return key, value
 
 
 def main():

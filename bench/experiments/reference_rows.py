@@ -21,7 +21,9 @@ import csv
 import os
 import sys
 
-from csv_out import write_rows
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.tables import write_rows  # noqa: E402
+
 
 
 def key_value(text, flag):

@@ -44,10 +44,12 @@ import sys
 
 import numpy as np
 
-from csv_out import write_rows
-from plug_events import order
-from stationarity import only_values, point_kept, point_of, series_of
-from summarize_points import stat
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.cli import only_values  # noqa: E402
+from abrods.analysis.runs import point_kept, point_of, series_of, value_order as order  # noqa: E402
+from abrods.analysis.stats import mean_se as stat  # noqa: E402
+from abrods.analysis.tables import write_rows  # noqa: E402
+
 
 
 # A relaxation time is resolved when half the bootstrap's 68 % interval of

@@ -28,10 +28,11 @@ import math
 import os
 import sys
 
-from csv_out import write_rows
-from plug_events import order
-from stationarity import run_summaries
-from summarize_points import params_of, stat
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.runs import params_of, run_summaries, value_order as order  # noqa: E402
+from abrods.analysis.stats import mean_se as stat  # noqa: E402
+from abrods.analysis.tables import write_rows  # noqa: E402
+
 
 
 def species_of(row):

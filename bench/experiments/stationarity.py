@@ -21,25 +21,17 @@ error bar the point's result carries ("drift within error").
   bench/experiments/stationarity.py docs/data/sweeps/conv_default.d --out docs/data/sweeps/conv_default_stationarity.csv
 """
 import argparse
-import csv
-import functools
 import glob
-import gzip
 import math
 import os
 import sys
 
-from csv_out import columns_of, write_rows
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.cli import only_values  # noqa: E402
+from abrods.analysis.runs import params_of, point_kept, point_of, series_of  # noqa: E402
+from abrods.analysis.stationarity import batch_mean_se  # noqa: E402
+from abrods.analysis.tables import columns_of, write_rows  # noqa: E402
 
-
-def batch_mean_se(xs, batches):
-    n = len(xs) // batches
-    if n < 1 or batches < 2:
-        return sum(xs) / len(xs), float("nan")
-    means = [sum(xs[k * n:(k + 1) * n]) / n for k in range(batches)]
-    m = sum(means) / batches
-    var = sum((x - m) ** 2 for x in means) / (batches - 1)
-    return sum(xs) / len(xs), math.sqrt(var / batches)
 
 
 # Columns a per-run row adds to its parameters (the rest of a row is its point).
@@ -48,67 +40,6 @@ RESULT_COLUMNS = ("duration_s", "mid_mean", "mid_se", "last_mean", "last_se", "z
 # Columns a per-point row adds to its point.
 POINT_COLUMNS = ("runs", "mid_mean", "last_mean", "last_se", "diff_mean", "diff_se", "z",
                  "stationary", "drift_within_error")
-
-
-@functools.lru_cache(maxsize=None)
-def series_of(path, column):
-    """A run's (time, value) samples, read once however many windows and sweeps ask."""
-    with gzip.open(path, "rt") as f:
-        return tuple((float(r["time[s]"]), float(r[column])) for r in csv.DictReader(f))
-
-
-def params_of(name):
-    """A run's parameters from its file's name (KEY=VALUE,...), a time series
-    (NAME.ts.csv.gz) or a per-run summary (NAME.csv)."""
-    base = os.path.basename(name)
-    for suffix in (".ts.csv.gz", ".csv"):
-        if base.endswith(suffix):
-            base = base[:-len(suffix)]
-            break
-    return dict(kv.split("=", 1) for kv in base.split(","))
-
-
-def run_summaries(workdir):
-    """A workdir's finished runs' summaries (NAME.csv): not the time series, and not the
-    temporaries of a run in progress (abrods-sweep names them tmp*)."""
-    return [f for f in sorted(glob.glob(os.path.join(workdir, "*.csv")))
-            if not f.endswith(".ts.csv") and not os.path.basename(f).startswith("tmp")]
-
-
-def only_values(items, tool):
-    """The --only KEY=V1,V2 options (repeatable) as {key: {values}}; exits,
-    naming the tool and the option, on one that is not KEY=V1,V2."""
-    only = {}
-    for item in items:
-        k, sep, v = item.partition("=")
-        if not sep or not k or not v or "" in v.split(","):
-            sys.exit(f"{tool}: --only {item!r}: give KEY=V1,V2")
-        only[k] = set(v.split(","))
-    return only
-
-
-def workdir_labels(items, tool):
-    """The --label DIR=NAME options (repeatable) as {DIR's base name: NAME}, as the tools name a
-    workdir by its base name; exits, naming the tool, on one that is not DIR=NAME."""
-    labels = {}
-    for item in items:
-        d, sep, name = item.partition("=")
-        if not (sep and d and name):
-            sys.exit(f"{tool}: --label {item!r}: give DIR=NAME")
-        labels[os.path.basename(os.path.normpath(d))] = name
-    return labels
-
-
-def point_of(path):
-    """The parameters of the run at path (a time series), its seed left out."""
-    p = params_of(path)
-    p.pop("seed", None)
-    return p
-
-
-def point_kept(point, only):
-    """Whether a point (point_of) has the values --only asks for."""
-    return all(point.get(k) in vs for k, vs in only.items())
 
 
 def by_point(rows, path, z_max):

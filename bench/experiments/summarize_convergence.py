@@ -15,8 +15,10 @@ import os
 import sys
 from collections import defaultdict
 
-from stationarity import run_summaries
-from summarize_points import stat
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.runs import run_summaries  # noqa: E402
+from abrods.analysis.stats import mean_se as stat  # noqa: E402
+
 
 ORDER = ["default", "substeps48", "dt001", "inertial"]
 

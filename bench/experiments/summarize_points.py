@@ -18,19 +18,15 @@ name KEY (the others are kept whole).
 """
 import argparse
 import csv
-import math
 import os
 import sys
 from collections import defaultdict
 
-from stationarity import only_values, params_of, point_kept, run_summaries, workdir_labels
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.cli import only_values, workdir_labels  # noqa: E402
+from abrods.analysis.runs import params_of, point_kept, run_summaries  # noqa: E402
+from abrods.analysis.stats import mean_se as stat  # noqa: E402
 
-
-def stat(xs):
-    m = sum(xs) / len(xs)
-    if len(xs) < 2:
-        return m, float("nan")
-    return m, math.sqrt(sum((x - m) ** 2 for x in xs) / (len(xs) - 1) / len(xs))
 
 
 def main():

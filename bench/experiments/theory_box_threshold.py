@@ -18,8 +18,11 @@ likewise.
 import argparse
 import math
 import sys
+import os
 
-from thetac_fit_rows import phi_at
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.trap import phi_at  # noqa: E402
+
 
 
 def carried(theta1, side1, side2, alpha, fill, arm):

@@ -21,31 +21,9 @@ import math
 import os
 import sys
 
-MAPPING = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "docs", "data",
-                       "noise", "kick_mapping.csv")
-
-
-def persistence_of():
-    """epsilon -> tau (s) for kick-persistence = friction, log-interpolated."""
-    with open(MAPPING) as f:
-        pts = sorted((float(r["epsilon_per_cm"]), float(r["tau_s"])) for r in csv.DictReader(f)
-                     if r["kick_persistence"] == "friction")
-
-    def tau(eps):
-        for (e0, t0), (e1, t1) in zip(pts, pts[1:]):
-            if e0 <= eps <= e1:
-                w = (eps - e0) / (e1 - e0)
-                return math.exp((1 - w) * math.log(t0) + w * math.log(t1))
-        return float("nan")
-    return tau
-
-
-def number(text):
-    try:
-        return float(text)
-    except (TypeError, ValueError):
-        return None
-
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.noise import KICK_MAPPING, persistence_of  # noqa: E402
+from abrods.analysis.tables import number  # noqa: E402
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__,
@@ -59,7 +37,7 @@ def main():
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    tau = persistence_of()
+    tau = persistence_of(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", KICK_MAPPING))
     fig, ax = plt.subplots(figsize=(6.4, 4.2))
     lo, hi = a.range
     tables = []
@@ -76,7 +54,7 @@ def main():
         label = os.path.basename(path)
         # The two estimates of one epsilon side by side, not on top of each other.
         for key, fmt, shift, name in (("thetac", "o", -0.01 * span, "plateau"),
-                                      ("thetac_half", "s", 0.01 * span, "half filled")):
+                                      ("thetac_end_filled", "s", 0.01 * span, "half filled")):
             xs, ys, err = [], [], [[], []]
             for r in rows:
                 y = number(r[f"{key}_deg"])
@@ -91,10 +69,10 @@ def main():
                 err[1].append(yhi - y if yhi is not None else 0.0)
             if xs:
                 ax.errorbar(xs, ys, yerr=err, fmt=fmt, capsize=3, color=f"C{k}",
-                            mfc="white" if key == "thetac_half" else None,
+                            mfc="white" if key == "thetac_end_filled" else None,
                             label=f"{label}: {name}")
         for r in rows:
-            if number(r["thetac_deg"]) is None and number(r["thetac_half_deg"]) is None:
+            if number(r["thetac_deg"]) is None and number(r["thetac_end_filled_deg"]) is None:
                 full = (number(r["eta_free"]) or 0.0) > 0.05
                 edge = hi if full else lo
                 ax.annotate("", xy=(float(r["value"]), edge + (6 if full else -6)),

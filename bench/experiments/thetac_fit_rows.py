@@ -18,7 +18,7 @@ propagated into phi). Rows by the table's param:
 
 --estimator picks the threshold: plateau (thetac_deg, the default: where
 eta crosses halfway between the trapped and free plateaus) or half
-(thetac_half_deg: where half the seeds end filled, the all-or-nothing
+(thetac_end_filled_deg: where half the seeds end filled, the all-or-nothing
 reading, with its binomial interval; for runs that start full, whose free
 side need not reach a plateau). A half threshold whose interval is open at
 one end (no angle where every run, or none, ended filled) is left out and
@@ -43,12 +43,11 @@ import math
 import os
 import sys
 
-from csv_out import write_rows
-from thetac_eps_plot import persistence_of
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.noise import KICK_MAPPING, persistence_of  # noqa: E402
+from abrods.analysis.tables import write_rows  # noqa: E402
+from abrods.analysis.trap import phi_at  # noqa: E402
 
-
-def phi_at(theta_deg, fill, side, arm):
-    return fill * arm * arm * math.sin(math.radians(theta_deg)) / 2.0 / (side * side)
 
 
 def main():
@@ -60,16 +59,16 @@ def main():
     ap.add_argument("--arm", type=float, default=4.5, help="trap arm L (cm)")
     ap.add_argument("--v", type=float, default=0.34, help="rod speed where not swept (cm/s)")
     ap.add_argument("--estimator", choices=("plateau", "half"), default="plateau",
-                    help="the threshold: plateau (thetac_deg) or half (thetac_half_deg) [plateau]")
+                    help="the threshold: plateau (thetac_deg) or half (thetac_end_filled_deg) [plateau]")
     ap.add_argument("--out", help="CSV to write (default: stdout)")
     a = ap.parse_args()
-    col = "thetac_deg" if a.estimator == "plateau" else "thetac_half_deg"
+    col = "thetac_deg" if a.estimator == "plateau" else "thetac_end_filled_deg"
     lo_col, hi_col = col.replace("_deg", "_lo_deg"), col.replace("_deg", "_hi_deg")
     if not (a.tau > 0 and a.box_side > 0 and a.fill > 0 and a.arm > 0 and a.v > 0):
         sys.exit("thetac_fit_rows: --tau, --box-side, --fill, --arm and --v must be positive")
     out = []
     seen = {}
-    tau_of = persistence_of()
+    tau_of = persistence_of(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", KICK_MAPPING))
     for path in a.table:
         if not os.path.exists(path):
             sys.exit(f"thetac_fit_rows: {path}: no such file")

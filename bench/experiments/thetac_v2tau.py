@@ -35,8 +35,10 @@ import math
 import os
 import sys
 
-from csv_out import write_rows
-from thetac_eps_plot import number, persistence_of
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.noise import KICK_MAPPING, persistence_of  # noqa: E402
+from abrods.analysis.tables import number, write_rows  # noqa: E402
+
 
 PARAMS = ("v", "epsilon")
 
@@ -71,7 +73,7 @@ def rows_of(path, fixed, value, tau):
             sys.exit(f"thetac_v2tau: {path}: epsilon {point['epsilon']:g} is outside the measured "
                      "mapping (docs/data/noise/kick_mapping.csv)")
         state = "threshold"
-        if number(r["thetac_deg"]) is None and number(r["thetac_half_deg"]) is None:
+        if number(r["thetac_deg"]) is None and number(r["thetac_end_filled_deg"]) is None:
             full = (number(r["eta_free"]) or 0.0) > 0.05
             state = "above the range: no free plateau" if full else "below the range: no trapped plateau"
         out.append({"source": os.path.basename(path), "v": point["v"], "epsilon": point["epsilon"],
@@ -108,16 +110,16 @@ def main():
     a = ap.parse_args()
     if a.plot and not a.range:
         sys.exit("thetac_v2tau: --plot needs --range LO HI (the swept angles)")
-    tau = persistence_of()
+    tau = persistence_of(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", KICK_MAPPING))
     rows = [r for spec in a.csv for r in rows_of(*source(spec), tau)]
     name, sep, value = a.through.partition("=")
     ref = [r for r in rows if sep and r["source"] == name and number(value) is not None
            and math.isclose(r["v" if r["row"]["param"] == "v" else "epsilon"], float(value))]
-    if len(ref) != 1 or number(ref[0]["row"]["thetac_half_deg"]) is None:
+    if len(ref) != 1 or number(ref[0]["row"]["thetac_end_filled_deg"]) is None:
         sys.exit(f"thetac_v2tau: --through {a.through!r}: give SOURCE=VALUE naming one row of the "
                  "inputs (a CSV's base name and its value) that has a half-filled threshold")
-    x_ref, theta_ref = ref[0]["v2tau_cm2_per_s"], float(ref[0]["row"]["thetac_half_deg"])
-    ref_lo, ref_hi = (number(ref[0]["row"][f"thetac_half_{end}_deg"]) for end in ("lo", "hi"))
+    x_ref, theta_ref = ref[0]["v2tau_cm2_per_s"], float(ref[0]["row"]["thetac_end_filled_deg"])
+    ref_lo, ref_hi = (number(ref[0]["row"][f"thetac_end_filled_{end}_deg"]) for end in ("lo", "hi"))
     if ref_lo is None or ref_hi is None:
         sys.exit(f"thetac_v2tau: --through {a.through!r}: that row's half-filled interval is open")
     for r in rows:
@@ -131,13 +133,13 @@ def main():
     print("|" + " --- |" * 11)
     for r in rows:
         print(f"| {r['v2tau_cm2_per_s']:.4f} | {r['v']:g} | {r['epsilon']:g} | {r['tau_s']:.3g} | "
-              f"{r['v_tau_cm']:.3f} | {interval(r['row'], 'thetac_half')} | {interval(r['row'], 'thetac')} | "
+              f"{r['v_tau_cm']:.3f} | {interval(r['row'], 'thetac_end_filled')} | {interval(r['row'], 'thetac')} | "
               f"{r['state']} | {predicted(r, 2)} | {predicted(r, 3)} | {r['source']} |")
     print(f"thetac_v2tau: theory through {a.through} (v²τ {x_ref:.4f} cm²/s, θ_c {theta_ref:.1f}°, "
           "half filled)", file=sys.stderr)
     if a.out:
-        keys = ("thetac_deg", "thetac_lo_deg", "thetac_hi_deg", "thetac_half_deg", "thetac_half_lo_deg",
-                "thetac_half_hi_deg", "seeds")
+        keys = ("thetac_deg", "thetac_lo_deg", "thetac_hi_deg", "thetac_end_filled_deg", "thetac_end_filled_lo_deg",
+                "thetac_end_filled_hi_deg", "seeds")
         write_rows(a.out, [{**{k: (f"{v:.6g}" if isinstance(v, float) else v) for k, v in r.items()
                                if k != "row"}, **{k: r["row"][k] for k in keys}} for r in rows])
     if a.plot:
@@ -156,9 +158,9 @@ def plot(rows, span, path, x_ref, theta_ref):
         mine = [r for r in rows if r["source"] == src]
         for r in mine:
             x = r["v2tau_cm2_per_s"]
-            y = number(r["row"]["thetac_half_deg"])
+            y = number(r["row"]["thetac_end_filled_deg"])
             if y is not None:
-                ylo, yhi = number(r["row"]["thetac_half_lo_deg"]), number(r["row"]["thetac_half_hi_deg"])
+                ylo, yhi = number(r["row"]["thetac_end_filled_lo_deg"]), number(r["row"]["thetac_end_filled_hi_deg"])
                 ax.errorbar([x], [y], yerr=[[y - ylo], [yhi - y]], fmt="s", capsize=3, color=f"C{k}",
                             mfc="white")
             elif r["state"] != "threshold":

@@ -31,9 +31,13 @@ import math
 import sys
 
 import numpy as np
+import os
 
-from csv_out import write_rows
-from trap_packing import checkpoint_args, checkpoint_rows, in_triangle, trap_triangle
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.checkpoints import checkpoint_args, checkpoint_rows  # noqa: E402
+from abrods.analysis.tables import write_rows  # noqa: E402
+from abrods.analysis.trap import in_triangle, trap_triangle  # noqa: E402
+
 
 MEET = 0.06  # cm: tips closer than this meet (the taper's tip is 0.035 cm, every blunt end 0.11 cm)
 TABLE_COLUMNS = ["n_in", "polar_apex", "tip_gap_median", "in_rosettes", "rosettes", "rods_per_rosette"]

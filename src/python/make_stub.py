@@ -1,4 +1,4 @@
-"""Writes abrods.pyi, the type stub of the built module, from the module itself.
+"""Writes abrods/__init__.pyi, the type stub of the built module, from the module itself.
 
 Run by the build (src/CMakeLists.txt) after the module is linked, so the stub
 cannot drift from it: the Scene keywords come from abrods.keys() (the same key
@@ -6,7 +6,7 @@ tables as the command line and docs/keys.md) and every other name from the
 module's own docstrings. Editors and type checkers read the stub beside the
 .so; Python itself never does.
 
-    PYTHONPATH=build python3 src/python/make_stub.py build/abrods.pyi
+    PYTHONPATH=build python3 src/python/make_stub.py build/abrods/__init__.pyi
 """
 import inspect
 import os

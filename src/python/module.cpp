@@ -210,7 +210,7 @@ py::list key_list() {
 
 }  // namespace
 
-PYBIND11_MODULE(abrods, m) {
+PYBIND11_MODULE(_core, m) {
   m.doc() =
       "abrods: self-propelled polar rods and V-shaped traps (cm, s, radians). "
       "docs/python.md shows the API.";

@@ -20,4 +20,9 @@ PATH=/usr/bin:/bin "$prefix/bin/abrods-sweep" --grid trap.theta=60 --seeds 1 --j
   --out s.csv -- --duration 2 --output.average-last 0.5 >/dev/null
 # One run, and its eta measured (the 4th column, eta_mean, not empty).
 [ "$(awk -F, 'NR == 2 && $2 == 60 && $4 != ""' s.csv | wc -l)" = 1 ] || { echo "FAIL: installed sweep gave:"; cat s.csv; fail=1; }
+# The Python component: the package, its extension and abrods.analysis, importable from the prefix.
+cmake --install "$build" --prefix "$prefix" --component python >/dev/null
+PYTHONPATH=$(echo "$prefix"/lib/python3*/dist-packages) /usr/bin/python3 -c \
+  "import abrods, abrods.analysis.thetac; abrods.Scene(); assert abrods.__file__.startswith('$prefix')" ||
+  { echo "FAIL: the installed package does not import"; fail=1; }
 exit $fail

@@ -1,13 +1,14 @@
-"""The type stub (build/abrods.pyi, made by src/python/make_stub.py) against
+"""The type stub (build/abrods/__init__.pyi, made by src/python/make_stub.py) against
 the module it describes: every scene key is a keyword of Scene(), every
 public member of the module and its classes is declared, and nothing the
 module lacks is."""
 import ast
 import os
+import types
 
 import abrods
 
-STUB = os.path.join(os.path.dirname(abrods.__file__), "abrods.pyi")
+STUB = os.path.join(os.path.dirname(abrods.__file__), "__init__.pyi")
 
 
 def parsed():
@@ -27,7 +28,8 @@ def declared(tree):
 
 
 def public(obj):
-    return {n for n in dir(obj) if not n.startswith("_")}
+    """Public names, the package's subpackages (abrods.analysis, once imported) aside."""
+    return {n for n in dir(obj) if not n.startswith("_") and not isinstance(getattr(obj, n), types.ModuleType)}
 
 
 def test_the_stub_declares_exactly_the_module():

@@ -16,9 +16,12 @@ import unittest
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 EXP = os.path.join(ROOT, "bench", "experiments")
 sys.path.insert(0, EXP)
+sys.path.insert(0, os.path.join(ROOT, "build"))  # abrods.analysis, as the build lays it out
 
-import plug_events  # noqa: E402
-import stationarity  # noqa: E402
+from abrods.analysis import events as plug_events  # noqa: E402
+from abrods.analysis import stats  # noqa: E402
+from abrods.analysis import noise  # noqa: E402
+from abrods.analysis import runs, stationarity  # noqa: E402
 
 PER_ROD = 0.005  # eta of one rod at rest
 
@@ -124,8 +127,8 @@ class PlugEvents(unittest.TestCase):
             p = script("plug_events.py", *dirs, *pooled, "--fisher", "a,b")
             self.assertEqual(p.returncode, 0, p.stderr)
             self.assertIn("| trap.theta=130 | 4/4 | 1/4 | 0.143 |", p.stdout)
-            self.assertAlmostEqual(plug_events.fisher_exact(6, 8, 3, 8), 0.31469, places=4)
-            self.assertEqual(plug_events.fisher_exact(3, 8, 3, 8), 1.0)
+            self.assertAlmostEqual(stats.fisher_exact(6, 8, 3, 8), 0.31469, places=4)
+            self.assertEqual(stats.fisher_exact(3, 8, 3, 8), 1.0)
             # The same seed in two pooled workdirs is one run counted twice: refused.
             assert_refused(self, "seed 1 at trap.theta=130 is in two pooled workdirs", "plug_events.py",
                            dirs[0], dirs[2], "--label", "a.d=x", "--label", "b.d=x")
@@ -667,7 +670,7 @@ class FluxBalance(unittest.TestCase):
 
 # abrods-thetac's table header.
 THRESHOLD_HEAD = ("param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg,eta_trapped,eta_free,seeds,"
-                  "thetac_half_deg,thetac_half_lo_deg,thetac_half_hi_deg,note\n")
+                  "thetac_end_filled_deg,thetac_end_filled_lo_deg,thetac_end_filled_hi_deg,note\n")
 
 
 class ThetacFitRows(unittest.TestCase):
@@ -730,7 +733,6 @@ class ThetacFitRows(unittest.TestCase):
             assert_refused(self, "no rows", "thetac_fit_rows.py", path, "--tau", "0.216")
 
     def test_an_epsilon_sweep_gives_rows_of_its_persistence(self):
-        import thetac_eps_plot
         with tempfile.TemporaryDirectory() as d:
             path = os.path.join(d, "eps.csv")
             with open(path, "w") as f:
@@ -738,7 +740,7 @@ class ThetacFitRows(unittest.TestCase):
             p = script("thetac_fit_rows.py", path, "--tau", "0.216")
             self.assertEqual(p.returncode, 0, p.stderr)
             rows = list(csv.DictReader(p.stdout.splitlines()))
-            tau = thetac_eps_plot.persistence_of()
+            tau = noise.persistence_of(os.path.join(ROOT, noise.KICK_MAPPING))
             self.assertEqual([r["param"] for r in rows], ["tau", "tau"])
             for r, eps, theta in zip(rows, (0.7, 0.8), (126, 101)):
                 # the mapping's persistence, not --tau, in both the value and the tau column
@@ -905,7 +907,7 @@ class SummarizePoints(unittest.TestCase):
                            taper, "--only", "epsilon")
         # One reading of a run's name for its summary and its time series.
         for name in ("epsilon=0.7,trap.theta=100,seed=2.csv", "epsilon=0.7,trap.theta=100,seed=2.ts.csv.gz"):
-            self.assertEqual(stationarity.params_of("/x/" + name),
+            self.assertEqual(runs.params_of("/x/" + name),
                              {"epsilon": "0.7", "trap.theta": "100", "seed": "2"})
 
 

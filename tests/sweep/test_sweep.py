@@ -486,30 +486,40 @@ class ThetacEstimator(unittest.TestCase):
             self.assertEqual(r["thetac_deg"], "")
             self.assertIn("no trapped plateau", r["note"])
 
-    def test_half_filled_recovers_an_all_or_nothing_step(self):
-        # Each run ends filled (0.8) or empty (0.01), filled with probability
-        # 1 - (theta - 100) / 40 between 100 and 140 degrees: half at 120.
+    def test_end_filled_recovers_an_all_or_nothing_step(self):
+        # Each run ends filled or empty (its filled_end, as plug_events.py --out writes it),
+        # filled with probability 1 - (theta - 100) / 40 between 100 and 140 degrees: half at
+        # 120. Its eta_mean says nothing of its end state (0.3 for every run).
         rng = random.Random(7)
         with tempfile.TemporaryDirectory() as d:
             src = os.path.join(d, "s.csv")
             with open(src, "w", newline="") as f:
                 w = csv.writer(f)
-                w.writerow(["run", "trap.theta", "seed", "eta_mean"])
+                w.writerow(["run", "trap.theta", "seed", "eta_mean", "filled_end"])
                 k = 0
                 for theta in range(90, 155, 5):
                     p_fill = min(1.0, max(0.0, 1 - (theta - 100) / 40))
                     for s in range(40):
-                        w.writerow([k, theta, s + 1, 0.8 if rng.random() < p_fill else 0.01])
+                        w.writerow([k, theta, s + 1, 0.3, str(rng.random() < p_fill).lower()])
                         k += 1
             p = run(THETAC, src, "--bootstrap", "0")
             self.assertEqual(p.returncode, 0, p.stderr)
             r = list(csv.DictReader(p.stdout.splitlines()))[0]
-            half, lo, hi = (float(r[c]) for c in ("thetac_half_deg", "thetac_half_lo_deg",
-                                                  "thetac_half_hi_deg"))
+            half, lo, hi = (float(r[c]) for c in ("thetac_end_filled_deg", "thetac_end_filled_lo_deg",
+                                                  "thetac_end_filled_hi_deg"))
             self.assertLess(abs(half - 120.0), 5.0, r)
             self.assertLess(lo, half)
             self.assertGreater(hi, half)
             self.assertLess(hi - lo, 25.0, r)
+            # Without an end state (no filled_end, no series) the reading is left empty, said.
+            with open(src) as f:
+                text = f.read().replace(",filled_end", "").replace(",true", "").replace(",false", "")
+            with open(src, "w") as f:
+                f.write(text)
+            p = run(THETAC, src, "--bootstrap", "0")
+            r = list(csv.DictReader(p.stdout.splitlines()))[0]
+            self.assertEqual(r["thetac_end_filled_deg"], "")
+            self.assertIn("end state unknown", r["note"])
 
     def test_a_group_with_one_angle_is_refused_or_left_out(self):
         with tempfile.TemporaryDirectory() as d:
