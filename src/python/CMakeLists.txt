@@ -26,6 +26,8 @@ foreach(f IN LISTS ABRODS_PACKAGE_FILES)
   list(APPEND copied ${ABRODS_PACKAGE_DIR}/${f})
 endforeach()
 add_custom_target(abrods_package ALL DEPENDS ${copied})
+# abrods-report (an experiment's tables and figures from its manifest) stands on the package alone.
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/abrods-report DESTINATION bin COMPONENT tools)
 foreach(component tools python)
   install(DIRECTORY ${ABRODS_PACKAGE_SOURCE}/ DESTINATION ${ABRODS_PYTHON_DIR}/abrods COMPONENT ${component}
           FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
