@@ -21,59 +21,14 @@ refused, since its points would be pooled.
       docs/data/sweeps/kick_strong_sweep035_19l.d --only epsilon=0.7,0.8 --window 600 900
 """
 import argparse
-import glob
 import math
 import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
 from abrods.analysis.cli import only_values  # noqa: E402
-from abrods.analysis.runs import params_of, point_kept, series_of  # noqa: E402
+from abrods.analysis.compare import runs_of, z_of  # noqa: E402
 from abrods.analysis.stats import mean_se as stat  # noqa: E402
-
-
-
-def window_mean(path, t0, t1, column):
-    xs = [x for t, x in series_of(path, column) if t0 < t <= t1]
-    return sum(xs) / len(xs) if xs else None
-
-
-def runs_of(workdir, only, t0, t1, column, need=None, ignore=()):
-    """point (its parameters but the seed and the ignored keys, as a sorted tuple) ->
-    {seed: window mean}; with need = (t0, t1), only runs that also have samples in that
-    window."""
-    out, seen = {}, {}
-    for path in sorted(glob.glob(os.path.join(workdir, "*.ts.csv.gz"))):
-        if not os.path.exists(path[:-len(".ts.csv.gz")] + ".csv"):
-            continue  # a run under way: its series is not final
-        p = params_of(path)
-        seed = p.pop("seed", None)  # the rest is the run's point, as point_of reads it
-        if not point_kept(p, only):
-            continue
-        for k in ignore:
-            if k in p:
-                seen.setdefault(k, set()).add(p.pop(k))
-        m = window_mean(path, t0, t1, column)
-        if need is not None and window_mean(path, *need, column) is None:
-            continue
-        if m is not None:
-            out.setdefault(tuple(sorted(p.items())), {})[seed] = m
-    for k, values in seen.items():
-        if len(values) > 1:
-            sys.exit(f"compare_points: --ignore {k}: {workdir} has {len(values)} values of it "
-                     f"({', '.join(sorted(values, key=float))}); its points would be pooled")
-    return out
-
-
-def z_of(d, se):
-    """d / se; with no spread at all (a continuation's shared start, read seed by seed) the
-    difference is exact, so 0 agrees (z 0) and anything else does not (z infinite); with one
-    seed (se nan) there is no z."""
-    if se > 0:
-        return d / se
-    if se == 0:
-        return math.copysign(math.inf, d) if d else 0.0
-    return math.nan
 
 
 def main():
@@ -104,8 +59,11 @@ def main():
     w2 = tuple(a.other_window) if a.other_window else (t0, t1)
     # Seed by seed only within one workdir: two sweeps' runs may differ in length.
     paired = bool(a.other_window) and os.path.realpath(a.reference) == os.path.realpath(a.other)
-    ref = runs_of(a.reference, only, t0, t1, a.column, w2 if paired else None, a.ignore)
-    oth = runs_of(a.other, only, *w2, a.column, (t0, t1) if paired else None, a.ignore)
+    try:
+        ref = runs_of(a.reference, only, t0, t1, a.column, w2 if paired else None, a.ignore)
+        oth = runs_of(a.other, only, *w2, a.column, (t0, t1) if paired else None, a.ignore)
+    except ValueError as e:
+        sys.exit(f"compare_points: {e}")
     if a.same_seeds or a.paired:
         for key in set(ref) & set(oth):
             both = ref[key].keys() & oth[key].keys()

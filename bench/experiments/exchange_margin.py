@@ -38,7 +38,6 @@ from abrods.analysis.tables import write_rows  # noqa: E402
 from abrods.analysis.trap import distance_to_triangle, trap_triangle  # noqa: E402
 
 
-
 def exchange(sim, duration, sample, margins):
     """Per margin: (arrivals, escapes, held at the end) of one run of duration s."""
     tri = trap_triangle(sim.trap)

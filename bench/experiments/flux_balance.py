@@ -157,8 +157,8 @@ def plot(path, rows, title):
     bottom.set_ylabel("net (arrived - escaped), rods / ks")
     bottom.set_xlabel("rods held on the plug at the interval's start (bin centre)")
     fig.tight_layout()
-    fig.savefig(path + ".tmp.png", dpi=120)
-    os.replace(path + ".tmp.png", path)
+    from abrods.analysis.figures import save_figure
+    save_figure(fig, path, dpi=120)
 
 
 def main():

@@ -26,8 +26,8 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
 from abrods.analysis.cli import only_values  # noqa: E402
+from abrods.analysis.overlaps import overlap_tail  # noqa: E402
 from abrods.analysis.runs import point_kept, point_of  # noqa: E402
-
 
 
 def main():
@@ -87,12 +87,11 @@ def main():
           "deeper than 0.3 mm | median p90 (mm) |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")
     for (work, point), g in sorted(groups.items()):
-        m, p90 = g["max"], sorted(g["p90"])
-        if not m:
+        if not g["max"]:
             continue
-        print(f"| {work} | {point} | {g['runs']} | {len(m)} | {max(m):.3f} | "
-              f"{sum(x > 0.2 for x in m) / len(m):.3f} | {sum(x > 0.3 for x in m) / len(m):.4f} | "
-              f"{p90[len(p90) // 2]:.4f} |")
+        t = overlap_tail(g["max"], g["p90"])
+        print(f"| {work} | {point} | {g['runs']} | {t.samples} | {t.worst_mm:.3f} | "
+              f"{t.deeper_than_02:.3f} | {t.deeper_than_03:.4f} | {t.median_p90_mm:.4f} |")
     return 0
 
 

@@ -46,7 +46,6 @@ from abrods.analysis.stats import fisher_exact, mean_se as stat, wilson  # noqa:
 from abrods.analysis.tables import write_rows  # noqa: E402
 
 
-
 def frozen_hours(row, frozen):
     """How long a run's plug was watched after it had been quiet for `frozen`
     seconds, at the run's end (hours)."""

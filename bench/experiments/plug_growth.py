@@ -166,8 +166,8 @@ def plot(path, curves, window):
         ax.legend(fontsize=7)
     axes[0][0].set_ylabel("rods in the trap, seeds' mean")
     fig.tight_layout()
-    fig.savefig(path + ".tmp.png", dpi=110)
-    os.replace(path + ".tmp.png", path)
+    from abrods.analysis.figures import save_figure
+    save_figure(fig, path, dpi=110)
 
 
 def radius_value(text):

@@ -42,7 +42,6 @@ from abrods.analysis.tables import write_rows  # noqa: E402
 from abrods.analysis.trap import distance_to_triangle, frame, in_triangle, reach, trap_triangle  # noqa: E402
 
 
-
 def plug_placement(source, target, margin, radius=math.inf):
     """The rows species,x,y,angle of the target's rods with the source's plug
     (its rods within radius of the apex) in its trap, and the number of plug

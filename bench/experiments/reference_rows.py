@@ -25,7 +25,6 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from abrods.analysis.tables import write_rows  # noqa: E402
 
 
-
 def key_value(text, flag):
     key, sep, value = text.partition("=")
     if not sep or not key or not value:

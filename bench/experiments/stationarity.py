@@ -33,7 +33,6 @@ from abrods.analysis.stationarity import batch_mean_se  # noqa: E402
 from abrods.analysis.tables import columns_of, write_rows  # noqa: E402
 
 
-
 # Columns a per-run row adds to its parameters (the rest of a row is its point).
 RESULT_COLUMNS = ("duration_s", "mid_mean", "mid_se", "last_mean", "last_se", "z", "stationary")
 

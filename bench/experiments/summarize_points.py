@@ -28,7 +28,6 @@ from abrods.analysis.runs import params_of, point_kept, run_summaries  # noqa: E
 from abrods.analysis.stats import mean_se as stat  # noqa: E402
 
 
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("workdir", nargs="+")
@@ -111,8 +110,8 @@ def main():
         ax.set_ylabel(cols[0])
         ax.legend(fontsize=7)
         fig.tight_layout()
-        fig.savefig(a.plot + ".tmp.png", dpi=120)
-        os.replace(a.plot + ".tmp.png", a.plot)
+        from abrods.analysis.figures import save_figure
+        save_figure(fig, a.plot, dpi=120)
     return 0
 
 

@@ -24,7 +24,6 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from abrods.analysis.trap import phi_at  # noqa: E402
 
 
-
 def carried(theta1, side1, side2, alpha, fill, arm):
     phi1 = phi_at(theta1, fill, side1, arm)
 

@@ -92,8 +92,8 @@ def main():
     top.set_xlabel("free rod's persistence time τ (s)")
     ax.legend(fontsize=7, loc="lower left")
     fig.tight_layout()
-    fig.savefig(a.out + ".tmp.png", dpi=120)
-    os.replace(a.out + ".tmp.png", a.out)
+    from abrods.analysis.figures import save_figure
+    save_figure(fig, a.out, dpi=120)
     return 0
 
 

@@ -49,7 +49,6 @@ from abrods.analysis.tables import write_rows  # noqa: E402
 from abrods.analysis.trap import phi_at  # noqa: E402
 
 
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("table", nargs="+", help="abrods-thetac tables (param,value,thetac_deg,...)")

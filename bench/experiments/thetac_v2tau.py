@@ -184,8 +184,8 @@ def plot(rows, span, path, x_ref, theta_ref):
     ax.set_ylim(lo - 10, hi + 10)
     ax.legend(fontsize=7, loc="lower right")
     fig.tight_layout()
-    fig.savefig(path + ".tmp.png", dpi=120)
-    os.replace(path + ".tmp.png", path)
+    from abrods.analysis.figures import save_figure
+    save_figure(fig, path, dpi=120)
 
 
 if __name__ == "__main__":
