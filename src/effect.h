@@ -15,6 +15,7 @@ namespace abrods {
 class Sim;
 class CheckpointOut;
 class CheckpointIn;
+class LammpsDeck;
 
 class Effect {
  public:
@@ -37,6 +38,9 @@ class Effect {
   // checkpoints; set up by rods_created() first, then overwritten.
   virtual void save(CheckpointOut&) const {}
   virtual void load(CheckpointIn&) {}
+  // How the LAMMPS deck carries this effect (export_lammps.h): add its part
+  // and return true; false (the default) refuses the export of its scene.
+  virtual bool to_lammps(LammpsDeck&) const { return false; }
 };
 
 // Every effect the scene calls for, in stage order (effects/registry.cpp).

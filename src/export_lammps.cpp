@@ -15,18 +15,20 @@
 // - Every static body (trap arms, walls of a square or circular box) is a
 //   ring of frozen beads just inside its outline; a periodic box stays
 //   periodic, a closed box becomes non-periodic around its walls.
+// - The styles say what they contribute (LammpsDeck, export_lammps.h): the
+//   drive's speed, the bath's D_r, the dump's interval.
 #include "export_lammps.h"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <map>
-#include <set>
-#include <sstream>
+#include <memory>
 #include <stdexcept>
 #include <vector>
 
 #include "atomic_file.h"
+#include "effect.h"
+#include "observables/observer.h"
 #include "sim.h"
 #include "units.h"
 
@@ -118,26 +120,69 @@ struct SpeciesBeads {
   std::vector<Bead> chain;
   int first_type = 0;  // LAMMPS type of chain[0]
   double mass = 0.0, inertia = 0.0;
+  double v = 0.0, rot_diff = 0.0;  // as the styles gave them (LammpsDeck)
 };
 
 double bead_mass(double d) { return 0.25 * units::kPi * d * d; }
 
 }  // namespace
 
-LammpsExport export_lammps(const Sim& sim, const std::string& dir) {
-  // What the deck carries: the drive, rotational noise (the Langevin bath),
-  // the trap and walls; outputs have LAMMPS' own dumps. Anything else the
-  // scene switched on would be dropped silently: refuse instead.
-  static const std::set<std::string> kCarried = {
-      "trap",      "square-wall", "circular-wall", "propulsion", "rotational-diffusion",
-      "snapshots", "png-frames"};
-  std::string dropped;
-  for (const std::string& e : sim.effect_names())
-    if (!kCarried.count(e)) dropped += (dropped.empty() ? "" : ", ") + e;
-  if (!dropped.empty())
-    throw SceneError("--export-lammps: the scene uses " + dropped +
-                     ", which the LAMMPS deck does not carry (it has propulsion, rotational "
-                     "diffusion, the trap and walls); switch them off to export");
+const std::vector<Species>& LammpsDeck::species() const {
+  static const std::vector<Species> kNone;
+  return species_ ? *species_ : kNone;
+}
+
+void LammpsDeck::drive(size_t s, double v) {
+  if (speed_.size() <= s) speed_.resize(s + 1, 0.0);
+  speed_[s] = v;
+}
+
+void LammpsDeck::rotational_diffusion(size_t s, double d_r) {
+  if (rot_diff_.size() <= s) rot_diff_.resize(s + 1, 0.0);
+  rot_diff_[s] = d_r;
+}
+
+namespace {
+
+// Every style of the scene, asked how the deck carries it; a scene with any
+// that it cannot carry is refused, naming each, before anything is written.
+struct Styles {
+  std::vector<std::unique_ptr<Effect>> effects;
+  std::vector<std::unique_ptr<Observer>> observers;
+
+  explicit Styles(const Scene& sc) : effects(make_effects(sc)), observers(make_observers(sc)) {
+    std::vector<std::string> refused;
+    // Rod-rod contacts are a setting of the engine, not a style; the deck's
+    // beads of different rods always repel.
+    if (!sc.contact.rods_collide) refused.push_back("contact.rods-collide false");
+    LammpsDeck ask(sc, nullptr);
+    for (const auto& e : effects)
+      if (!e->to_lammps(ask)) refused.push_back(e->name());
+    for (const auto& o : observers)
+      if (!o->to_lammps(ask)) refused.push_back(std::string("output ") + o->name());
+    if (refused.empty()) return;
+    std::string list;
+    for (const std::string& r : refused) list += (list.empty() ? "" : ", ") + r;
+    throw SceneError("--export-lammps: the scene uses " + list +
+                     ", which the LAMMPS deck does not carry (it carries propulsion, rotational "
+                     "diffusion, the trap, walls, rod-rod contacts, XYZ snapshots as its dump); "
+                     "switch them off to export");
+  }
+
+  void tell(LammpsDeck& deck) const {
+    for (const auto& e : effects) e->to_lammps(deck);
+    for (const auto& o : observers) o->to_lammps(deck);
+  }
+};
+
+}  // namespace
+
+LammpsExport export_lammps(const Scene& scene, const std::string& dir) {
+  const Styles styles(scene);
+  const Sim sim(scene);  // the deck starts from abrods' own placement
+  LammpsDeck parts(scene, &sim.species());
+  styles.tell(parts);
+
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error(dir + ": cannot create the directory (" + ec.message() + ")");
@@ -147,8 +192,11 @@ LammpsExport export_lammps(const Sim& sim, const std::string& dir) {
   std::vector<SpeciesBeads> sp;
   int types = 0;
   double max_force = 0.0, max_temp = 0.0, min_d = INFINITY, min_mass = INFINITY, max_len = 0.0;
-  for (const Species& s : sim.species()) {
+  for (size_t i = 0; i < sim.species().size(); ++i) {
+    const Species& s = sim.species()[i];
     SpeciesBeads b;
+    b.v = parts.speed(i);
+    b.rot_diff = parts.rot_diff(i);
     b.chain = bead_chain(s.shape);
     b.first_type = types + 1;
     types += int(b.chain.size());
@@ -156,8 +204,8 @@ LammpsExport export_lammps(const Sim& sim, const std::string& dir) {
     for (const Bead& k : b.chain) b.mass += bead_mass(k.d), cx += bead_mass(k.d) * k.x;
     cx /= b.mass;
     for (const Bead& k : b.chain) b.inertia += bead_mass(k.d) * (k.x - cx) * (k.x - cx);
-    max_force = std::max(max_force, b.mass * s.v / td);
-    max_temp = std::max(max_temp, s.rot_diff * b.inertia / td);
+    max_force = std::max(max_force, b.mass * b.v / td);
+    max_temp = std::max(max_temp, b.rot_diff * b.inertia / td);
     min_mass = std::min(min_mass, b.mass);
     for (const Bead& k : b.chain) min_d = std::min(min_d, k.d);
     max_len = std::max(max_len, s.shape.length);
@@ -233,8 +281,7 @@ LammpsExport export_lammps(const Sim& sim, const std::string& dir) {
      << "variable steps index " << std::lround(sc.duration / dt_lmp) << "\n"
      << "variable seed index " << sc.seed % 900000000 + 1 << "\n"
      << "variable every index "
-     << std::max(1L, std::lround((sc.output.snapshot_every > 0 ? sc.output.snapshot_every : 1.0) /
-                                 dt_lmp))
+     << std::max(1L, std::lround((parts.dump_every() > 0 ? parts.dump_every() : 1.0) / dt_lmp))
      << "\n\n"
      << "units lj\ndimension 2\natom_style hybrid molecular dipole\n"
      << "boundary " << (periodic ? "p p p" : "f f p") << "\n"
@@ -252,31 +299,66 @@ LammpsExport export_lammps(const Sim& sim, const std::string& dir) {
       in << "pair_coeff " << i << " " << j << " " << (i == wall_type && j == wall_type ? 0.0 : eps)
          << " " << sigma << " " << kWca * sigma << "\n";
     }
+  // LAMMPS' default neighbour delay (10 steps in Debian's 29 Sep 2021) lets a
+  // list go stale between checks; bench/peer rebuilds whenever needed.
   in << "\ngroup wall type " << wall_type << "\ngroup rods subtract all wall\n"
-     << "neighbor 0.3 bin\nneigh_modify exclude molecule/intra all exclude type " << wall_type
-     << " " << wall_type << "\n"
+     << "neighbor 0.3 bin\nneigh_modify delay 0 every 1 check yes\n"
+     << "neigh_modify exclude molecule/intra all exclude type " << wall_type << " " << wall_type
+     << "\n"
      << "comm_modify cutoff " << max_len + 2.0 << "\n"
      << "compute axis rods property/atom mux muy  # the rod axis, turned with the body\n\n";
   for (size_t s = 0; s < sp.size(); ++s) {
     const Species& spec = sim.species()[s];
     const std::string n = spec.def.name;
-    const double temp = spec.rot_diff * sp[s].inertia / td;
-    in << "# species " << n << ": v = " << units::to_cm(spec.v) << " cm/s, tau = " << spec.def.tau
-       << " s, D_r = " << spec.rot_diff << " 1/s, bath adds D_t = " << temp * td / sp[s].mass
+    const double temp = sp[s].rot_diff * sp[s].inertia / td;
+    in << "# species " << n << ": v = " << units::to_cm(sp[s].v)
+       << " cm/s, D_r = " << sp[s].rot_diff << " 1/s, bath adds D_t = " << temp * td / sp[s].mass
        << " mm^2/s\n"
+       << "# species " << n << " centre: " << -sp[s].chain.front().x
+       << " mm from its first bead toward its last (abrods' rod position)\n"
        << "group rods_" << n << " type " << sp[s].first_type << ":"
        << sp[s].first_type + int(sp[s].chain.size()) - 1 << "\n";
-    if (spec.v > 0)
-      in << "variable fx_" << n << " atom " << spec.v / td << "*mass*c_axis[1]\n"
-         << "variable fy_" << n << " atom " << spec.v / td << "*mass*c_axis[2]\n"
+    if (sp[s].v > 0)
+      in << "variable fx_" << n << " atom " << sp[s].v / td << "*mass*c_axis[1]\n"
+         << "variable fy_" << n << " atom " << sp[s].v / td << "*mass*c_axis[2]\n"
          << "fix drive_" << n << " rods_" << n << " addforce v_fx_" << n << " v_fy_" << n
          << " 0.0\n";
+    // bodyforces early: the body's force and torque are summed in post_force,
+    // so that enforce2d, defined after, zeroes the torque about in-plane axes
+    // before the step integrates it. Summed late (the default), that torque,
+    // from the rounding-sized z of a bead times its in-plane force, turns the
+    // rod out of the plane, which tilts it further: the tilt grows
+    // exponentially, rods shrink in projection after ~70 s and LAMMPS
+    // crashes once beads reach the z boundary.
     in << "fix body_" << n << " rods_" << n << " rigid/small molecule langevin " << temp << " "
-       << temp << " " << td << " ${seed}\n\n";
+       << temp << " " << td << " ${seed}\n"
+       << "fix_modify body_" << n << " bodyforces early\n\n";
   }
-  in << "fix flat all enforce2d\n\n"
-     << "timestep " << dt_lmp << "\n"
-     << "thermo_style custom step time atoms pe\nthermo_modify lost error norm no\n"
+  in << "fix flat all enforce2d\n\n";
+  std::string thermo_trap;
+  if (const auto& trap = sim.trap()) {
+    // The trap's triangle (apex, arm tips), for the thermo count and for tools.
+    const auto tips = trap->tips();
+    in << "# trap: apex " << trap->apex.x << " " << trap->apex.y << " tip " << tips[0].x << " "
+       << tips[0].y << " tip " << tips[1].x << " " << tips[1].y << "\n";
+    const Vec2d c[3] = {trap->apex, tips[0], tips[1]};
+    double turn = cross(c[1] - c[0], c[2] - c[0]) > 0 ? 1.0 : -1.0;  // inward normal side
+    for (int k = 0; k < 3; ++k) {
+      const Vec2d a = c[k], b = c[(k + 1) % 3];
+      const Vec2d t = b - a;
+      in << "region trap_side" << k << " plane " << a.x << " " << a.y << " 0 " << -t.y * turn << " "
+         << t.x * turn << " 0\n";
+    }
+    in << "region trap intersect 3 trap_side0 trap_side1 trap_side2\n"
+       << "# rods' beads inside the trap's triangle, in rods\nvariable trap_rods equal 0";
+    for (size_t s = 0; s < sp.size(); ++s)
+      in << "+count(rods_" << sim.species()[s].def.name << ",trap)/" << sp[s].chain.size();
+    in << "\n\n";
+    thermo_trap = " v_trap_rods";
+  }
+  in << "timestep " << dt_lmp << "\n"
+     << "thermo_style custom step time atoms pe" << thermo_trap
+     << "\nthermo_modify lost error norm no\n"
      << "thermo " << std::max(1L, std::lround(sc.duration / dt_lmp / 20)) << "\n"
      << "dump traj all custom ${every} traj.lammpstrj id mol type x y z ix iy mux muy\n"
      << "dump_modify traj sort id\n\n"

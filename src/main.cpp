@@ -48,8 +48,7 @@ int main(int argc, char** argv) {
     const auto scene = abrods::parse_scene(argc, argv);
     if (!scene) return 0;
     if (!scene->export_lammps.empty()) {
-      const abrods::Sim placed(*scene);  // the deck starts from abrods' own placement
-      const auto n = abrods::export_lammps(placed, scene->export_lammps);
+      const auto n = abrods::export_lammps(*scene, scene->export_lammps);
       std::cout << "abrods: wrote " << scene->export_lammps
                 << "/in.abrods and data.abrods: " << n.rods << " rods as " << n.beads << " beads, "
                 << n.wall_beads << " frozen wall beads\n";

@@ -5,10 +5,15 @@
 
 #include "atomic_file.h"
 #include "checkpoint_io.h"
+#include "export_lammps.h"
 #include "keys/catalog.h"
 #include "sim.h"
 
 namespace abrods {
+
+bool Recorder::to_lammps(LammpsDeck& deck) const {
+  return deck.scene().output.timeseries.empty() && deck.scene().output.summary.empty();
+}
 
 KeyGroup timeseries_keys() {
   KeyGroup g("Output: time series and summary", "recorder.cpp");

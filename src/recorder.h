@@ -30,6 +30,8 @@ class Recorder : public Observer {
   void start(const Sim& sim) override;
   bool due(long step) const override { return every_ > 0 && step % every_ == 0; }
   void observe(const Sim& sim) override { sample(sim); }
+  // Carried while it writes no file: LAMMPS has no counterpart of its CSVs.
+  bool to_lammps(LammpsDeck& deck) const override;
   void finish(const Sim& sim) override;
   void save(CheckpointOut& out) const override;
   void load(CheckpointIn& in) override;

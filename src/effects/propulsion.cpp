@@ -6,6 +6,7 @@
 
 #include "effect.h"
 #include "effects/registry.h"
+#include "export_lammps.h"
 #include "keys/catalog.h"
 #include "sim.h"
 
@@ -17,6 +18,10 @@ class Propulsion : public Effect {
   const char* name() const override { return "propulsion"; }
   int stage() const override { return kDrive; }
   bool acts_before_step() const override { return true; }
+  bool to_lammps(LammpsDeck& deck) const override {
+    for (size_t s = 0; s < deck.species().size(); ++s) deck.drive(s, deck.species()[s].v);
+    return true;
+  }
 
   void rods_created(Sim& sim) override {
     speed_.clear();

@@ -10,6 +10,7 @@
 #include "effect.h"
 #include "effects/noise_effect.h"
 #include "effects/registry.h"
+#include "export_lammps.h"
 #include "keys/catalog.h"
 #include "sim.h"
 
@@ -19,6 +20,11 @@ namespace {
 class RotationalDiffusion : public NoiseEffect {
  public:
   const char* name() const override { return "rotational-diffusion"; }
+  bool to_lammps(LammpsDeck& deck) const override {
+    for (size_t s = 0; s < deck.species().size(); ++s)
+      deck.rotational_diffusion(s, deck.species()[s].rot_diff);
+    return true;
+  }
 
   void rods_created(Sim& sim) override {
     set_key(sim);

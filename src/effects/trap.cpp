@@ -21,6 +21,7 @@ class Trap : public Effect {
   explicit Trap(const TrapDef& d) : def_(d) {}
   const char* name() const override { return "trap"; }
   int stage() const override { return kGeometry; }
+  bool to_lammps(LammpsDeck&) const override { return true; }  // its arms become frozen beads
 
   void setup(Sim& sim) override {
     const double half = 0.5 * units::deg_to_rad(def_.theta_deg);

@@ -13,6 +13,7 @@ class Walls : public Effect {
   explicit Walls(std::unique_ptr<Box> box) : name_(box->walls_name()) {}
   const char* name() const override { return name_; }
   int stage() const override { return kGeometry; }
+  bool to_lammps(LammpsDeck&) const override { return true; }  // they become frozen beads
   void setup(Sim& sim) override {
     for (const StaticShape& s : sim.box().walls()) sim.add_static(s);
   }

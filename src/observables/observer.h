@@ -15,6 +15,7 @@ class Sim;
 struct Scene;
 class CheckpointOut;
 class CheckpointIn;
+class LammpsDeck;
 
 class Observer {
  public:
@@ -34,6 +35,9 @@ class Observer {
   // What the observer has gathered so far, for checkpoints (the time series).
   virtual void save(CheckpointOut&) const {}
   virtual void load(CheckpointIn&) {}
+  // How the LAMMPS deck carries this output (export_lammps.h): add its part
+  // and return true; false (the default) refuses the export of its scene.
+  virtual bool to_lammps(LammpsDeck&) const { return false; }
 };
 
 // Every observer the scene calls for, in the order they observe.

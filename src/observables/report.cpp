@@ -20,6 +20,7 @@ class Report : public Observer {
   const char* name() const override { return "report"; }
   void start(const Sim&) override { started_ = std::chrono::steady_clock::now(); }
   bool due(long) const override { return false; }
+  bool to_lammps(LammpsDeck&) const override { return true; }  // LAMMPS' log stands in
   void observe(const Sim&) override {}
   void finish(const Sim& sim) override {
     const double wall =

@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "atomic_file.h"
+#include "export_lammps.h"
 #include "keys/catalog.h"
 #include "observables/frame_schedule.h"
 #include "observables/observer.h"
@@ -24,6 +25,10 @@ class Snapshots : public Observer {
   explicit Snapshots(const OutputDef& o) : def_(o) {}
   const char* name() const override { return "snapshots"; }
   bool due(long step) const override { return schedule_.due(step); }
+  bool to_lammps(LammpsDeck& deck) const override {  // as the deck's trajectory dump
+    deck.dump_every(def_.snapshot_every);
+    return true;
+  }
 
   void start(const Sim& sim) override {
     file_ = std::make_unique<AtomicFile>(def_.snapshot);

@@ -28,6 +28,23 @@ add_test(NAME viz.lammps_export.scalloped_cell_two_species
                  --trap.arm 2)
 set_tests_properties(viz.lammps_export.periodic_trap viz.lammps_export.scalloped_cell_two_species
                      PROPERTIES LABELS viz SKIP_RETURN_CODE 77)
+# Scenes the deck cannot carry are refused before anything is written.
+add_test(NAME viz.lammps_export.refusals
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_lammps_refusals.py $<TARGET_FILE:abrods>
+                 ${WORK}/lammps_refusals)
+set_tests_properties(viz.lammps_export.refusals PROPERTIES LABELS viz)
+# A deck run to its end, its trap's filling against abrods' own runs (8
+# seeds): a small trap in the suite; the default scene, 300 s (~6 CPU-minutes
+# of LAMMPS), behind the label long.
+add_test(NAME viz.lammps_filling.small_trap
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_lammps_filling.py $<TARGET_FILE:abrods>
+                 ${WORK}/lammps_filling_small 8 600 --trap.arm 2 --box.side 3.9 --duration 60)
+add_test(NAME viz.lammps_filling.default_scene
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_lammps_filling.py $<TARGET_FILE:abrods>
+                 ${WORK}/lammps_filling_default 8 3600)
+set_tests_properties(viz.lammps_filling.small_trap PROPERTIES LABELS viz SKIP_RETURN_CODE 77)
+set_tests_properties(viz.lammps_filling.default_scene PROPERTIES LABELS "viz;long"
+                     SKIP_RETURN_CODE 77 TIMEOUT 7200)
 
 # A sparse walled box: no periodic images, few contacts over rod centres.
 set(SPARSE --config /dev/null --box.type square --box.side 4 --species A,RT --A.count 15

@@ -1,7 +1,8 @@
 """Exports a scene with `abrods --export-lammps`, runs it with Debian's LAMMPS
 (`lmp`) for a few hundred steps and checks that it runs and keeps every rod:
-all beads still there, every rod still rigid, its dipole still along its axis,
-the rods propelled forward, the frozen beads unmoved.
+all beads still there, every rod still rigid and in the plane, its dipole
+still along its axis, the rods propelled forward, the frozen beads unmoved.
+check_lammps_filling.py runs a deck to its end.
 
 usage: check_lammps_export.py ABRODS WORKDIR STEPS [abrods flags...]
 Exit 77 (skipped) when lmp is not installed: `scripts/deps --test` installs it.
@@ -13,11 +14,9 @@ import sys
 
 import numpy as np
 
-lmp = shutil.which("lmp")
-if lmp is None:
-    print("SKIPPED: LAMMPS is not installed (Debian package lammps; "
-          "`bash scripts/deps --test` installs it)")
-    sys.exit(77)
+import lammps_frames as lf
+
+lmp = lf.lammps_or_skip()
 
 abrods, workdir, steps, flags = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4:]
 shutil.rmtree(workdir, ignore_errors=True)
@@ -25,38 +24,8 @@ out = subprocess.run([abrods, "--export-lammps", workdir] + flags, check=True, c
                      text=True).stdout
 print(out.strip())
 rods_exported = int(out.split("data.abrods: ")[1].split()[0])
-
-
-def read_data(path):
-    with open(path) as f:
-        lines = f.read().splitlines()
-    box = {}
-    for line in lines:
-        parts = line.split()
-        if len(parts) == 4 and parts[2] in ("xlo", "ylo"):
-            box[parts[2][0]] = (float(parts[0]), float(parts[1]))
-    start = next(i for i, l in enumerate(lines) if l.startswith("Atoms")) + 2
-    rows = [l.split() for l in lines[start:] if l.strip()]
-    # id type x y z molecule q mux muy muz
-    a = np.array([[float(x) for x in r] for r in rows])
-    return a[np.argsort(a[:, 0])], box
-
-
-def read_dump(path):
-    with open(path) as f:
-        lines = f.read().splitlines()
-    i = lines.index("ITEM: NUMBER OF ATOMS")
-    n = int(lines[i + 1])
-    j = next(k for k, l in enumerate(lines) if l.startswith("ITEM: ATOMS"))
-    cols = lines[j].split()[2:]
-    a = np.array([[float(x) for x in l.split()] for l in lines[j + 1:j + 1 + n]])
-    return {c: a[:, k] for k, c in enumerate(cols)}, n
-
-
-data, box = read_data(os.path.join(workdir, "data.abrods"))
-with open(os.path.join(workdir, "in.abrods")) as f:
-    deck = f.read()
-dt = float(next(l.split()[1] for l in deck.splitlines() if l.startswith("timestep")))
+data, box = lf.read_data(os.path.join(workdir, "data.abrods"))
+deck, dt, _, _ = lf.read_deck(os.path.join(workdir, "in.abrods"))
 periodic = "boundary p p p" in deck
 lx, ly = box["x"][1] - box["x"][0], box["y"][1] - box["y"][0]
 
@@ -72,7 +41,8 @@ def expect(ok, what):
 
 expect(run.returncode == 0, f"lmp exited {run.returncode}; see {workdir}/log.lammps")
 if run.returncode == 0:
-    d, n = read_dump(os.path.join(workdir, "final.dump"))
+    _, d = next(lf.frames(os.path.join(workdir, "final.dump")))
+    n = len(d["id"])
     expect(n == len(data), f"{n} atoms at the end, {len(data)} exported")
     expect(np.array_equal(d["id"], data[:, 0]), "atom ids differ")
     mol = data[:, 5].astype(int)
@@ -82,6 +52,7 @@ if run.returncode == 0:
     x0, y0 = data[:, 2], data[:, 3]
     wall = mol == 0
     expect(np.allclose(x[wall], x0[wall]) and np.allclose(y[wall], y0[wall]), "frozen beads moved")
+    expect(np.abs(d["z"]).max() < 1e-9, f"a bead left the plane (|z| {np.abs(d['z']).max():g})")
     forward, rigid_err, axis_err = [], 0.0, 0.0
     for m in rods:
         k = np.where(mol == m)[0]
