@@ -42,7 +42,8 @@ add_test(NAME viz.lammps_filling.small_trap
 add_test(NAME viz.lammps_filling.default_scene
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_lammps_filling.py $<TARGET_FILE:abrods>
                  ${WORK}/lammps_filling_default 8 3600)
-set_tests_properties(viz.lammps_filling.small_trap PROPERTIES LABELS viz SKIP_RETURN_CODE 77)
+set_tests_properties(viz.lammps_filling.small_trap PROPERTIES LABELS viz SKIP_RETURN_CODE 77
+                     TIMEOUT 900)
 set_tests_properties(viz.lammps_filling.default_scene PROPERTIES LABELS "viz;long"
                      SKIP_RETURN_CODE 77 TIMEOUT 7200)
 

@@ -5,7 +5,9 @@ trap's filling with abrods' own runs of the same scene.
 Checks: LAMMPS runs every step; in every frame of its dump (one a second)
 every rod keeps its length (first to last bead, unwrapped with the image
 flags, within 1e-3 mm of the exported chain) and stays in the plane (|z| <
-1e-6 mm); and the number of rods whose centre lies in the trap's triangle,
+1e-11 mm: rounding keeps it below 1e-12 mm; bodies that turn out of the
+plane grow it exponentially, past 1e-9 mm in 60 s of the small trap); no two beads overlap deeper than 0.2 mm at the end (the bound
+abrods' contacts keep); and the number of rods whose centre lies in the trap's triangle,
 averaged over the second half of the run (abrods' averaging window), agrees
 with the mean of abrods' runs with seeds 1..SEEDS within
 
@@ -71,7 +73,19 @@ for step, d in lf.frames(os.path.join(deckdir, "traj.lammpstrj")):
 t_lmp, n_lmp = np.array(t_lmp), np.array(n_lmp)
 expect(last_step >= steps - every, f"the dump ends at step {last_step} of {steps}")
 expect(worst_len < 1e-3, f"a rod's length changed by {worst_len:g} mm: not rigid")
-expect(worst_z < 1e-6, f"a bead left the plane by {worst_z:g} mm")
+expect(worst_z < 1e-11, f"a bead left the plane by {worst_z:g} mm")
+# Bead overlaps at the end, against the bound abrods' contacts keep (none
+# deeper than 0.2 mm; README, docs/model.md "Contacts").
+_, final = next(lf.frames(os.path.join(deckdir, "final.dump")))
+periodic = "boundary p p p" in deck
+rr, rw = lf.overlaps(final, lf.bead_diameters(deck), rods.lo, np.array([rods.lx, rods.ly]),
+                     periodic)
+for name, o in (("rod-rod", rr), ("rod-trap/wall", rw)):
+    print(f"{name} bead overlaps at the end: {len(o)} pairs" +
+          (f", median {np.median(o):.3g} mm, 90% {np.percentile(o, 90):.3g} mm, max "
+           f"{o.max():.3g} mm" if len(o) else ""))
+deepest = max([0.0] + [float(o.max()) for o in (rr, rw) if len(o)])
+expect(deepest < 0.2, f"beads overlap by {deepest:g} mm at the end, deeper than 0.2 mm")
 
 # abrods' own runs of the scene, seeds 1..SEEDS.
 t_ab, n_ab = None, []
@@ -91,7 +105,7 @@ late_lmp = float(n_lmp[t_lmp >= duration / 2].mean())
 late_ab = n_ab[:, t_ab >= duration / 2].mean(axis=1)
 mean_ab, sd_ab = float(late_ab.mean()), float(late_ab.std(ddof=1))
 tol = 3.0 * sd_ab * np.sqrt(1.0 + 1.0 / seeds)
-print(f"rods in the trap's triangle, mean over t >= {duration / 2:g} s: LAMMPS {late_lmp:.1f}; "
+print(f"rods in the trap's triangle, mean over t >= {duration / 2:.4g} s: LAMMPS {late_lmp:.1f}; "
       f"abrods {mean_ab:.1f} (seed-to-seed sd {sd_ab:.1f}, {seeds} seeds: "
       + ", ".join(f"{v:.1f}" for v in late_ab) + f"); difference {late_lmp - mean_ab:+.1f}, "
       f"tolerance {tol:.1f}")
@@ -101,7 +115,7 @@ for t in sorted({duration / 8, duration / 4, duration / 2, duration}):
     j = int(np.argmin(np.abs(t_ab - t)))
     print(f"{t_ab[j]:g} | {n_lmp[k]} | {n_ab[:, j].mean():.1f} "
           f"({n_ab[:, j].min():.0f}-{n_ab[:, j].max():.0f})")
-print(f"LAMMPS ran {steps} steps of {dt:.4g} s ({duration:g} s); worst change of a rod's length "
+print(f"LAMMPS ran {steps} steps of {dt:.4g} s ({duration:.4g} s); worst change of a rod's length "
       f"{worst_len:.2g} mm, largest |z| {worst_z:.2g} mm")
 expect(sd_ab > 0, "abrods' runs do not differ from seed to seed: no spread to compare with")
 expect(abs(late_lmp - mean_ab) <= tol,

@@ -111,3 +111,33 @@ def inside_triangle(p, tri):
     s = [side(tri[k], tri[(k + 1) % 3]) for k in range(3)]
     return ((s[0] >= 0) & (s[1] >= 0) & (s[2] >= 0)) | ((s[0] <= 0) & (s[1] <= 0) & (s[2] <= 0))
 
+
+
+def bead_diameters(deck):
+    """Each bead type's diameter, from the deck's pair_coeff i i lines."""
+    return {int(p[1]): float(p[4]) for p in (l.split() for l in deck.splitlines())
+            if p and p[0] == "pair_coeff" and p[1] == p[2]}
+
+
+def overlaps(d, diameters, lo, size, periodic):
+    """Depths (mm) by which beads of different bodies overlap in frame d
+    (sigma_ij - r, sigma_ij the mean of the two diameters), for rod-rod and
+    for rod-wall pairs."""
+    from scipy.spatial import cKDTree
+    p = np.stack([d["x"], d["y"]], axis=1) - lo
+    if periodic:
+        p = np.mod(p, size)
+    reach = max(diameters.values())
+    tree = cKDTree(p, boxsize=size if periodic else None)
+    pairs = tree.query_pairs(reach, output_type="ndarray")
+    mol = d["mol"].astype(int)
+    pairs = pairs[mol[pairs[:, 0]] != mol[pairs[:, 1]]]
+    dd = p[pairs[:, 0]] - p[pairs[:, 1]]
+    if periodic:
+        dd -= size * np.round(dd / size)
+    types = d["type"].astype(int)
+    sigma = 0.5 * (np.vectorize(diameters.get)(types[pairs[:, 0]]) +
+                   np.vectorize(diameters.get)(types[pairs[:, 1]]))
+    depth = sigma - np.hypot(dd[:, 0], dd[:, 1])
+    wall = (mol[pairs[:, 0]] == 0) | (mol[pairs[:, 1]] == 0)
+    return depth[~wall & (depth > 0)], depth[wall & (depth > 0)]
