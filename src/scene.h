@@ -118,6 +118,7 @@ struct Scene {
   bool continuous{};
   double turn_sweep{};        // cm; 0 = off: one Box2D step per step
   int part_substeps{};        // fewest substeps of each part of a split step
+  double dt_bound{};          // most closing per step, in Box2D speculative distances
   std::string species_names;  // as given: comma-separated
   std::string placement;
   std::string placement_file;

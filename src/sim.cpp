@@ -233,11 +233,13 @@ EngineDef Sim::engine_def() const {
 }
 
 void Sim::build_species() {
-  // Two rods closing at twice the fastest speed must not cover Box2D's
-  // speculative distance (4 slops) in one step: every contact a step makes is
-  // then among the contact points found at its start, and solved before the
-  // rods overlap. 0.2 mm at the default 10 length units per mm.
+  // Two rods closing at twice the fastest speed may cover at most
+  // engine.dt-bound speculative distances (4 slops, 0.2 mm at the default 10
+  // length units per mm) in one step. At 1 (the sufficient condition) every
+  // contact a step makes is among the contact points found at its start;
+  // above 1 a pair may close the rest of the way unseen within one step.
   const double speculative = 4.0 * 0.005 * scene_.length_units;
+  const double closing = scene_.dt_bound * speculative;
   int total = 0;
   for (const auto& def : scene_.species) {
     Species s;
@@ -266,13 +268,14 @@ void Sim::build_species() {
     }
     const double speed = std::max(s.v, s.tumble_speed) + 4.0 * s.shuffle +
                          4.0 * std::sqrt(2.0 * s.trans_diff / scene_.dt);
-    if (2.0 * speed * scene_.dt > speculative) {
+    if (2.0 * speed * scene_.dt > closing) {
       std::ostringstream os;
       os << "--dt = " << scene_.dt << " s is too large for species " << def.name << ": two rods at "
          << units::to_cm(speed) << " cm/s would close by " << units::to_cm(2.0 * speed * scene_.dt)
-         << " cm per step, more than Box2D's speculative distance (" << units::to_cm(speculative)
+         << " cm per step, more than --engine.dt-bound " << scene_.dt_bound
+         << " x Box2D's speculative distance (" << units::to_cm(speculative)
          << " cm at --engine.length-units " << scene_.length_units
-         << "); use dt <= " << speculative / (2.0 * speed) << " s";
+         << "); use dt <= " << closing / (2.0 * speed) << " s";
       throw SceneError(os.str());
     }
     total += s.count;

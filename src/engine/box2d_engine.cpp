@@ -101,6 +101,17 @@ const std::vector<b2Polygon>& Engine::Impl::polygons_of(const RodShape* s) const
   return it->second;
 }
 
+const std::vector<int>& Engine::Impl::rods_in_body_order() const {
+  if (body_order_stale || body_order.size() != body.size()) {
+    body_order.resize(body.size());
+    for (size_t i = 0; i < body.size(); ++i) body_order[i] = int(i);
+    std::sort(body_order.begin(), body_order.end(),
+              [&](int a, int b) { return body[size_t(a)].index1 < body[size_t(b)].index1; });
+    body_order_stale = false;
+  }
+  return body_order;
+}
+
 double Engine::Impl::continuous_angle(int rod, b2Rot q) const {
   const double prev = angle[size_t(rod)];
   const double a = std::atan2(double(q.s), double(q.c));
@@ -125,6 +136,7 @@ b2BodyId Engine::Impl::create_body(const RodShape& s, Vec2d p, double a, ShapeTa
   sd.filter.categoryBits = kRodBits;
   sd.filter.maskBits = rod_mask(def.rods_collide);
   sd.userData = tag.pack();
+  sd.enableContactEvents = false;  // nothing reads Box2D's contact events
   for (const b2Polygon& poly : polygons_of(&s)) b2CreatePolygonShape(b, &sd, &poly);
   return b;
 }
@@ -169,6 +181,7 @@ void Engine::add_static(const StaticShape& s) {
     sd.material = surface(def_, s.material);
     sd.filter.categoryBits = kStaticBits;
     sd.userData = ShapeTag{s.material, false, -1}.pack();
+    sd.enableContactEvents = false;
     b2CreatePolygonShape(body, &sd, &poly);
   }
   impl_->statics.push_back(body);
@@ -182,6 +195,7 @@ void Engine::add_rod(const RodShape& shape, Vec2d p, double a) {
   e.angle.push_back(a);
   e.image.push_back({0, 0});
   e.body.push_back(e.create_body(shape, p, a, ShapeTag{Material::Rod, false, id}, true));
+  e.body_order_stale = true;
   e.mass.push_back(b2Body_GetMass(e.body.back()));
   e.inertia.push_back(b2Body_GetRotationalInertia(e.body.back()));
 }
@@ -199,6 +213,7 @@ void Engine::recreate_rods(const std::vector<int>& order) {
     e.body[size_t(i)] = e.create_body(*e.shape[size_t(i)], {p.x, p.y}, e.angle[size_t(i)],
                                       ShapeTag{Material::Rod, false, i}, true);
   }
+  e.body_order_stale = true;
 }
 
 void Engine::restore(int rod, Vec2d v, double omega, std::array<int, 2> image) {
@@ -212,7 +227,8 @@ void Engine::read(Rods& rods) const {
   const Impl& e = *impl_;
   const size_t n = e.body.size();
   rods.resize(n);
-  for (size_t i = 0; i < n; ++i) {
+  for (const int rod : e.rods_in_body_order()) {
+    const auto i = size_t(rod);
     const b2BodyId b = e.body[i];
     const b2Vec2 p = b2Body_GetPosition(b);
     const b2Vec2 v = b2Body_GetLinearVelocity(b);
@@ -283,8 +299,8 @@ void Engine::step(Rods& rods, int split) {
   if (e.periodic) e.periodic->snapshot();
   e.step_dt = def_.dt / split;
   b2World_Step(e.world, float(e.step_dt), substeps_per_part(split));
-  for (size_t i = 0; i < e.body.size(); ++i)
-    e.angle[i] = e.continuous_angle(int(i), b2Body_GetRotation(e.body[i]));
+  for (const int i : e.rods_in_body_order())
+    e.angle[size_t(i)] = e.continuous_angle(i, b2Body_GetRotation(e.body[size_t(i)]));
   if (e.periodic) e.periodic->after_step();
   read(rods);
 }

@@ -58,6 +58,10 @@ struct Engine::Impl {
   // A rod's pieces as Box2D polygons, made once per shape.
   const std::vector<b2Polygon>& polygons(int rod) const { return polygons_of(shape[size_t(rod)]); }
   const std::vector<b2Polygon>& polygons_of(const RodShape* s) const;
+  // Rod ids in the order of their bodies in Box2D's arrays: a pass that only
+  // reads the bodies walks those arrays forwards instead of at random (at 1e5
+  // rods each random lookup misses the cache). Made again after bodies change.
+  const std::vector<int>& rods_in_body_order() const;
 
   EngineDef def;
   b2WorldId world{};
@@ -72,6 +76,8 @@ struct Engine::Impl {
   std::vector<b2BodyId> statics;
   std::unique_ptr<PeriodicImages> periodic;
   mutable std::map<const RodShape*, std::vector<b2Polygon>> polygon_cache;
+  mutable std::vector<int> body_order;   // rods_in_body_order()
+  mutable bool body_order_stale = true;  // set wherever body[] changes
 };
 
 // The convex pieces of a rod as Box2D polygons (throws if Box2D's hull

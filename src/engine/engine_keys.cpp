@@ -42,6 +42,16 @@ KeyGroup engine_keys() {
                    "ceil(substeps/k), as before this key")
           .range(1, 256)
           .to(&Scene::part_substeps),
+      Key::number("engine.dt-bound", "", "speculative",
+                  "the most two rods at twice the fastest drive may close in one step, in Box2D "
+                  "speculative distances (0.2 mm at length units 10); a larger dt is refused. "
+                  "speculative (= 1): the sufficient condition, every contact of a step is found "
+                  "at its start; 1.5 (dt <= 0.044 s at v = 0.34 cm/s) kept a jammed trap at "
+                  "tau = 20 s within the contact target, not one at kick noise "
+                  "(docs/performance.md, \"Speed against c553049\")")
+          .range(0.1, 10)
+          .word("speculative", 1.0)
+          .to(&Scene::dt_bound),
       Key::flag("continuous", "false",
                 "Box2D time of impact against trap and walls; off: dt is bounded instead")
           .to(&Scene::continuous),

@@ -247,6 +247,7 @@ void PeriodicImages::wrap(int i, int wx, int wy) {
   b2Body_SetLinearDamping(nb, b2Body_GetLinearDamping(old));
   b2Body_SetAngularDamping(nb, b2Body_GetAngularDamping(old));
   e_.body[size_t(i)] = nb;
+  e_.body_order_stale = true;
   gs[k].body = old;
   retag(nb, false);
   retag(old, true);

@@ -217,6 +217,15 @@ TEST(HardCases, LargestDocumentedTimeStep) {
   run_stable(scene_from({"--trap.theta", "90", "--dt", "0.029", "--tau", "20"}), 100.0);
 }
 
+TEST(HardCases, LargestMeasuredTimeStep) {
+  // dt = 0.044 s: two rods at v = 0.34 cm/s close by 0.0299 cm per step, 1.5
+  // speculative distances (--engine.dt-bound 1.5, measured in this scene), the
+  // largest step that bound accepts at this speed; a 90 deg trap jammed for 100 s.
+  run_stable(scene_from({"--trap.theta", "90", "--dt", "0.044", "--engine.dt-bound", "1.5", "--tau",
+                         "20"}),
+             100.0);
+}
+
 TEST(HardCases, RodOnACornerAndOnASeam) {
   auto sc = scene_from({"--trap.enabled", "false", "--box.side", "4", "--tau", "0.5"});
   sc.initial_rods = {InitialRod{0, 0.0, 0.0, 0.7}, InitialRod{0, 4.0, 2.0, 3.0},
