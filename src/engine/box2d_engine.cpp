@@ -218,6 +218,7 @@ void Engine::recreate_rods(const std::vector<int>& order) {
 
 void Engine::restore(int rod, Vec2d v, double omega, std::array<int, 2> image) {
   Impl& e = *impl_;
+  e.flush_velocities();
   e.image[size_t(rod)] = image;
   b2Body_SetLinearVelocity(e.body[size_t(rod)], {float(v.x), float(v.y)});
   b2Body_SetAngularVelocity(e.body[size_t(rod)], float(omega));
@@ -255,13 +256,30 @@ void Engine::Impl::each_copy(int rod, F f) const {
 }
 
 void Engine::set_velocity(int rod, Vec2d v, double omega) {
-  impl_->each_copy(rod, [&](b2BodyId b) {
-    b2Body_SetLinearVelocity(b, {float(v.x), float(v.y)});
-    b2Body_SetAngularVelocity(b, float(omega));
-  });
+  Impl& e = *impl_;
+  e.pending.resize(e.body.size());
+  e.pending[size_t(rod)] = {{float(v.x), float(v.y)}, float(omega), true};
+  e.any_pending = true;
+}
+
+void Engine::Impl::flush_velocities() {
+  // Setting a velocity only stores it (the bodies are awake), so the order of
+  // the writes changes nothing but which memory is touched when.
+  if (!any_pending) return;
+  for (const int i : rods_in_body_order()) {
+    PendingVelocity& p = pending[size_t(i)];
+    if (!p.set) continue;
+    each_copy(i, [&](b2BodyId b) {
+      b2Body_SetLinearVelocity(b, p.v);
+      b2Body_SetAngularVelocity(b, p.w);
+    });
+    p.set = false;
+  }
+  any_pending = false;
 }
 
 void Engine::apply_impulse(int rod, Vec2d j, double angular) {
+  impl_->flush_velocities();
   const float share = impl_->periodic ? 1.0f / float(impl_->periodic->copies(rod)) : 1.0f;
   impl_->each_copy(rod, [&](b2BodyId b) {
     b2Body_ApplyLinearImpulseToCenter(b, {share * float(j.x), share * float(j.y)}, false);
@@ -282,6 +300,7 @@ double Engine::inertia(int rod) const { return impl_->inertia[size_t(rod)]; }
 
 void Engine::begin_step() {
   Impl& e = *impl_;
+  e.flush_velocities();
   if (def_.periodic && !e.periodic) {
     // The image margin (periodic_images.cpp) from the rods' reach and a skin:
     // Box2D's speculative distance and AABB margin and two steps' motion.
@@ -296,6 +315,7 @@ void Engine::begin_step() {
 void Engine::step(Rods& rods, int split) {
   Impl& e = *impl_;
   b2SetLengthUnitsPerMeter(float(def_.length_units));
+  e.flush_velocities();
   if (e.periodic) e.periodic->snapshot();
   e.step_dt = def_.dt / split;
   b2World_Step(e.world, float(e.step_dt), substeps_per_part(split));

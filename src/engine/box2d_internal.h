@@ -76,6 +76,16 @@ struct Engine::Impl {
   std::vector<b2BodyId> statics;
   std::unique_ptr<PeriodicImages> periodic;
   mutable std::map<const RodShape*, std::vector<b2Polygon>> polygon_cache;
+  // Velocities set by Engine::set_velocity, written into Box2D in body order
+  // by flush_velocities() before anything reads them.
+  struct PendingVelocity {
+    b2Vec2 v{};
+    float w = 0.0f;
+    bool set = false;
+  };
+  std::vector<PendingVelocity> pending;
+  bool any_pending = false;
+  void flush_velocities();
   mutable std::vector<int> body_order;   // rods_in_body_order()
   mutable bool body_order_stale = true;  // set wherever body[] changes
 };

@@ -61,9 +61,14 @@ bool PeriodicImages::touches_through_two(int i) const {
 }
 
 void PeriodicImages::before_step() {
+  // The poses read first, in the order of Box2D's arrays; the changes, which
+  // create and destroy bodies, in rod order as always (one rod's changes move
+  // no other rod).
+  pose_.resize(ghosts_.size());
+  for (const int i : e_.rods_in_body_order()) pose_[size_t(i)] = e_.pose(i);
   for (size_t i = 0; i < ghosts_.size(); ++i) {
     const b2BodyId b = e_.body[i];
-    const b2Transform xf = b2Body_GetTransform(b);
+    const b2Transform xf = pose_[i];
     auto& gs = ghosts_[i];
     if (gs.empty() && !near_edge(xf.p, margin_on_)) continue;
     const bool changed = update_ghost_set(int(i), xf.p);
@@ -128,9 +133,15 @@ void PeriodicImages::merge(int i) {
 }
 
 void PeriodicImages::after_step() {
+  pose_.resize(ghosts_.size());
+  for (const int i : e_.rods_in_body_order())
+    pose_[size_t(i)].p = b2Body_GetPosition(e_.body[size_t(i)]);
   for (size_t i = 0; i < ghosts_.size(); ++i) {
-    if (!ghosts_[i].empty() && !tied_[i]) merge(int(i));
-    const b2Vec2 c = b2Body_GetPosition(e_.body[i]);
+    b2Vec2 c = pose_[i].p;
+    if (!ghosts_[i].empty() && !tied_[i]) {
+      merge(int(i));  // may move the rod
+      c = b2Body_GetPosition(e_.body[i]);
+    }
     // A body wraps only once its centre is kSlack beyond an edge, so that a
     // rod pressed against others across a seam does not swap roles (and lose
     // its warm-started contacts) at every jitter; Engine::read reports the

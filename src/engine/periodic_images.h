@@ -92,6 +92,7 @@ class PeriodicImages {
   double lx_, ly_, margin_on_, margin_off_;  // of a rod's centre from an edge
   std::vector<std::vector<Ghost>> ghosts_;
   std::vector<char> tied_;
+  std::vector<b2Transform> pose_;  // per rod, read in body order before the rod-order pass
 };
 
 }  // namespace abrods
