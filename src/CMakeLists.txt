@@ -14,8 +14,9 @@ configure_file(default_scene.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cp
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
              ${PROJECT_SOURCE_DIR}/models/periodic-19.3l.ini)
 
-add_library(abrods_core STATIC
+add_library(abrods_lib STATIC
   atomic_file.cpp
+  style.cpp
   output_path.cpp
   box/circular_cell.cpp
   box/periodic.cpp
@@ -60,10 +61,15 @@ add_library(abrods_core STATIC
   observables/plug_exchange.cpp
   observables/trap_order.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/default_scene.cpp)
-target_include_directories(abrods_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+target_include_directories(abrods_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 # Box2D is private to the engine (engine/*.cpp): no other file includes it.
-target_link_libraries(abrods_core PUBLIC Boost::program_options GSL::gsl ZLIB::ZLIB PkgConfig::CAIRO Threads::Threads
+target_link_libraries(abrods_lib PUBLIC Boost::program_options GSL::gsl ZLIB::ZLIB PkgConfig::CAIRO Threads::Threads
                       PRIVATE box2d::box2d gsd)
+# Styles register themselves from their own files (style.h), which nothing
+# else references: every object of the library is linked, not only those a
+# symbol pulls in.
+add_library(abrods_core INTERFACE)
+target_link_libraries(abrods_core INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,abrods_lib>")
 set_source_files_properties(engine/box2d_engine.cpp PROPERTIES
                             COMPILE_DEFINITIONS ABRODS_BOX2D_SIMD="${ABRODS_BOX2D_SIMD}")
 

@@ -23,7 +23,7 @@ KeyGroup dynamics_keys() {
           .to(&Scene::momentum_time),
   };
   g.check = [](const Scene& sc) {
-    if (sc.dynamics == "inertial" && sc.momentum_time < sc.dt) {
+    if (sc.dynamics == Dynamics::kInertial && sc.momentum_time < sc.dt) {
       std::ostringstream os;
       os << "--momentum-time = " << sc.momentum_time << " is out of range: dt (" << sc.dt
          << " s) to 1000 s";

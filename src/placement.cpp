@@ -98,7 +98,7 @@ KeyGroup placement_keys() {
   g.keys = {
       Key::text("species", "A",
                 "comma-separated species names; each may have keys of its own (--NAME.key, "
-                "INI section [NAME]); a species named RT takes the R&T rod's outline")
+                "INI section [NAME]); a name implies nothing: the R&T rod is --NAME.shape rt")
           .to(&Scene::species_names),
       Key::choice("placement", {"random", "lattice", "overlapping", "file"}, "random",
                   "initial rods: random (no overlaps, none in the trap), lattice (aligned rows), "
@@ -110,7 +110,7 @@ KeyGroup placement_keys() {
           .to(&Scene::placement_file),
   };
   g.finish = [](Scene& sc) {
-    if (sc.placement == "file") {
+    if (sc.placement == Placement::kFile) {
       if (sc.placement_file.empty()) scene_fail("--placement file needs --placement-file PATH");
       sc.initial_rods = read_placement_file(sc);
     }
@@ -152,7 +152,7 @@ void place_rods(Sim& sim) {
     return;
   }
   Rng rng = sim.make_rng("placement");
-  const std::string& how = sim.scene().placement;
+  const Placement how = sim.scene().placement;
   int total = 0;
   for (const auto& s : sim.species()) total += s.count;
 
@@ -163,7 +163,7 @@ void place_rods(Sim& sim) {
     std::swap(order[i - 1], order[size_t(rng.uniform() * double(i))]);
 
   std::vector<Vec2d> sites;
-  if (how == "lattice") {
+  if (how == Placement::kLattice) {
     // Rows along x; spacing from the largest rod of the scene.
     // Pitch from the farthest reach of any rod about its centre of mass, so
     // that neighbours of opposite polarity (centroids off-centre) still fit.
@@ -191,7 +191,7 @@ void place_rods(Sim& sim) {
     Vec2d p;
     double a = 0.0;
     bool ok = false;
-    if (how == "lattice") {
+    if (how == Placement::kLattice) {
       while (next_site < sites.size() && !ok) {
         p = sites[next_site++];
         a = rng.uniform() < 0.5 ? 0.0 : units::kPi;
@@ -199,7 +199,7 @@ void place_rods(Sim& sim) {
       }
       if (!ok) cannot_place(k, total, "the lattice ran out of free sites");
     } else {
-      const bool avoid_rods = how == "random";
+      const bool avoid_rods = how == Placement::kRandom;
       for (int attempt = 0; attempt < 20000 && !ok; ++attempt) {
         p = sim.box().uniform_point(rng);
         a = 2.0 * units::kPi * rng.uniform() - units::kPi;

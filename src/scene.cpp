@@ -183,7 +183,6 @@ SpeciesDef species_defaults(const std::string& name) {
   SpeciesDef s;
   apply_level(s, species_key_groups(), nullptr, true);
   s.name = name;
-  if (name == "RT" || name == "rt") s.shape = rt_rod_shape();
   return s;
 }
 

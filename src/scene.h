@@ -12,6 +12,7 @@
 
 #include "keys/key.h"
 #include "rod_shape.h"
+#include "style_config.h"
 
 namespace abrods {
 
@@ -19,6 +20,11 @@ namespace abrods {
 // key tables beside the code each configures (keys/catalog.h lists them;
 // docs/keys.md is generated from them): a field here starts empty and is
 // filled from its key's default, so the default is written once.
+
+// Choices are types once parsed (each in the order of its key's choices).
+enum class Dynamics { kOverdamped, kInertial };
+enum class Placement { kRandom, kLattice, kOverlapping, kFile };
+enum class PngColor { kSpecies, kOrientation };
 
 struct SpeciesDef {
   std::string name;
@@ -30,17 +36,12 @@ struct SpeciesDef {
   double v{};                           // cm/s
   double tau{};                         // s; inf = no rotational noise
   double diffusion{};                   // cm^2/s
-  double epsilon{};                     // cm^-1; kick noise, 0 = off
-  double drive_frequency{};             // Hz
-  double gamma{};
-  std::string kick_speed;     // peak | phase
-  double kick_persistence{};  // s; 0 = held until the next impact, < 0 = friction
-  double base_friction{}, base_restitution{};
-  double shuffle{};       // cm/s; 0 = off
-  double shuffle_time{};  // s
-  double run_time{};      // s; inf = no tumbles
-  double tumble_time{};   // s
-  double tumble_speed{};  // cm/s
+  double shuffle{};                     // cm/s; 0 = off
+  double shuffle_time{};                // s
+  double run_time{};                    // s; inf = no tumbles
+  double tumble_time{};                 // s
+  double tumble_speed{};                // cm/s
+  StyleConfigs configs;  // the species keys of styles that keep their own (style_config.h)
 };
 
 struct BoxDef {
@@ -79,16 +80,16 @@ struct OutputDef {
   double sample_every{};
   double snapshot_every{}, gsd_every{}, png_every{};  // s; 0 = final frame only
   double average_last{};
-  std::string png_color;
+  PngColor png_color{};
   int png_size{};
-  std::string checkpoint;     // path; empty = none
-  double checkpoint_every{};  // s; 0 = only when interrupted
-  bool overlaps{};            // contact overlaps as time-series columns
-  bool trap_flux{};           // rods into and out of the trap and its plug, per sample
-  bool plug_exchange{};       // the plug's held rods, arrivals and escapes, per sample
+  std::string checkpoint;         // path; empty = none
+  double checkpoint_every{};      // s; 0 = only when interrupted
+  bool overlaps{};                // contact overlaps as time-series columns
+  bool trap_flux{};               // rods into and out of the trap and its plug, per sample
+  bool plug_exchange{};           // the plug's held rods, arrivals and escapes, per sample
   double plug_exchange_margin{};  // cm outside the trap a held rod may go and stay held
-  bool report{};              // print the report at the end
-  bool quiet = false;         // -q: no progress display
+  bool report{};                  // print the report at the end
+  bool quiet = false;             // -q: no progress display
 };
 
 // A rod given explicitly (placement = file, or set by a program): species
@@ -110,7 +111,7 @@ struct Scene {
   double dt{};                // s
   double duration{};          // s
   uint64_t seed{};
-  std::string dynamics;  // overdamped | inertial
+  Dynamics dynamics{};
   double momentum_time{};
   int substeps{};
   int threads{};  // 0 = the machine's cores
@@ -120,7 +121,7 @@ struct Scene {
   int part_substeps{};        // fewest substeps of each part of a split step
   double dt_bound{};          // most closing per step, in Box2D speculative distances
   std::string species_names;  // as given: comma-separated
-  std::string placement;
+  Placement placement{};
   std::string placement_file;
   std::vector<InitialRod> initial_rods;  // used when non-empty, whatever `placement` says
   std::vector<SpeciesDef> species;
@@ -133,6 +134,7 @@ struct Scene {
   std::string ini_text;
   std::vector<KeySetting> settings;
   std::string resume;
+  StyleConfigs configs;  // the keys of styles that keep their own (style_config.h)
 };
 
 // Box2D caps contact stiffness at 0.125 x substeps / dt (Hz).

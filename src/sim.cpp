@@ -97,7 +97,8 @@ double TrapGeometry::distance_outside(Vec2d p) const {
 }
 
 Sim::Sim(const Scene& scene)
-    : scene_(scene), integrator_(scene.dynamics == "inertial", scene.momentum_time, scene.dt) {
+    : scene_(scene),
+      integrator_(scene.dynamics == Dynamics::kInertial, scene.momentum_time, scene.dt) {
   box_ = make_box(scene_.box);
 
   // Static geometry first: the rod count may follow from the trap's area,
@@ -253,7 +254,7 @@ EngineDef Sim::engine_def() const {
                   : std::clamp(int(std::thread::hardware_concurrency()), 1, kMostThreads);
   d.continuous = scene_.continuous;
   d.rods_collide = scene_.contact.rods_collide;
-  d.momentum_time = scene_.dynamics == "inertial" ? scene_.momentum_time : 0.0;
+  d.momentum_time = scene_.dynamics == Dynamics::kInertial ? scene_.momentum_time : 0.0;
   d.restitution_threshold = units::to_internal(scene_.contact.restitution_threshold);
   const ContactDef& c = scene_.contact;
   d.friction[0] = c.rod_rod_friction;

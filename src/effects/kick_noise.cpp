@@ -9,40 +9,45 @@
 
 #include "checkpoint_io.h"
 #include "effects/noise_effect.h"
-#include "effects/registry.h"
 #include "keys/catalog.h"
 #include "sim.h"
+#include "style.h"
 #include "units.h"
 
 namespace abrods {
 
 double kick_plate_speed(const SpeciesDef& s) {
-  return s.gamma * kGravityCmPerS2 / (2.0 * units::kPi * s.drive_frequency);
+  const KickConfig& k = s.configs.get<KickConfig>();
+  return k.gamma * kGravityCmPerS2 / (2.0 * units::kPi * k.drive_frequency);
 }
 
 double kick_mean_square_speed(const SpeciesDef& s) {
   const double v0 = kick_plate_speed(s);
-  return s.kick_speed == "phase" ? 0.5 * v0 * v0 : v0 * v0;
+  return s.configs.get<KickConfig>().speed == KickSpeed::kPhase ? 0.5 * v0 * v0 : v0 * v0;
 }
 
 double kick_persistence_time(const SpeciesDef& s) {
-  return s.kick_persistence > 0.0 ? s.kick_persistence : 1.0 / s.drive_frequency;
+  const KickConfig& k = s.configs.get<KickConfig>();
+  return k.persistence > 0.0 ? k.persistence : 1.0 / k.drive_frequency;
 }
 
 double kick_friction_epsilon(const SpeciesDef& s) {
-  return 3.0 * s.base_friction * (1.0 + s.base_restitution) / s.shape.length_cm;
+  const KickConfig& k = s.configs.get<KickConfig>();
+  return 3.0 * k.base_friction * (1.0 + k.base_restitution) / s.shape.length_cm;
 }
 
 double kick_rot_diffusion(const SpeciesDef& s) {
+  const KickConfig& k = s.configs.get<KickConfig>();
   const double tk = kick_persistence_time(s);
-  return 0.5 * s.drive_frequency * s.epsilon * s.epsilon * kick_mean_square_speed(s) * tk * tk;
+  return 0.5 * k.drive_frequency * k.epsilon * k.epsilon * kick_mean_square_speed(s) * tk * tk;
 }
 
 double kick_friction_rot_diffusion(const SpeciesDef& s) {
-  if (s.kick_speed != "peak")
+  const KickConfig& k = s.configs.get<KickConfig>();
+  if (k.speed != KickSpeed::kPeak)
     throw std::invalid_argument("kick_friction_rot_diffusion: derived for kick-speed = peak");
-  const double v0 = kick_plate_speed(s), ratio = s.epsilon / kick_friction_epsilon(s);
-  return 0.625 * v0 * v0 / s.drive_frequency * s.epsilon * s.epsilon * std::pow(ratio, 4);
+  const double v0 = kick_plate_speed(s), ratio = k.epsilon / kick_friction_epsilon(s);
+  return 0.625 * v0 * v0 / k.drive_frequency * k.epsilon * k.epsilon * std::pow(ratio, 4);
 }
 
 namespace {
@@ -56,12 +61,13 @@ class KickNoise : public NoiseEffect {
     rods_.clear();
     for (size_t i = 0; i < sim.rods().size(); ++i) {
       const SpeciesDef& d = sim.species()[size_t(sim.rods().species[i])].def;
+      const KickConfig& k = d.configs.get<KickConfig>();
       State st;
-      st.epsilon = d.epsilon;
-      st.period = 1.0 / d.drive_frequency;
+      st.epsilon = k.epsilon;
+      st.period = 1.0 / k.drive_frequency;
       st.v0 = kick_plate_speed(d);
-      st.phase = d.kick_speed == "phase";
-      st.decay = d.kick_persistence;
+      st.phase = k.speed == KickSpeed::kPhase;
+      st.decay = k.persistence;
       // Coulomb friction over an impact of normal impulse m v (1 + e) on a
       // uniform rod (I = m l^2 / 12, lever arm l / 4 on average) changes its
       // spin by at most 3 mu (1 + e) v / l: per unit v_rel, this.
@@ -152,16 +158,16 @@ KeyGroup kick_noise_keys() {
                   "angular kick omega = +-epsilon v_rel at each base/lid impact")
           .range(0, 1e3)
           .note("0 = off")
-          .to(&SpeciesDef::epsilon),
+          .to_config<SpeciesDef>(&KickConfig::epsilon),
       Key::number("drive-frequency", "Hz", "200", "shaking frequency f, one kick per cycle")
           .range(1, 1e5)
-          .to(&SpeciesDef::drive_frequency),
+          .to_config<SpeciesDef>(&KickConfig::drive_frequency),
       Key::number("gamma", "1", "7", "reduced acceleration Gamma = a0 (2 pi f)^2 / g")
           .range(0, 1e3)
-          .to(&SpeciesDef::gamma),
+          .to_config<SpeciesDef>(&KickConfig::gamma),
       Key::choice("kick-speed", {"peak", "phase"}, "peak",
                   "v_rel = a0 2 pi f (peak) or a0 2 pi f |sin phi|, phi random (phase)")
-          .to(&SpeciesDef::kick_speed),
+          .to_config<SpeciesDef>(&KickConfig::speed),
       Key::number("kick-persistence", "s", "cycle",
                   "how long a kick's spin lasts: cycle = until the next impact, which stops it; "
                   "friction = each impact's Coulomb friction takes off at most 3 mu_b (1 + e_b) "
@@ -171,22 +177,28 @@ KeyGroup kick_noise_keys() {
           .at_most(1e3)
           .word("cycle", 0.0)
           .word("friction", -1.0)
-          .to(&SpeciesDef::kick_persistence),
+          .to_config<SpeciesDef>(&KickConfig::persistence),
       Key::number("base-friction", "1", "0.03",
                   "kick-persistence = friction: rod-base friction coefficient mu_b (the paper's)")
           .range(0, 10)
-          .to(&SpeciesDef::base_friction),
+          .to_config<SpeciesDef>(&KickConfig::base_friction),
       Key::number("base-restitution", "1", "0.1",
                   "kick-persistence = friction: rod-base restitution e_b (the paper's)")
           .range(0, 1)
-          .to(&SpeciesDef::base_restitution),
+          .to_config<SpeciesDef>(&KickConfig::base_restitution),
   };
   return g;
 }
 
 std::unique_ptr<Effect> make_kick_noise(const Scene& sc) {
-  if (!any_species(sc, [](const SpeciesDef& s) { return s.epsilon > 0.0; })) return nullptr;
+  if (!any_species(sc,
+                   [](const SpeciesDef& s) { return s.configs.get<KickConfig>().epsilon > 0.0; }))
+    return nullptr;
   return std::make_unique<KickNoise>();
 }
+
+ABRODS_STYLE(kick_noise,
+             Style{
+                 Style::Kind::kEffect, "kick_noise", 105, {}, kick_noise_keys, make_kick_noise, {}})
 
 }  // namespace abrods

@@ -17,6 +17,18 @@ namespace abrods {
 
 inline constexpr double kGravityCmPerS2 = 980.665;
 
+// The kick noise's keys, per species (its table in kick_noise.cpp); read with
+// species.configs.get<KickConfig>().
+enum class KickSpeed { kPeak, kPhase };  // the order of kick-speed's choices
+struct KickConfig {
+  double epsilon = 0.0;          // cm^-1; 0 = off
+  double drive_frequency = 0.0;  // Hz
+  double gamma = 0.0;
+  KickSpeed speed = KickSpeed::kPeak;
+  double persistence = 0.0;  // s; 0 = held until the next impact, < 0 = friction
+  double base_friction = 0.0, base_restitution = 0.0;
+};
+
 // a0 2 pi f = Gamma g / (2 pi f), the plate's peak speed (cm/s).
 double kick_plate_speed(const SpeciesDef& s);
 // <v_rel^2> over impacts (cm^2/s^2): the peak speed squared, or half of it.

@@ -5,10 +5,10 @@
 #include <cmath>
 
 #include "effect.h"
-#include "effects/registry.h"
 #include "export_lammps.h"
 #include "keys/catalog.h"
 #include "sim.h"
+#include "style.h"
 
 namespace abrods {
 namespace {
@@ -54,5 +54,9 @@ std::unique_ptr<Effect> make_propulsion(const Scene& sc) {
     if (s.v > 0.0) return std::make_unique<Propulsion>();
   return nullptr;
 }
+
+ABRODS_STYLE(propulsion,
+             Style{
+                 Style::Kind::kEffect, "propulsion", 102, {}, propulsion_keys, make_propulsion, {}})
 
 }  // namespace abrods

@@ -9,10 +9,10 @@
 
 #include "effect.h"
 #include "effects/noise_effect.h"
-#include "effects/registry.h"
 #include "export_lammps.h"
 #include "keys/catalog.h"
 #include "sim.h"
+#include "style.h"
 
 namespace abrods {
 namespace {
@@ -61,5 +61,13 @@ std::unique_ptr<Effect> make_rotational_diffusion(const Scene& sc) {
   if (!any_species(sc, [](const SpeciesDef& s) { return std::isfinite(s.tau); })) return nullptr;
   return std::make_unique<RotationalDiffusion>();
 }
+
+ABRODS_STYLE(rotational_diffusion, Style{Style::Kind::kEffect,
+                                         "rotational_diffusion",
+                                         103,
+                                         {},
+                                         rotational_keys,
+                                         make_rotational_diffusion,
+                                         {}})
 
 }  // namespace abrods

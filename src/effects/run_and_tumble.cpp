@@ -19,9 +19,9 @@
 
 #include "checkpoint_io.h"
 #include "effects/noise_effect.h"
-#include "effects/registry.h"
 #include "keys/catalog.h"
 #include "sim.h"
+#include "style.h"
 #include "units.h"
 
 namespace abrods {
@@ -133,5 +133,13 @@ std::unique_ptr<Effect> make_run_and_tumble(const Scene& sc) {
     return nullptr;
   return std::make_unique<RunAndTumble>();
 }
+
+ABRODS_STYLE(run_and_tumble, Style{Style::Kind::kEffect,
+                                   "run_and_tumble",
+                                   107,
+                                   {},
+                                   run_and_tumble_keys,
+                                   make_run_and_tumble,
+                                   {}})
 
 }  // namespace abrods

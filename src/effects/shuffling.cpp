@@ -11,9 +11,9 @@
 
 #include "checkpoint_io.h"
 #include "effects/noise_effect.h"
-#include "effects/registry.h"
 #include "keys/catalog.h"
 #include "sim.h"
+#include "style.h"
 
 namespace abrods {
 namespace {
@@ -77,5 +77,8 @@ std::unique_ptr<Effect> make_shuffling(const Scene& sc) {
   if (!any_species(sc, [](const SpeciesDef& s) { return s.shuffle > 0.0; })) return nullptr;
   return std::make_unique<Shuffling>();
 }
+
+ABRODS_STYLE(shuffling,
+             Style{Style::Kind::kEffect, "shuffling", 106, {}, shuffling_keys, make_shuffling, {}})
 
 }  // namespace abrods

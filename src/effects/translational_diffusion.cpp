@@ -5,9 +5,9 @@
 
 #include "effect.h"
 #include "effects/noise_effect.h"
-#include "effects/registry.h"
 #include "keys/catalog.h"
 #include "sim.h"
+#include "style.h"
 
 namespace abrods {
 namespace {
@@ -52,5 +52,13 @@ std::unique_ptr<Effect> make_translational_diffusion(const Scene& sc) {
   if (!any_species(sc, [](const SpeciesDef& s) { return s.diffusion > 0.0; })) return nullptr;
   return std::make_unique<TranslationalDiffusion>();
 }
+
+ABRODS_STYLE(translational_diffusion, Style{Style::Kind::kEffect,
+                                            "translational_diffusion",
+                                            104,
+                                            {},
+                                            translational_keys,
+                                            make_translational_diffusion,
+                                            {}})
 
 }  // namespace abrods

@@ -9,9 +9,9 @@
 #include <sstream>
 
 #include "effect.h"
-#include "effects/registry.h"
 #include "keys/catalog.h"
 #include "sim.h"
+#include "style.h"
 #include "units.h"
 
 namespace abrods {
@@ -127,5 +127,7 @@ std::unique_ptr<Effect> make_trap(const Scene& sc) {
   if (!sc.trap.enabled) return nullptr;
   return std::make_unique<Trap>(sc.trap);
 }
+
+ABRODS_STYLE(trap, Style{Style::Kind::kEffect, "trap", 6, trap_keys, {}, make_trap, {}})
 
 }  // namespace abrods

@@ -2,8 +2,8 @@
 // as static geometry; a periodic box has none and makes no such effect.
 #include "box/box.h"
 #include "effect.h"
-#include "effects/registry.h"
 #include "sim.h"
+#include "style.h"
 
 namespace abrods {
 namespace {
@@ -29,5 +29,7 @@ std::unique_ptr<Effect> make_walls(const Scene& sc) {
   if (!box->walls_name()) return nullptr;
   return std::make_unique<Walls>(std::move(box));
 }
+
+ABRODS_STYLE(walls, Style{Style::Kind::kEffect, "walls", 6.5, {}, {}, make_walls, {}})
 
 }  // namespace abrods

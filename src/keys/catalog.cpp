@@ -1,26 +1,57 @@
 #include "keys/catalog.h"
 
+#include <algorithm>
+#include <functional>
 #include <iomanip>
 #include <sstream>
 
+#include "style.h"
+
 namespace abrods {
 
+namespace {
+
+// The tables of what is not a style (the run, the engine, the box, the
+// placement, the time series' columns), each at its place in --help among
+// the styles' (style.h), which add their own.
+struct CoreTable {
+  double order;
+  KeyGroup (*keys)();
+};
+
+std::vector<KeyGroup> gathered(std::vector<CoreTable> core,
+                               const std::function<KeyGroup()> Style::*table) {
+  std::vector<std::pair<double, std::function<KeyGroup()>>> all;
+  for (const CoreTable& c : core) all.emplace_back(c.order, c.keys);
+  for (const Style& s : styles())
+    if (s.*table) all.emplace_back(s.order, s.*table);
+  std::stable_sort(all.begin(), all.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<KeyGroup> out;
+  for (const auto& [order, keys] : all) out.push_back(keys());
+  return out;
+}
+
+}  // namespace
+
 const std::vector<KeyGroup>& scene_key_groups() {
-  // The one place that lists the scene's tables, in --help order.
-  static const std::vector<KeyGroup> groups = {
-      run_keys(),      dynamics_keys(),  engine_keys(),        contact_keys(),
-      box_keys(),      trap_keys(),      placement_keys(),     timeseries_keys(),
-      snapshot_keys(), gsd_keys(),       png_keys(),           checkpoint_keys(),
-      overlap_keys(),  trap_flux_keys(), plug_exchange_keys(), report_keys(),
-  };
+  static const std::vector<KeyGroup> groups = gathered({{1, run_keys},
+                                                        {2, dynamics_keys},
+                                                        {3, engine_keys},
+                                                        {4, contact_keys},
+                                                        {5, box_keys},
+                                                        {7, placement_keys},
+                                                        {8, timeseries_keys},
+                                                        {13, overlap_keys},
+                                                        {14, trap_flux_keys},
+                                                        {15, plug_exchange_keys}},
+                                                       &Style::scene_keys);
   return groups;
 }
 
 const std::vector<KeyGroup>& species_key_groups() {
-  static const std::vector<KeyGroup> groups = {
-      amount_keys(),     propulsion_keys(), rotational_keys(),     translational_keys(),
-      kick_noise_keys(), shuffling_keys(),  run_and_tumble_keys(), rod_shape_keys(),
-  };
+  static const std::vector<KeyGroup> groups =
+      gathered({{101, amount_keys}, {108, rod_shape_keys}}, &Style::species_keys);
   return groups;
 }
 

@@ -26,30 +26,19 @@ void print_key_help(std::ostream& out);
 void print_keys_json(std::ostream& out);
 void print_keys_markdown(std::ostream& out);
 
-// The tables, each defined in the file of what it configures.
-KeyGroup run_keys();             // sim.cpp
-KeyGroup dynamics_keys();        // integrator.cpp
-KeyGroup engine_keys();          // engine/engine_keys.cpp
-KeyGroup contact_keys();         // engine/engine_keys.cpp
-KeyGroup box_keys();             // box/registry.cpp
-KeyGroup trap_keys();            // effects/trap.cpp
-KeyGroup placement_keys();       // placement.cpp
-KeyGroup timeseries_keys();      // recorder.cpp
-KeyGroup snapshot_keys();        // observables/snapshot_xyz.cpp
-KeyGroup gsd_keys();             // observables/trajectory_gsd.cpp
-KeyGroup png_keys();             // observables/png_frames.cpp
-KeyGroup checkpoint_keys();      // observables/checkpoint.cpp
-KeyGroup overlap_keys();         // observables/contact_overlap.cpp
-KeyGroup trap_flux_keys();       // observables/trap_flux.cpp
-KeyGroup plug_exchange_keys();   // observables/plug_exchange.cpp
-KeyGroup report_keys();          // observables/report.cpp
-KeyGroup amount_keys();          // placement.cpp
-KeyGroup propulsion_keys();      // effects/propulsion.cpp
-KeyGroup rotational_keys();      // effects/rotational_diffusion.cpp
-KeyGroup translational_keys();   // effects/translational_diffusion.cpp
-KeyGroup kick_noise_keys();      // effects/kick_noise.cpp
-KeyGroup shuffling_keys();       // effects/shuffling.cpp
-KeyGroup run_and_tumble_keys();  // effects/run_and_tumble.cpp
-KeyGroup rod_shape_keys();       // rod_shape.cpp
+// The tables of what is not a style, each defined in the file of what it
+// configures; the styles' tables register with them (style.h).
+KeyGroup run_keys();            // sim.cpp
+KeyGroup dynamics_keys();       // integrator.cpp
+KeyGroup engine_keys();         // engine/engine_keys.cpp
+KeyGroup contact_keys();        // engine/engine_keys.cpp
+KeyGroup box_keys();            // box/registry.cpp
+KeyGroup placement_keys();      // placement.cpp
+KeyGroup timeseries_keys();     // recorder.cpp
+KeyGroup overlap_keys();        // observables/contact_overlap.cpp
+KeyGroup trap_flux_keys();      // observables/trap_flux.cpp
+KeyGroup plug_exchange_keys();  // observables/plug_exchange.cpp
+KeyGroup amount_keys();         // placement.cpp
+KeyGroup rod_shape_keys();      // rod_shape.cpp
 
 }  // namespace abrods

@@ -168,8 +168,12 @@ KeyValue Key::parse(const std::string& flag, const std::string& text) const {
     case Type::kText:
       return v;
     case Type::kChoice:
-      for (const auto& c : choices_)
-        if (c == text) return v;
+      // Its index too: a choice is stored as an enum, never compared as text.
+      for (size_t c = 0; c < choices_.size(); ++c)
+        if (choices_[c] == text) {
+          v.integer = static_cast<long long>(c);
+          return v;
+        }
       scene_fail("--" + flag + " = '" + shown_value(text) + "' is not a choice: use " +
                  range_text());
     case Type::kFlag:

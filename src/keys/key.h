@@ -104,6 +104,14 @@ class Key {
     return bind<Root, T>([a, b](Root& r) -> T& { return (r.*a).*b; });
   }
 
+  // Where the value goes: a field of a style's own config struct C
+  // (style_config.h), kept in the scene's configs (Root = Scene) or in each
+  // species' (Root = SpeciesDef): scene.h need not know the style.
+  template <class Root, class C, class T>
+  Key& to_config(T C::*m) {
+    return bind<Root, T>([m](Root& r) -> T& { return r.configs.template get<C>().*m; });
+  }
+
   // Where the value goes when storing it is more than an assignment (a
   // preset that resets other fields).
   Key& to_species(std::function<void(SpeciesDef&, const KeyValue&)> set,
@@ -192,6 +200,8 @@ void Key::assign(T& out, const KeyValue& v) {
     out = v.unsigned_integer;
   } else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::optional<int>>) {
     out = int(v.integer);
+  } else if constexpr (std::is_enum_v<T>) {
+    out = static_cast<T>(v.integer);  // the choice's index, in the order of its table
   } else {
     static_assert(std::is_same_v<T, std::string>, "a key's field is a number, flag or text");
     out = v.text;
@@ -208,12 +218,17 @@ Key& Key::bind(std::function<T&(Root&)> field) {
   const bool fits = number                    ? type_ == Type::kNumber
                     : whole                   ? type_ == Type::kInteger
                     : std::is_same_v<T, bool> ? type_ == Type::kFlag
+                    : std::is_enum_v<T>       ? type_ == Type::kChoice
                                               : (type_ == Type::kText || type_ == Type::kChoice);
   if (!fits) throw std::logic_error("key " + name_ + ": its type does not fit its field");
   auto set = [field](Root& r, const KeyValue& v) { assign(field(r), v); };
   // Reading back goes through the same accessor, which only reads here.
-  auto get = [field](const Root& r, const Words& words) {
-    return shown(field(const_cast<Root&>(r)), words);
+  auto get = [field, choices = choices_](const Root& r, const Words& words) {
+    const T& value = field(const_cast<Root&>(r));
+    if constexpr (std::is_enum_v<T>)
+      return choices.at(size_t(value));
+    else
+      return shown(value, words);
   };
   if constexpr (std::is_same_v<Root, Scene>) {
     set_scene_ = set;

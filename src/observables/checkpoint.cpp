@@ -26,6 +26,7 @@
 #include "keys/catalog.h"
 #include "observables/frame_schedule.h"
 #include "sim.h"
+#include "style.h"
 
 namespace abrods {
 namespace {
@@ -181,5 +182,9 @@ std::unique_ptr<Observer> make_checkpoint(const Scene& sc) {
   if (sc.output.checkpoint.empty()) return nullptr;
   return std::make_unique<Checkpoint>(sc.output);
 }
+
+ABRODS_STYLE(
+    checkpoint,
+    Style{Style::Kind::kObserver, "checkpoint", 12, checkpoint_keys, {}, {}, make_checkpoint})
 
 }  // namespace abrods

@@ -16,6 +16,7 @@
 #include "observables/observer.h"
 #include "render/png_render.h"
 #include "sim.h"
+#include "style.h"
 
 namespace abrods {
 namespace {
@@ -24,7 +25,7 @@ class PngFrames : public Observer {
  public:
   explicit PngFrames(const OutputDef& o) : def_(o) {
     style_.width = o.png_size;
-    style_.color_by_orientation = o.png_color == "orientation";
+    style_.color_by_orientation = o.png_color == PngColor::kOrientation;
   }
   const char* name() const override { return "png-frames"; }
   bool due(long step) const override { return schedule_.due(step); }
@@ -110,5 +111,8 @@ std::unique_ptr<Observer> make_png_frames(const Scene& sc) {
   if (sc.output.png.empty()) return nullptr;
   return std::make_unique<PngFrames>(sc.output);
 }
+
+ABRODS_STYLE(png_frames,
+             Style{Style::Kind::kObserver, "png_frames", 11, png_keys, {}, {}, make_png_frames})
 
 }  // namespace abrods

@@ -10,15 +10,11 @@
 #include "observables/trap_order.h"
 #include "recorder.h"
 #include "sim.h"
+#include "style.h"
 
 namespace abrods {
 
 std::unique_ptr<Observable> make_bulk_order();
-std::unique_ptr<Observer> make_snapshots(const Scene&);
-std::unique_ptr<Observer> make_gsd_trajectory(const Scene&);
-std::unique_ptr<Observer> make_png_frames(const Scene&);
-std::unique_ptr<Observer> make_checkpoint(const Scene&);
-std::unique_ptr<Observer> make_report(const Scene&);
 
 // The columns of the time series.
 std::vector<std::unique_ptr<Observable>> make_observables(const Sim& sim) {
@@ -45,14 +41,11 @@ std::vector<std::unique_ptr<Observable>> make_observables(const Sim& sim) {
 // module read it; it costs a row per sample) and observes first, so that a
 // checkpoint taken at a sample time holds that sample.
 std::vector<std::unique_ptr<Observer>> make_observers(const Scene& scene) {
-  using Factory = std::unique_ptr<Observer> (*)(const Scene&);
-  static const Factory kFactories[] = {
-      make_snapshots, make_gsd_trajectory, make_png_frames, make_checkpoint, make_report,
-  };
   std::vector<std::unique_ptr<Observer>> out;
   out.push_back(std::make_unique<Recorder>());
-  for (Factory f : kFactories)
-    if (auto o = f(scene)) out.push_back(std::move(o));
+  for (const Style& s : styles())
+    if (s.make_observer)
+      if (auto o = s.make_observer(scene)) out.push_back(std::move(o));
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include "observables/observer.h"
 #include "recorder.h"
 #include "sim.h"
+#include "style.h"
 #include "units.h"
 
 namespace abrods {
@@ -86,5 +87,7 @@ std::unique_ptr<Observer> make_report(const Scene& sc) {
   if (!sc.output.report) return nullptr;
   return std::make_unique<Report>();
 }
+
+ABRODS_STYLE(report, Style{Style::Kind::kObserver, "report", 16, report_keys, {}, {}, make_report})
 
 }  // namespace abrods

@@ -15,6 +15,7 @@
 #include "observables/frame_schedule.h"
 #include "observables/observer.h"
 #include "sim.h"
+#include "style.h"
 #include "units.h"
 
 namespace abrods {
@@ -92,5 +93,8 @@ std::unique_ptr<Observer> make_snapshots(const Scene& sc) {
   if (sc.output.snapshot.empty()) return nullptr;
   return std::make_unique<Snapshots>(sc.output);
 }
+
+ABRODS_STYLE(snapshots,
+             Style{Style::Kind::kObserver, "snapshots", 9, snapshot_keys, {}, {}, make_snapshots})
 
 }  // namespace abrods

@@ -26,6 +26,7 @@
 #include "observables/frame_schedule.h"
 #include "observables/observer.h"
 #include "sim.h"
+#include "style.h"
 #include "units.h"
 
 namespace abrods {
@@ -221,5 +222,9 @@ std::unique_ptr<Observer> make_gsd_trajectory(const Scene& sc) {
   if (sc.output.gsd.empty()) return nullptr;
   return std::make_unique<GsdTrajectory>(sc.output);
 }
+
+ABRODS_STYLE(
+    gsd_trajectory,
+    Style{Style::Kind::kObserver, "gsd_trajectory", 10, gsd_keys, {}, {}, make_gsd_trajectory})
 
 }  // namespace abrods

@@ -8,8 +8,12 @@ add_executable(sim_tests
   test_periodic.cpp
   test_run_and_tumble.cpp
   test_shuffling.cpp
+  test_styles.cpp
   test_trap_order.cpp
-  test_trapping.cpp)
+  test_trapping.cpp
+  # Styles added in one file each (test_styles.cpp).
+  example_counter.cpp
+  example_drift.cpp)
 target_link_libraries(sim_tests PRIVATE abrods_core GTest::gtest_main)
 target_compile_definitions(sim_tests PRIVATE ABRODS_BIN="$<TARGET_FILE:abrods>")
 add_dependencies(sim_tests abrods)

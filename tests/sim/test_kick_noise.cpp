@@ -78,10 +78,10 @@ TEST(KickNoise, MappingAtThePapersValues) {
   // epsilon = 0.1 /cm, f = 200 Hz, Gamma = 7: v0 = 7 g / (2 pi 200) = 5.4627 cm/s,
   // D_r = epsilon^2 v0^2 / (2 f) = 7.46e-4 /s (peak), half that (phase).
   abrods::SpeciesDef s = abrods::species_defaults("A");
-  s.epsilon = 0.1;
+  s.configs.get<abrods::KickConfig>().epsilon = 0.1;
   EXPECT_NEAR(abrods::kick_plate_speed(s), 5.46272, 1e-5);
   EXPECT_NEAR(abrods::kick_rot_diffusion(s), 7.4603e-4, 1e-7);
-  s.kick_speed = "phase";
+  s.configs.get<abrods::KickConfig>().speed = abrods::KickSpeed::kPhase;
   EXPECT_NEAR(abrods::kick_rot_diffusion(s), 3.7302e-4, 1e-7);
 }
 
@@ -103,11 +103,11 @@ TEST(KickNoise, DecayingKicksLongSteps) {
 TEST(KickNoise, PersistenceMapping) {
   // D_r = f epsilon^2 v0^2 tau_k^2 / 2: held kicks are tau_k = T.
   abrods::SpeciesDef s = abrods::species_defaults("A");
-  s.epsilon = 0.1;
+  s.configs.get<abrods::KickConfig>().epsilon = 0.1;
   const double held = abrods::kick_rot_diffusion(s);
-  s.kick_persistence = 1.0 / 200.0;
+  s.configs.get<abrods::KickConfig>().persistence = 1.0 / 200.0;
   EXPECT_NEAR(abrods::kick_rot_diffusion(s), held, 1e-15);
-  s.kick_persistence = 0.05;
+  s.configs.get<abrods::KickConfig>().persistence = 0.05;
   EXPECT_NEAR(abrods::kick_rot_diffusion(s), 100.0 * held, 1e-12);
 }
 
@@ -169,7 +169,7 @@ TEST(KickNoise, FrictionMappingInTheDiffusiveLimit) {
     EXPECT_NEAR(m.mean, d_r, 4.0 * m.se + 0.05 * d_r) << "epsilon " << epsilon;
   }
   abrods::SpeciesDef s = abrods::species_defaults("A");
-  s.kick_speed = "phase";
+  s.configs.get<abrods::KickConfig>().speed = abrods::KickSpeed::kPhase;
   EXPECT_THROW(abrods::kick_friction_rot_diffusion(s), std::invalid_argument);
 }
 

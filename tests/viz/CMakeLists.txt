@@ -24,7 +24,7 @@ add_test(NAME viz.lammps_export.periodic_trap
 add_test(NAME viz.lammps_export.scalloped_cell_two_species
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_lammps_export.py $<TARGET_FILE:abrods>
                  ${WORK}/lammps_circle 400 --config /dev/null --box.type circle --box.diameter 6
-                 --box.scallops 20 --species A,RT --A.count 40 --RT.count 30 --tau 20 --trap.theta 60
+                 --box.scallops 20 --species A,RT --RT.shape rt --A.count 40 --RT.count 30 --tau 20 --trap.theta 60
                  --trap.arm 2)
 set_tests_properties(viz.lammps_export.periodic_trap viz.lammps_export.scalloped_cell_two_species
                      PROPERTIES LABELS viz SKIP_RETURN_CODE 77)
