@@ -1,7 +1,7 @@
 # The Python package `abrods` (docs/python.md), laid out in the build tree as it is installed,
 # so that `python3 -c "import abrods"` and `import abrods.analysis` work in build/:
 #   build/abrods/__init__.py    re-exports the extension (python/abrods/__init__.py)
-#   build/abrods/_core*.so      the simulator, bound with pybind11 (module.cpp)
+#   build/abrods/_core*.so      the simulator, bound with pybind11 (module.cpp, trap.cpp)
 #   build/abrods/__init__.pyi   its type stub (make_stub.py)
 #   build/abrods/analysis/      the readings of sweeps (python/abrods/analysis/)
 set(ABRODS_PACKAGE_SOURCE ${PROJECT_SOURCE_DIR}/python/abrods)
@@ -36,7 +36,7 @@ endforeach()
 if(ABRODS_BUILD_PYTHON)
   find_package(pybind11 CONFIG QUIET)
   if(pybind11_FOUND)
-    pybind11_add_module(abrods_python module.cpp)
+    pybind11_add_module(abrods_python module.cpp trap.cpp)
     set_target_properties(abrods_python PROPERTIES OUTPUT_NAME _core
                           LIBRARY_OUTPUT_DIRECTORY ${ABRODS_PACKAGE_DIR})
     target_link_libraries(abrods_python PRIVATE abrods_core)

@@ -8,14 +8,17 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <sstream>
 
 #include "keys/catalog.h"
 #include "observables/contact_overlap.h"
 #include "scene.h"
 #include "sim.h"
+#include "trap.h"
 #include "units.h"
 
 namespace py = pybind11;
@@ -112,6 +115,29 @@ PyScene make_scene(const std::optional<std::string>& path, const py::kwargs& key
   });
 }
 
+// A Python function called on a trigger of simulated time: after every step
+// whose number is a multiple of `every` steps, as the outputs' intervals fire
+// (Recorder::due), so that it sees the state the time series samples.
+struct PyCallback {
+  py::object fn;
+  py::object at_end;  // called by finish(), or None
+  long every = 1;     // steps
+  double dt = 0.0;
+  bool attached = true;
+};
+
+// Set while run() steps, so that a callback cannot start a run within a run.
+class Running {
+ public:
+  explicit Running(bool& flag) : flag_(flag) { flag_ = true; }
+  ~Running() { flag_ = false; }
+  Running(const Running&) = delete;
+  Running& operator=(const Running&) = delete;
+
+ private:
+  bool& flag_;
+};
+
 class PySimulation {
  public:
   explicit PySimulation(const PyScene& s) : scene_(s.scene) {
@@ -121,41 +147,104 @@ class PySimulation {
     });
   }
 
-  // Steps for `seconds` with the GIL released; Ctrl-C stops it between steps.
-  void run(double seconds) {
+  // Steps for `seconds` with the GIL released, in chunks that end at the
+  // callbacks' trigger steps, where it takes the GIL and calls them. Ctrl-C
+  // stops it between steps. A callback's exception leaves the run at the
+  // step it was raised after.
+  void run(const py::object& self, double seconds) {
     if (finished_)
       throw py::value_error("run: the simulation is finished (finish() wrote its outputs)");
+    if (running_)
+      throw py::value_error(
+          "run: called from a callback during run(); the callback returns and the run goes on");
     // The command line's checks on --duration: finite, >= 0, at most 1e9 steps;
     // rounded to whole steps with a warning, as the command line notes it.
     std::string note;
     const long n = refusing([&] { return steps_in("run: seconds", seconds, sim_->dt(), note); });
     if (!note.empty() && PyErr_WarnEx(PyExc_UserWarning, note.c_str(), 1) != 0)
       throw py::error_already_set();
-    for (long done = 0; done < n;) {
-      const long chunk = std::min(n - done, 64L);
+    const Running running(running_);
+    const long end = sim_->steps() + n;
+    while (sim_->steps() < end) {
+      const long now = sim_->steps();
+      long stop = std::min(end, now + 64);  // Ctrl-C is looked for at least every 64 steps
+      for (const auto& c : callbacks_) stop = std::min(stop, (now / c->every + 1) * c->every);
       {
         py::gil_scoped_release free;
-        for (long k = 0; k < chunk; ++k) sim_->step();
+        while (sim_->steps() < stop) sim_->step();
       }
-      done += chunk;
+      call_due(self);
       if (PyErr_CheckSignals() != 0) throw py::error_already_set();
     }
   }
 
-  void finish() {
+  void finish(const py::object& self) {
+    if (running_)
+      throw py::value_error("finish: called from a callback during run(); call it after run()");
     if (finished_) return;
     sim_->finish();
     finished_ = true;
+    const auto hooks = callbacks_;
+    for (const auto& c : hooks)
+      if (c->attached && !c->at_end.is_none()) c->at_end(self);
   }
+
+  std::shared_ptr<PyCallback> add_callback(const py::object& fn, double every,
+                                           const py::object& at_end) {
+    if (!PyCallable_Check(fn.ptr()))
+      throw py::type_error("add_callback: fn must be callable, as fn(sim)");
+    if (!at_end.is_none() && !PyCallable_Check(at_end.ptr()))
+      throw py::type_error("add_callback: at_end must be None or callable, as at_end(sim)");
+    if (finished_)
+      throw py::value_error("add_callback: the simulation is finished (finish() was called)");
+    const double dt = sim_->dt();
+    // The outputs' intervals' range (output.sample-every): at least one step.
+    if (!(every >= dt && every <= 1e6))
+      throw py::value_error("add_callback: every = " + number_text(every) +
+                            " s is out of range: dt (" + number_text(dt) + " s) to 1e6 s");
+    std::string note;
+    const long steps = refusing([&] { return steps_in("add_callback: every", every, dt, note); });
+    if (!note.empty()) {
+      const std::string text = "add_callback: every = " + number_text(every) + " s is " +
+                               number_text(every / dt) + " steps of dt " + number_text(dt) +
+                               " s: calling every " + std::to_string(steps) + " steps, " +
+                               number_text(double(steps) * dt) + " s";
+      if (PyErr_WarnEx(PyExc_UserWarning, text.c_str(), 1) != 0) throw py::error_already_set();
+    }
+    auto c = std::make_shared<PyCallback>(PyCallback{fn, at_end, steps, dt});
+    callbacks_.push_back(c);
+    return c;
+  }
+
+  void remove_callback(const std::shared_ptr<PyCallback>& c) {
+    const auto it = std::find(callbacks_.begin(), callbacks_.end(), c);
+    if (it == callbacks_.end())
+      throw py::value_error("remove_callback: that callback is not attached to this simulation");
+    c->attached = false;
+    callbacks_.erase(it);
+  }
+
+  const std::vector<std::shared_ptr<PyCallback>>& callbacks() const { return callbacks_; }
 
   Sim& sim() { return *sim_; }
   const Sim& sim() const { return *sim_; }
   const Scene& scene() const { return scene_; }
 
  private:
+  // In the order they were added; a callback may add or remove callbacks (one
+  // added is first due at a later step).
+  void call_due(const py::object& self) {
+    const long now = sim_->steps();
+    const auto due = callbacks_;
+    for (const auto& c : due)
+      if (c->attached && now % c->every == 0) c->fn(self);
+  }
+
   Scene scene_;
   std::unique_ptr<Sim> sim_;
+  std::vector<std::shared_ptr<PyCallback>> callbacks_;
   bool finished_ = false;
+  bool running_ = false;
 };
 
 // An N x 2 array in cm of a per-rod vector quantity.
@@ -220,8 +309,33 @@ PYBIND11_MODULE(_core, m) {
       "abrods: self-propelled polar rods and V-shaped traps (cm, s, radians). "
       "docs/python.md shows the API.";
   m.def("keys", &key_list, "Every key: keyword, flag name, unit, default, range, help.");
+  python::bind_trap(m);
 
-  py::class_<PyScene>(m, "Scene")
+  py::class_<PyCallback, std::shared_ptr<PyCallback>>(
+      m, "Callback", "A function that Simulation.add_callback() attached to a simulation.")
+      .def_property_readonly(
+          "fn", [](const PyCallback& c) { return c.fn; }, "The function called as fn(sim).")
+      .def_property_readonly(
+          "at_end", [](const PyCallback& c) { return c.at_end; },
+          "The function finish() calls as at_end(sim), or None.")
+      .def_property_readonly(
+          "every", [](const PyCallback& c) { return double(c.every) * c.dt; },
+          "Its interval of simulated time (s), a whole number of steps.")
+      .def_property_readonly(
+          "every_steps", [](const PyCallback& c) { return c.every; },
+          "Its interval in steps: it is called after the steps that are multiples of it.")
+      .def_property_readonly(
+          "attached", [](const PyCallback& c) { return c.attached; },
+          "Whether it is still called (False after remove_callback()).")
+      .def("__repr__", [](const PyCallback& c) {
+        return "abrods.Callback(" + std::string(py::repr(c.fn)) +
+               ", every=" + number_text(double(c.every) * c.dt) + (c.attached ? "" : ", removed") +
+               ")";
+      });
+
+  py::class_<PyScene>(m, "Scene",
+                      "A run's keys: a scene file and keywords over it, checked as the command "
+                      "line checks them.")
       .def(py::init(&make_scene), py::arg("path") = py::none(),
            "A scene from an INI file (None = the built-in default, models/periodic-19.3l.ini) "
            "and keyword keys over it, checked as the command line checks them (ValueError).")
@@ -263,17 +377,45 @@ PYBIND11_MODULE(_core, m) {
         return os.str() + ")";
       });
 
-  py::class_<PySimulation>(m, "Simulation")
+  py::class_<PySimulation>(m, "Simulation",
+                           "A scene's rods and trap, placed and stepped by the command line's "
+                           "simulator; Python callbacks on triggers of simulated time.")
       .def(py::init<const PyScene&>(), py::arg("scene"),
            "Place the scene's rods and trap; the run starts at time 0.")
-      .def("run", &PySimulation::run, py::arg("seconds"),
-           "Advance by `seconds`, rounded to whole steps of dt (a UserWarning when that "
-           "changes it; ValueError for a time that is not finite and >= 0, for more than 1e9 "
-           "steps, and after finish()); releases the GIL; Ctrl-C stops between steps with "
-           "KeyboardInterrupt.")
-      .def("finish", &PySimulation::finish,
-           "Write and commit the scene's outputs (time series, summary, XYZ, GSD, PNG, "
-           "checkpoint) as the command line does at the end of a run.")
+      .def(
+          "run",
+          [](const py::object& self, double seconds) {
+            self.cast<PySimulation&>().run(self, seconds);
+          },
+          py::arg("seconds"),
+          "Advance by `seconds`, rounded to whole steps of dt (a UserWarning when that "
+          "changes it; ValueError for a time that is not finite and >= 0, for more than 1e9 "
+          "steps, after finish(), and from a callback); releases the GIL while stepping and "
+          "takes it to call the callbacks that are due; an exception a callback raises leaves "
+          "run() at once, the simulation at the step it was called after; Ctrl-C stops "
+          "between steps with KeyboardInterrupt.")
+      .def(
+          "finish", [](const py::object& self) { self.cast<PySimulation&>().finish(self); },
+          "Write and commit the scene's outputs (time series, summary, XYZ, GSD, PNG, "
+          "checkpoint) as the command line does at the end of a run, then call each "
+          "callback's at_end(sim), in the order they were added; a second call does nothing.")
+      .def(
+          "add_callback",
+          [](PySimulation& s, const py::object& fn, double every, const py::object& at_end) {
+            return s.add_callback(fn, every, at_end);
+          },
+          py::arg("fn"), py::kw_only(), py::arg("every"), py::arg("at_end") = py::none(),
+          "Call fn(sim) during run() after each step whose number is a multiple of `every` "
+          "(seconds, rounded to whole steps as the outputs' intervals are: a UserWarning when "
+          "that changes it; ValueError outside dt to 1e6 s), counted from time 0: at every, "
+          "2 every, ..., not at 0. Callbacks due at one step are called in the order they were "
+          "added. at_end(sim), if given, is called by finish(). Returns the Callback, which "
+          "remove_callback() takes.")
+      .def("remove_callback", &PySimulation::remove_callback, py::arg("callback"),
+           "Stop calling a Callback that add_callback() returned (ValueError if it is not "
+           "attached to this simulation).")
+      .def_property_readonly("callbacks", &PySimulation::callbacks,
+                             "The attached callbacks, in the order they are called.")
       .def(
           "checkpoint",
           [](PySimulation& s, const std::string& path) {
@@ -288,8 +430,8 @@ PYBIND11_MODULE(_core, m) {
           "The simulation itself: `with Simulation(scene) as sim:` finishes it on leaving.")
       .def(
           "__exit__",
-          [](PySimulation& s, py::handle type, py::handle, py::handle) {
-            if (type.is_none()) s.finish();
+          [](const py::object& self, py::handle type, py::handle, py::handle) {
+            if (type.is_none()) self.cast<PySimulation&>().finish(self);
           },
           "Finish (write the outputs) unless an exception is leaving the block: no half run "
           "is written as if complete.")
@@ -397,21 +539,10 @@ PYBIND11_MODULE(_core, m) {
           "toward +x): (pieces, rounding), the pieces convex K x 2 polygons, counter-clockwise, "
           "each widened by `rounding` (0 but for the rounded shape).")
       .def_property_readonly(
-          "trap",
-          [](const PySimulation& s) -> py::object {
-            const auto& t = s.sim().trap();
-            if (!t) return py::none();
-            py::dict d;
-            d["apex"] = py::make_tuple(units::to_cm(t->apex.x), units::to_cm(t->apex.y));
-            d["axis"] = py::make_tuple(t->axis.x, t->axis.y);
-            d["half_angle"] = t->half_angle;
-            d["arm"] = units::to_cm(t->arm);
-            d["area"] = units::area_to_cm2(t->area);
-            d["rest_speed"] = units::to_cm(t->rest_speed);
-            return d;
-          },
-          "The trap (cm, radians): apex, axis into the opening, half angle, arm, area A_t, "
-          "rest speed; None without one.")
+          "trap", [](const PySimulation& s) { return python::trap_of(s.sim()); },
+          "The trap (an abrods.Trap: apex, axis, half angle, arm, A_t, rest speed, tips, "
+          "contains(xy), distance_outside(xy)); None when the scene has none (trap.enabled "
+          "false).")
       .def_property_readonly(
           "columns", [](const PySimulation& s) { return s.sim().recorder().columns(); },
           "The time series' columns, with units: time[s], eta[1], ...")

@@ -74,16 +74,12 @@ def test_arrays_shapes_units_and_eta_from_numpy():
     after = sim.unwrapped_positions
     speed = np.hypot(*(after - before).T) / 1.0
     t = sim.trap
-    d = sim.positions - np.array(t["apex"])
-    along = d @ np.array(t["axis"])
-    across = np.abs(d @ np.array([-t["axis"][1], t["axis"][0]]))
-    inside = (along > 0) & (across <= along * math.tan(t["half_angle"])) & \
-             (along <= t["arm"] * math.cos(t["half_angle"]))
-    n0 = np.count_nonzero(inside & (speed < t["rest_speed"]))
+    inside = t.contains(sim.positions)  # the simulator's own test (tests/python/test_trap.py)
+    n0 = np.count_nonzero(inside & (speed < t.rest_speed))
     assert n0 > 10
-    eta = n0 * sim.rod_areas[0] / t["area"]
+    eta = n0 * sim.rod_areas[0] / t.area
     assert sim.eta[-1] == pytest.approx(eta, rel=1e-12)
-    assert t["area"] == pytest.approx(0.5 * 4.5 ** 2 * math.sin(math.radians(60)))
+    assert t.area == pytest.approx(0.5 * 4.5 ** 2 * math.sin(math.radians(60)))
     # Rods outside the trap that run free move at v = 0.34 cm/s (cm/s, not
     # mm/s); many outside are slowed in clusters, so the fastest quarter.
     free = ~inside

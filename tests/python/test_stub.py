@@ -35,9 +35,11 @@ def public(obj):
 def test_the_stub_declares_exactly_the_module():
     names, members = declared(parsed())
     assert names == public(abrods)
-    for cls in ("Scene", "Simulation"):
+    classes = {n for n in names if isinstance(getattr(abrods, n), type)}
+    assert classes == {"Scene", "Simulation", "Trap", "Callback"}
+    for cls in classes:
         assert public(getattr(abrods, cls)) == members[cls] - {"__init__", "__enter__", "__exit__",
-                                                               "__getattr__"}
+                                                               "__getattr__", "__getitem__"}
 
 
 def test_every_scene_key_is_a_keyword_of_scene():
