@@ -39,6 +39,19 @@ def test_each_callback_on_its_own_interval():
     assert late == [330, 360, 390]
 
 
+def test_a_resumed_run_has_no_callbacks_and_keeps_the_grid(tmp_path):
+    sim = small()
+    sim.add_callback(lambda s: None, every=1)
+    sim.run(1.5)
+    sim.checkpoint(str(tmp_path / "c.ckpt"))
+    resumed = abrods.resume(str(tmp_path / "c.ckpt"))
+    assert resumed.callbacks == []
+    calls = []
+    resumed.add_callback(lambda s: calls.append(s.step_count), every=0.4)
+    resumed.run(1)
+    assert calls == [160, 200, 240]
+
+
 def test_a_callback_removed_is_not_called_again():
     sim = small()
     calls = []
@@ -95,6 +108,18 @@ def test_an_exception_leaves_the_run_at_its_step():
     assert np.array_equal(sim.positions, plain.positions)
     assert np.array_equal(sim.angles, plain.angles)
     assert np.array_equal(sim.eta, plain.eta)
+
+
+def test_a_checkpoint_from_a_callback_resumes_exactly(tmp_path):
+    path = str(tmp_path / "c.ckpt")
+    sim = small()
+    sim.add_callback(lambda s: s.checkpoint(path) if s.step_count == 100 else None, every=0.5)
+    sim.run(2)
+    resumed = abrods.resume(path)
+    assert resumed.step_count == 100
+    resumed.run(1)
+    assert np.array_equal(sim.positions, resumed.positions)
+    assert np.array_equal(sim.eta, resumed.eta)
 
 
 def read_everything(log):
