@@ -126,13 +126,13 @@ struct PyCallback {
   bool attached = true;
 };
 
-// Set while run() steps, so that a callback cannot start a run within a run.
-class Running {
+// A flag set for a scope (PySimulation's running_ and stepping_).
+class ScopedFlag {
  public:
-  explicit Running(bool& flag) : flag_(flag) { flag_ = true; }
-  ~Running() { flag_ = false; }
-  Running(const Running&) = delete;
-  Running& operator=(const Running&) = delete;
+  explicit ScopedFlag(bool& flag) : flag_(flag) { flag_ = true; }
+  ~ScopedFlag() { flag_ = false; }
+  ScopedFlag(const ScopedFlag&) = delete;
+  ScopedFlag& operator=(const ScopedFlag&) = delete;
 
  private:
   bool& flag_;
@@ -154,22 +154,25 @@ class PySimulation {
   void run(const py::object& self, double seconds) {
     if (finished_)
       throw py::value_error("run: the simulation is finished (finish() wrote its outputs)");
+    check_idle();
     if (running_)
       throw py::value_error(
-          "run: called from a callback during run(); the callback returns and the run goes on");
+          "run: called during run() (from a callback, or another thread); a callback returns "
+          "and the run goes on");
     // The command line's checks on --duration: finite, >= 0, at most 1e9 steps;
     // rounded to whole steps with a warning, as the command line notes it.
     std::string note;
     const long n = refusing([&] { return steps_in("run: seconds", seconds, sim_->dt(), note); });
     if (!note.empty() && PyErr_WarnEx(PyExc_UserWarning, note.c_str(), 1) != 0)
       throw py::error_already_set();
-    const Running running(running_);
+    const ScopedFlag running(running_);
     const long end = sim_->steps() + n;
     while (sim_->steps() < end) {
       const long now = sim_->steps();
       long stop = std::min(end, now + 64);  // Ctrl-C is looked for at least every 64 steps
       for (const auto& c : callbacks_) stop = std::min(stop, (now / c->every + 1) * c->every);
       {
+        const ScopedFlag stepping(stepping_);  // cleared after the GIL is taken back
         py::gil_scoped_release free;
         while (sim_->steps() < stop) sim_->step();
       }
@@ -179,8 +182,11 @@ class PySimulation {
   }
 
   void finish(const py::object& self) {
+    check_idle();
     if (running_)
-      throw py::value_error("finish: called from a callback during run(); call it after run()");
+      throw py::value_error(
+          "finish: called during run() (from a callback, or another thread); call it after "
+          "run()");
     if (finished_) return;
     sim_->finish();
     finished_ = true;
@@ -226,13 +232,29 @@ class PySimulation {
 
   const std::vector<std::shared_ptr<PyCallback>>& callbacks() const { return callbacks_; }
 
-  Sim& sim() { return *sim_; }
-  const Sim& sim() const { return *sim_; }
+  // Every binding but run() reaches the Sim through these.
+  Sim& sim() {
+    check_idle();
+    return *sim_;
+  }
+  const Sim& sim() const {
+    check_idle();
+    return *sim_;
+  }
   const Scene& scene() const { return scene_; }
 
  private:
   // In the order they were added; a callback may add or remove callbacks (one
   // added is first due at a later step).
+  // While run() steps with the GIL released, another Python thread may hold
+  // the GIL but not touch the Sim (its engine and time series are changing).
+  void check_idle() const {
+    if (stepping_)
+      throw py::value_error(
+          "abrods.Simulation: run() is stepping it in another thread; read or change it from "
+          "a callback, or after run() returns");
+  }
+
   void call_due(const py::object& self) {
     const long now = sim_->steps();
     const auto due = callbacks_;
@@ -244,7 +266,8 @@ class PySimulation {
   std::unique_ptr<Sim> sim_;
   std::vector<std::shared_ptr<PyCallback>> callbacks_;
   bool finished_ = false;
-  bool running_ = false;
+  bool running_ = false;   // in run(), stepping or in a callback
+  bool stepping_ = false;  // in run(), stepping with the GIL released
 };
 
 // An N x 2 array in cm of a per-rod vector quantity.

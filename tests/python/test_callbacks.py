@@ -179,9 +179,46 @@ def test_a_callback_cannot_run_or_finish():
     for what in ("run", "finish"):
         sim = small()
         sim.add_callback(lambda s: s.run(1) if what == "run" else s.finish(), every=0.5)
-        with pytest.raises(ValueError, match=f"{what}: called from a callback during run()"):
+        with pytest.raises(ValueError, match=fr"{what}: called during run\(\) \(from a callback"):
             sim.run(1)
         assert sim.step_count == 50
+
+
+def test_another_thread_cannot_touch_it_while_it_steps():
+    # The GIL is free while run() steps in a worker thread: the main thread
+    # gets a ValueError, not a view of a state that is changing under it.
+    sim = small()
+    started, stop = threading.Event(), threading.Event()
+    ended = []
+
+    def pace(s):
+        started.set()
+        if stop.is_set():
+            raise Stop()
+
+    def work():
+        try:
+            sim.run(1000)
+        except Stop:
+            ended.append(sim.step_count)
+
+    sim.add_callback(pace, every=1)
+    worker = threading.Thread(target=work)
+    worker.start()
+    refused = []
+    try:
+        started.wait()
+        for _ in range(1000):  # the first try refuses unless it meets the worker in a callback
+            try:
+                sim.positions
+            except ValueError as e:
+                refused.append(str(e))
+                break
+    finally:
+        stop.set()
+        worker.join()
+    assert refused and "run() is stepping it in another thread" in refused[0]
+    assert ended and sim.positions.shape == (120, 2)  # usable once run() has returned
 
 
 def test_at_end_runs_at_finish_after_the_outputs(tmp_path):
