@@ -117,7 +117,8 @@ PyScene make_scene(const std::optional<std::string>& path, const py::kwargs& key
 
 // A Python function called on a trigger of simulated time: after every step
 // whose number is a multiple of `every` steps, as the outputs' intervals fire
-// (Recorder::due), so that it sees the state the time series samples.
+// (Recorder::due); one with the time series' interval sees the state each
+// sample reads.
 struct PyCallback {
   py::object fn;
   py::object at_end;  // called by finish(), or None
@@ -152,9 +153,9 @@ class PySimulation {
   // stops it between steps. A callback's exception leaves the run at the
   // step it was raised after.
   void run(const py::object& self, double seconds) {
+    check_idle();
     if (finished_)
       throw py::value_error("run: the simulation is finished (finish() wrote its outputs)");
-    check_idle();
     if (running_)
       throw py::value_error(
           "run: called during run() (from a callback, or another thread); a callback returns "
@@ -244,8 +245,6 @@ class PySimulation {
   const Scene& scene() const { return scene_; }
 
  private:
-  // In the order they were added; a callback may add or remove callbacks (one
-  // added is first due at a later step).
   // While run() steps with the GIL released, another Python thread may hold
   // the GIL but not touch the Sim (its engine and time series are changing).
   void check_idle() const {
@@ -255,6 +254,8 @@ class PySimulation {
           "a callback, or after run() returns");
   }
 
+  // In the order they were added; a callback may add or remove callbacks (one
+  // added is first due at a later step).
   void call_due(const py::object& self) {
     const long now = sim_->steps();
     const auto due = callbacks_;
