@@ -105,9 +105,10 @@ SETTABLE = {("Simulation", "positions"), ("Simulation", "angles")}
 
 
 def doc_of(obj):
-    """The docstring without pybind11's signature lines."""
+    """The docstring without pybind11's signature lines (name(args) -> type)."""
     text = inspect.getdoc(obj) or ""
-    lines = [ln for ln in text.splitlines() if "(self:" not in ln and not ln.startswith("Overloaded")]
+    signature = re.compile(r"[A-Za-z_]\w*\(.*\)( -> .*)?")
+    lines = [ln for ln in text.splitlines() if not signature.fullmatch(ln) and not ln.startswith("Overloaded")]
     return " ".join(ln.strip() for ln in lines if ln.strip() and not ln.strip()[0].isdigit())
 
 
