@@ -5,10 +5,15 @@
 
 #include "atomic_file.h"
 #include "checkpoint_io.h"
+#include "export_lammps.h"
 #include "keys/catalog.h"
 #include "sim.h"
 
 namespace abrods {
+
+bool Recorder::to_lammps(LammpsDeck& deck) const {
+  return deck.scene().output.timeseries.empty() && deck.scene().output.summary.empty();
+}
 
 KeyGroup timeseries_keys() {
   KeyGroup g("Output: time series and summary", "recorder.cpp");
@@ -58,6 +63,11 @@ void Recorder::sample(const Sim& sim) {
   row.reserve(columns_.size());
   for (const auto& o : observables_) o->sample(sim, interval_, row);
   rows_.push_back(std::move(row));
+}
+
+void Recorder::outputs(const Scene& sc, std::vector<OutputTarget>& out) const {
+  out.push_back({"output.timeseries", sc.output.timeseries});
+  out.push_back({"output.summary", sc.output.summary});
 }
 
 void Recorder::finish(const Sim& sim) {

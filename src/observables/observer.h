@@ -9,12 +9,15 @@
 #include <memory>
 #include <vector>
 
+#include "output_path.h"
+
 namespace abrods {
 
 class Sim;
 struct Scene;
 class CheckpointOut;
 class CheckpointIn;
+class LammpsDeck;
 
 class Observer {
  public:
@@ -27,13 +30,19 @@ class Observer {
   // End of run: write and commit files.
   virtual void finish(const Sim&) {}
   // The run is stopped by a signal: what may still be written (a checkpoint).
-  virtual void interrupted(const Sim&) {}
+  // Returns the files it leaves written all the same (PNG frames, each whole).
+  virtual std::vector<std::string> interrupted(const Sim&) { return {}; }
+  // The files it will write, checked before the first step (output_path.h).
+  virtual void outputs(const Scene&, std::vector<OutputTarget>&) const {}
   // After this observer has observed, the engine is rebuilt from the rods'
   // state alone (a checkpoint: the run continues from exactly what it wrote).
   virtual bool restarts_engine() const { return false; }
   // What the observer has gathered so far, for checkpoints (the time series).
   virtual void save(CheckpointOut&) const {}
   virtual void load(CheckpointIn&) {}
+  // How the LAMMPS deck carries this output (export_lammps.h): add its part
+  // and return true; false (the default) refuses the export of its scene.
+  virtual bool to_lammps(LammpsDeck&) const { return false; }
 };
 
 // Every observer the scene calls for, in the order they observe.
