@@ -463,13 +463,9 @@ def result_cells(out):
         "RTCSEEDS": ["seeds", f"{long}.csv", "0.7"],
         "RTCSTEP": ["step", f"{long}_events.csv"],
         "RTCST": ["stationary", f"{long}_stationarity_points.csv"],
-        "RTCETA": ["thetac", f"{long}.csv", "0.7", "eta01"],
-        "RTCETAI": ["thetac", f"{long}.csv", "0.7", "eta01", "interval"],
         "RTCETACOUNT": ["eta01", I3_LONG],
         "RTC27": ["thetac", f"{e7}.csv", "0.7", "plateau"],
         "RTC27I": ["thetac", f"{e7}.csv", "0.7", "plateau", "interval"],
-        "RTC27ETA": ["thetac", f"{e7}.csv", "0.7", "eta01"],
-        "RTC27ETAI": ["thetac", f"{e7}.csv", "0.7", "eta01", "interval"],
         "RTC27END": ["ended", f"{e7}_events.csv"],
         "RTC27ETACOUNT": ["eta01", I3[0]],
         # The fall with noise: epsilon = 0.8 at 5 deg steps; epsilon = 0.9's 40 runs.
@@ -496,8 +492,8 @@ def result_cells(out):
         "RSORTAA20": ["purity", f"{out}/sorting_AA_purity.csv", "B.tau", "1"],
         "RSORTSH": ["purity", f"{out}/sorting_A_RT_purity.csv", "RT.run-time", "inf"],
         # The theory's parts: speed and rod count (20 deg steps, 4 seeds).
-        "RV25": ["thetac", f"{out}/thetac_v_19l_table.csv", "0.25", "eta01"],
-        "RV25I": ["thetac", f"{out}/thetac_v_19l_table.csv", "0.25", "eta01", "interval"],
+        "RV25": ["thetac", f"{out}/thetac_v_19l_table.csv", "0.25", "plateau"],
+        "RV25I": ["thetac", f"{out}/thetac_v_19l_table.csv", "0.25", "plateau", "interval"],
         "RFILL06": ["thetac", f"{out}/thetac_fill_19l_table.csv", "0.6", "plateau"],
         "RFILL06I": ["thetac", f"{out}/thetac_fill_19l_table.csv", "0.6", "plateau", "interval"],
     }
@@ -645,9 +641,10 @@ def threshold_row(path, value):
 def cell(args):
     """One number of docs/results.md, from a committed CSV (each kind's definition below):
 
-    thetac FILE VALUE plateau|eta01 [interval]: abrods-thetac's threshold for VALUE, the plateau
-      crossing (thetac_deg) or the angle where half the runs' last-third mean eta exceeds 0.1
-      (thetac_half_deg, which abrods-thetac calls half filled); with `interval`, its 95 % bounds;
+    thetac FILE VALUE plateau|eta01|end [interval]: abrods-thetac's threshold for VALUE, the
+      plateau crossing (thetac_deg), the angle where half the runs' last-third mean eta exceeds 0.1
+      (thetac_half_deg, the "half filled" column of abrods-thetac as of c553049) or where half the
+      runs end filled (thetac_end_filled_deg); with `interval`, its 95 % bounds;
     plateaus FILE VALUE: that row's trapped and free plateaus of eta;
     seeds FILE VALUE: the fewest seeds at an angle of that row;
     ended FILE [K=V ...]: per angle, the runs of a plug_events CSV that end filled (filled_end);
@@ -665,7 +662,10 @@ def cell(args):
     kind, rest = args[0], args[1:]
     if kind == "thetac":
         r = threshold_row(rest[0], rest[1])
-        col = {"plateau": "thetac", "eta01": "thetac_half"}[rest[2]]
+        col = {"plateau": "thetac", "eta01": "thetac_half", "end": "thetac_end_filled"}[rest[2]]
+        if f"{col}_deg" not in r:
+            sys.exit(f"fill_tables: --cell thetac: {rest[0]} has no column {col}_deg (give plateau, or eta01 "
+                     "for a table with thetac_half, end for one with thetac_end_filled)")
         if not r[f"{col}_deg"]:
             return "none in range (" + r["note"] + ")"
         if rest[3:] == ["interval"]:

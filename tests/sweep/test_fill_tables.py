@@ -98,6 +98,15 @@ class Cells(unittest.TestCase):
         self.assertEqual(self.cell("thetac", table, "0.9", "plateau"),
                          "none in range (no threshold in range: plateaus differ)")
         self.assertEqual(self.cell("plateaus", table, "0.7"), "trapped 0.835, free 0.0058")
+        p = subprocess.run([sys.executable, os.path.join(EXP, "fill_tables.py"), "--cell", "thetac", table, "0.7",
+                            "end"], capture_output=True, text=True, cwd=ROOT)
+        self.assertNotEqual(p.returncode, 0)
+        self.assertIn("no column thetac_end_filled_deg", p.stderr)
+        ended = write(f"{self.d}/e.csv", "param,value,thetac_deg,thetac_lo_deg,thetac_hi_deg,thetac_end_filled_deg,"
+                                         "thetac_end_filled_lo_deg,thetac_end_filled_hi_deg,note\n"
+                                         "epsilon,0.7,127.918,125.953,130.282,131.667,127.5,134.95,\n")
+        self.assertEqual(self.cell("thetac", ended, "0.7", "end"), "131.7°")
+        self.assertEqual(self.cell("thetac", ended, "0.7", "end", "interval"), "[127.5, 135.0]")
         self.assertEqual(self.cell("seeds", table, "0.9"), "8")
 
     def test_stationarity_purity_and_order(self):
