@@ -28,7 +28,8 @@ manifest's experiments/ directory.
     claim = "..."
     command = ["{py}", "{exp}/relaxation.py", "{workdir:thetac_eps0.7_19l}", "--plot", "{path}"]
 
-In a command, {runs:NAME} stands for the sweep's finished runs (several arguments; with
+In a command, {runs:NAME} stands for the sweep's finished runs (those of its grid and seeds,
+however many other runs its workdir holds; several arguments; with
 {runs:NAME:KEY=V1,V2;KEY2=V3} those at these values only),
 {workdir:NAME} for its workdir, {csv:NAME} for its merged CSV, {out} for the directory
 the tables' CSVs are written to (docs/data/sweeps; a scratch directory under --check),
@@ -75,6 +76,22 @@ class Sweep:
         if self.merged:
             return self.merged
         return self.workdir[:-len(".d")] + ".csv" if self.workdir.endswith(".d") else self.workdir + ".csv"
+
+    def has_run(self, path: str) -> bool:
+        """Whether the run at path (its file's name) is one of this sweep's: its grid keys at
+        one of the grid's values each, nothing else but the seed, a seed of the sweep's."""
+        p = R.params_of(path)
+        try:
+            seed = int(p.pop("seed"))
+        except (KeyError, ValueError):
+            return False
+        values = {k: set(R.grid_values(v)) for k, v in self.grid}
+        return (set(p) == set(values) and all(p[k] in vs for k, vs in values.items())
+                and self.seed0 <= seed < self.seed0 + self.seeds)
+
+    def runs(self, root: str) -> list[str]:
+        """This sweep's finished runs' summaries (its workdir may hold other sweeps' runs)."""
+        return [f for f in R.run_summaries(os.path.join(root, self.workdir)) if self.has_run(f)]
 
     def sweep_args(self) -> list[str]:
         """abrods-sweep's options for this sweep, up to and including the flags after --."""
@@ -183,6 +200,11 @@ def load(path: str) -> Manifest:
                    checkpoint_every=float(_get(s, "checkpoint_every", (int, float), where, 0)),
                    keep_checkpoints=_get(s, "keep_checkpoints", bool, where, False),
                    merged=_get(s, "csv", str, where, None))
+        for key, v in sw.grid:
+            try:
+                R.grid_values(v)
+            except ValueError as e:
+                raise ManifestError(f"{where}: grid {key}: {e}") from None
         if sw.seeds < 1 or sw.shards < 1 or sw.duration <= 0:
             raise ManifestError(f"{where}: seeds and shards must be >= 1 and duration > 0")
         sweeps[name] = sw
@@ -213,14 +235,14 @@ def expand(command: list[str], m: Manifest, out: str, path: str = "") -> list[st
     """A command with its templates filled; None if it names a sweep that has no finished run
     yet."""
     for ref in re.findall(r"\{(?:runs|workdir|csv):([^{}:]+)(?::[^{}]*)?\}", " ".join(command)):
-        if not R.run_summaries(os.path.join(m.root, m.sweeps[ref].workdir)):
+        if not m.sweeps[ref].runs(m.root):
             return None
     args: list[str] = []
     for tok in command:
         whole = re.fullmatch(r"\{runs:([^{}:]+)(?::([^{}]+))?\}", tok)
         if whole:
             only = R.only_values(whole.group(2).split(";")) if whole.group(2) else {}
-            found = [f for f in R.run_summaries(os.path.join(m.root, m.sweeps[whole.group(1)].workdir))
+            found = [f for f in m.sweeps[whole.group(1)].runs(m.root)
                      if R.point_kept(R.params_of(f), only)]
             if not found:
                 return None

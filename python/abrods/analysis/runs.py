@@ -28,6 +28,39 @@ END_CHECKPOINT = ".end.ckpt"
 INPUTS = ".inputs"
 
 
+def fmt(x: float) -> str:
+    """A grid value made from a range, as it appears in a run's name (10 significant digits)."""
+    return f"{x:.10g}"
+
+
+def grid_values(text: str) -> list[str]:
+    """A grid key's values: 'a,b,c' and/or 'start:stop:step' ranges, '20:160:10,115' ->
+    ['20', '30', ..., '160', '115'] (values given as text are kept as given); ValueError on a
+    malformed range or no value."""
+    out: list[str] = []
+    for item in text.split(","):
+        item = item.strip()
+        if not item:
+            continue
+        if ":" in item:
+            parts = item.split(":")
+            if len(parts) != 3:
+                raise ValueError(f"range '{item}' must be start:stop:step")
+            try:
+                a, b, s = (float(p) for p in parts)
+            except ValueError:
+                raise ValueError(f"range '{item}' must be numbers start:stop:step") from None
+            if s <= 0 or b < a:
+                raise ValueError(f"range '{item}' needs step > 0 and stop >= start")
+            n = int(round((b - a) / s))
+            out += [fmt(a + k * s) for k in range(n + 1)]
+        else:
+            out.append(item)
+    if not out:
+        raise ValueError("no values")
+    return out
+
+
 def run_name(params: Mapping[str, str], seed: int | str) -> str:
     """The run's name: KEY=VALUE for each grid key in order, then seed=SEED, joined by commas."""
     return ",".join(f"{k}={v}" for k, v in params.items()) + f",seed={seed}"
