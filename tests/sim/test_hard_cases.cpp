@@ -181,7 +181,7 @@ TEST(HardCases, FastTurningRodsOverlapWithoutTurnSweep) {
 // more than a whole step has): with 4 per part, a jammed plug at kick noise
 // (epsilon 0.7, 100 deg trap, turn sweep 0.035 cm: 6 parts) held contacts
 // deeper than 0.2 mm in 86 % of its samples with eta > 0.2; with 8, in 44 %
-// (docs/model.md, "Fast-turning rods"; one seed, too long for a test).
+// (docs/experiments/plug-contacts.md; one seed, too long for a test).
 TEST(HardCases, SplitStepsKeepEnoughSubsteps) {
   abrods::EngineDef d;
   d.substeps = 24;
@@ -215,6 +215,15 @@ TEST(HardCases, LargestDocumentedTimeStep) {
   // just under Box2D's speculative distance (0.02 cm), the largest step
   // accepted at this speed; a 90 deg trap jammed for 100 s.
   run_stable(scene_from({"--trap.theta", "90", "--dt", "0.029", "--tau", "20"}), 100.0);
+}
+
+TEST(HardCases, LargestMeasuredTimeStep) {
+  // dt = 0.044 s: two rods at v = 0.34 cm/s close by 0.0299 cm per step, 1.5
+  // speculative distances (--engine.dt-bound 1.5, measured in this scene), the
+  // largest step that bound accepts at this speed; a 90 deg trap jammed for 100 s.
+  run_stable(scene_from({"--trap.theta", "90", "--dt", "0.044", "--engine.dt-bound", "1.5", "--tau",
+                         "20"}),
+             100.0);
 }
 
 TEST(HardCases, RodOnACornerAndOnASeam) {
