@@ -98,6 +98,29 @@ class Manifest(unittest.TestCase):
             f.write(text.replace("| tiny.d |", "| edited |", 1))
         self.assertEqual(run(REPORT, "--check", self.manifest).returncode, 1)
 
+    def test_a_manifest_reads_the_sweeps_of_those_it_uses(self):
+        self.write("experiments/reader.toml", f"""
+            question = "The tiny sweep's eta, read by another experiment"
+            uses = ["tiny"]
+
+            [[table]]
+            marker = "READERTABLE"
+            claim = "eta per point"
+            command = ["{{py}}", "{SUMMARIZE}", "{{workdir:tiny}}", "--columns", "eta_mean"]
+            """)
+        reader = os.path.join(self.root, "experiments", "reader.toml")
+        p = run(REPORT, "--list", reader)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        self.assertIn("sweep tiny", p.stdout)
+        # It runs no sweep of its own: the one it uses is run by its own manifest.
+        p = run(SWEEP, "run", reader, "--binary", BINARY, "--quiet", "--sweep", "tiny")
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("defines no such sweep", p.stderr)
+        self.write("experiments/tiny.toml", MANIFEST.replace('question =', 'uses = ["reader"]\nquestion ='))
+        p = run(REPORT, "--list", reader)
+        self.assertEqual(p.returncode, 2)
+        self.assertIn("uses it back", p.stderr)
+
     def test_a_table_before_its_sweep_has_runs_says_so(self):
         p = run(REPORT, self.manifest)
         self.assertEqual(p.returncode, 0, p.stderr)

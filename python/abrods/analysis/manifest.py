@@ -4,6 +4,7 @@ with the claim it supports. Paths are relative to the repository: the directory 
 manifest's experiments/ directory.
 
     question = "Where does the trap stop filling as the kick noise grows?"
+    uses = ["kick-strength-sweep"]         # sweeps defined by other manifests, read here too
 
     [[sweep]]
     name = "thetac_eps0.7_19l"             # its workdir is docs/data/sweeps/NAME.d unless given
@@ -122,9 +123,10 @@ class Manifest:
     path: str
     root: str
     question: str
-    sweeps: dict[str, Sweep]
+    sweeps: dict[str, Sweep]  # its own and those of the manifests it uses
     tables: list[Output]
     figures: list[Output]
+    own: list[str] = field(default_factory=list)  # the sweeps it defines (and runs)
 
     @property
     def name(self) -> str:
@@ -156,7 +158,7 @@ def _values(v: Any, where: str) -> str:
     raise ManifestError(f"{where}: a grid value must be a number, a string or a list, not {v!r}")
 
 
-KNOWN_TOP = {"question", "sweep", "table", "figure"}
+KNOWN_TOP = {"question", "uses", "sweep", "table", "figure"}
 KNOWN_SWEEP = {"name", "workdir", "csv", "grid", "seeds", "seed0", "duration", "shards", "flags",
                "timeseries", "checkpoint_every", "keep_checkpoints"}
 KNOWN_OUTPUT = {"marker", "path", "claim", "command", "stderr", "keep"}
@@ -168,8 +170,9 @@ def _unknown(table: dict[str, Any], known: set[str], where: str) -> None:
         raise ManifestError(f"{where}: unknown key {', '.join(extra)} (known: {', '.join(sorted(known))})")
 
 
-def load(path: str) -> Manifest:
-    """Reads and checks a manifest; ManifestError names the file and the key at fault."""
+def load(path: str, _using: tuple[str, ...] = ()) -> Manifest:
+    """Reads and checks a manifest, and the sweeps of the manifests it uses (experiments/NAME.toml
+    beside it); ManifestError names the file and the key at fault."""
     try:
         with open(path, "rb") as f:
             data = tomllib.load(f)
@@ -180,14 +183,23 @@ def load(path: str) -> Manifest:
     _unknown(data, KNOWN_TOP, path)
     root = os.path.dirname(os.path.dirname(os.path.abspath(path)))
     question = _get(data, "question", str, path)
+    used: dict[str, Sweep] = {}
+    for name in _get(data, "uses", list, path, []):
+        other = os.path.join(os.path.dirname(os.path.abspath(path)), f"{name}.toml")
+        if os.path.abspath(other) in _using + (os.path.abspath(path),):
+            raise ManifestError(f"{path}: uses {name}, which uses it back")
+        if not os.path.isfile(other):
+            raise ManifestError(f"{path}: uses {name}, but {other} does not exist")
+        for sw in load(other, _using + (os.path.abspath(path),)).sweeps.values():
+            used.setdefault(sw.name, sw)
     sweeps: dict[str, Sweep] = {}
     for k, s in enumerate(_get(data, "sweep", list, path, [])):
         where = f"{path}: sweep {k + 1}"
         _unknown(s, KNOWN_SWEEP, where)
         name = _get(s, "name", str, where)
         where = f"{path}: sweep {name}"
-        if name in sweeps:
-            raise ManifestError(f"{where}: a second sweep of that name")
+        if name in sweeps or name in used:
+            raise ManifestError(f"{where}: a second sweep of that name (here or in a manifest it uses)")
         grid = _get(s, "grid", dict, where)
         if not grid:
             raise ManifestError(f"{where}: 'grid' names no key")
@@ -208,6 +220,8 @@ def load(path: str) -> Manifest:
         if sw.seeds < 1 or sw.shards < 1 or sw.duration <= 0:
             raise ManifestError(f"{where}: seeds and shards must be >= 1 and duration > 0")
         sweeps[name] = sw
+    own = list(sweeps)
+    sweeps.update(used)
     outputs: dict[str, list[Output]] = {"table": [], "figure": []}
     for kind, key in (("table", "marker"), ("figure", "path")):
         for k, t in enumerate(_get(data, kind, list, path, [])):
@@ -228,7 +242,7 @@ def load(path: str) -> Manifest:
     names = [t.name for t in outputs["table"]]
     if len(names) != len(set(names)):
         raise ManifestError(f"{path}: a marker is given to two tables")
-    return Manifest(path, root, question, sweeps, outputs["table"], outputs["figure"])
+    return Manifest(path, root, question, sweeps, outputs["table"], outputs["figure"], own)
 
 
 def expand(command: list[str], m: Manifest, out: str, path: str = "") -> list[str] | None:
