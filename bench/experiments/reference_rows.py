@@ -8,7 +8,8 @@ paper's box at fill 1.2 and friction 0.03, which is (i2)'s epsilon = 0.7
 point: the same flags and seeds give the same runs (reproducibility), so its
 8 seeds stand for the family's reference point, and the family's own CSV
 holds only the points away from it. The rows keep every column they had; the
-new one follows `run`.
+new one follows `run`; a last column, filled_end, says whether each run ended filled
+(abrods.analysis.events), read from its time series in the sweep's workdir where it is kept.
 
   bench/experiments/reference_rows.py docs/data/sweeps/kick_friction_strong_19l.csv \\
       --where epsilon=0.7 --set fill=1.2 --out docs/data/sweeps/thetac_fill_19l_reference.csv
@@ -22,6 +23,8 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "build"))  # abrods.analysis
+from abrods.analysis.events import FILLED_MIN, series_events  # noqa: E402
+from abrods.analysis.runs import series_of_row  # noqa: E402
 from abrods.analysis.tables import write_rows  # noqa: E402
 
 
@@ -66,6 +69,11 @@ def main():
         sys.exit(f"reference_rows: no row of {a.csv} has {', '.join(a.where)}")
     out = []
     for r in picked:
+        # Whether the run ended filled (events: its last sample), from its kept series, so that
+        # abrods-thetac's end-state reading counts the lent rows too.
+        series = series_of_row(a.csv, r)
+        ended = (str(series_events(series, filled_min=FILLED_MIN).filled_end).lower()
+                 if series else None)
         row = {}
         for k, v in r.items():
             row[k] = v
@@ -73,6 +81,8 @@ def main():
                 row[new_key] = new_value
         if new_key not in row:
             row = {new_key: new_value, **row}
+        if ended is not None:
+            row["filled_end"] = ended
         out.append(row)
     write_rows(a.out, out)
     print(f"reference_rows: {len(out)} rows of {a.csv} with {new_key}={new_value} -> {a.out}", file=sys.stderr)

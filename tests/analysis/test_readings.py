@@ -113,3 +113,14 @@ def test_the_seeds_pooled_difference_is_the_mean_of_the_paired_differences():
     assert p.diff_se == pytest.approx(0.1 / math.sqrt(3))
     assert p.z == pytest.approx(0.2 / (0.1 / math.sqrt(3)))
     assert p.verdict() == "false"
+
+
+def test_a_merged_sweeps_row_finds_its_runs_series(tmp_path, step_sweep):
+    # step_sweep is tmp_path/step.d: its merged CSV is tmp_path/step.csv.
+    summary = R.summary_path(step_sweep, {"epsilon": "0.7", "trap.theta": "130"}, 5)
+    row = R.read_summary(summary)
+    assert R.series_of_row(summary, row) == R.sibling(summary, R.SERIES)
+    merged = str(tmp_path / "step.csv")
+    assert R.series_of_row(merged, row) == R.sibling(summary, R.SERIES)
+    assert R.series_of_row(str(tmp_path / "other.csv"), row) is None
+    assert events.series_events(R.series_of_row(merged, row)).filled_end

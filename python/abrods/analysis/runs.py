@@ -143,6 +143,29 @@ def read_series_columns(path: str, columns: Iterable[str]) -> dict[str, list[flo
     return out
 
 
+def series_of_row(path: str, row: Mapping[str, str]) -> str | None:
+    """Where the time series of the run that a row of the CSV at path describes is kept, if it
+    is: beside a run's own summary, or, for a row of a merged sweep CSV (its parameters the
+    columns between run and seed), in the sweep's workdir (NAME.d beside NAME.csv, or
+    abrods-sweep's default NAME.csv.d)."""
+    if os.path.basename(path).startswith("tmp") or "seed" not in row:
+        return None
+    try:
+        if params_of(path).get("seed") == row["seed"]:
+            return sibling(path, SERIES)
+    except ValueError:
+        pass
+    cols = list(row)
+    if "run" not in cols or cols.index("run") > cols.index("seed"):
+        return None
+    params = {k: row[k] for k in cols[cols.index("run") + 1:cols.index("seed")]}
+    for workdir in (path[:-len(SUMMARY)] + ".d", path + ".d"):
+        series = sibling(summary_path(workdir, params, row["seed"]), SERIES)
+        if os.path.isfile(series):
+            return series
+    return None
+
+
 def workdir_name(workdir: str) -> str:
     """How tables name a workdir: its base name."""
     return os.path.basename(os.path.normpath(workdir))
