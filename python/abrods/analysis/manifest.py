@@ -246,13 +246,18 @@ def load(path: str, _using: tuple[str, ...] = ()) -> Manifest:
 
 
 def expand(command: list[str], m: Manifest, out: str, path: str = "") -> list[str] | None:
-    """A command with its templates filled; None if it names a sweep that has no finished run
-    yet."""
-    for ref in re.findall(r"\{(?:runs|workdir|csv):([^{}:]+)(?::[^{}]*)?\}", " ".join(command)):
-        if not m.sweeps[ref].runs(m.root):
-            return None
+    """A command with its templates filled, a sweep with no finished run yet left out ({runs:}
+    and {workdir:} of it give no argument: a table over several sweeps shows those begun);
+    None if no sweep it names has a finished run."""
+    refs = re.findall(r"\{(?:runs|workdir|csv):([^{}:]+)(?::[^{}]*)?\}", " ".join(command))
+    begun = {ref for ref in refs if m.sweeps[ref].runs(m.root)}
+    if refs and not begun:
+        return None
     args: list[str] = []
     for tok in command:
+        empty = re.fullmatch(r"\{(?:runs|workdir):([^{}:]+)(?::[^{}]*)?\}", tok)
+        if empty and empty.group(1) not in begun:
+            continue
         whole = re.fullmatch(r"\{runs:([^{}:]+)(?::([^{}]+))?\}", tok)
         if whole:
             only = R.only_values(whole.group(2).split(";")) if whole.group(2) else {}
