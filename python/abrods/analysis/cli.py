@@ -33,7 +33,8 @@ def workdir_labels(items: Iterable[str], tool: str) -> dict[str, str]:
         raise
 
 
-def keyword(text):
+def keyword(text: str) -> tuple[str, int | float | str]:
+    """A KEY=VALUE option as an abrods.Scene keyword and its value (int, float or text)."""
     key, sep, value = text.partition("=")
     if not sep or not key:
         raise argparse.ArgumentTypeError(f"'{text}': give KEY=VALUE (an abrods.Scene keyword)")

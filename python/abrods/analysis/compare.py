@@ -5,16 +5,19 @@ from __future__ import annotations
 import glob
 import math
 import os
+from typing import Mapping, Sequence
 
 from .runs import params_of, point_kept, series_of
 
 
-def window_mean(path, t0, t1, column):
+def window_mean(path: str, t0: float, t1: float, column: str) -> float | None:
     xs = [x for t, x in series_of(path, column) if t0 < t <= t1]
     return sum(xs) / len(xs) if xs else None
 
 
-def runs_of(workdir, only, t0, t1, column, need=None, ignore=()):
+def runs_of(workdir: str, only: Mapping[str, set[str]], t0: float, t1: float, column: str,
+            need: tuple[float, float] | None = None,
+            ignore: Sequence[str] = ()) -> dict[tuple[tuple[str, str], ...], dict[str, float]]:
     """point (its parameters but the seed and the ignored keys, as a sorted tuple) ->
     {seed: window mean}; with need = (t0, t1), only runs that also have samples in that
     window."""
@@ -41,7 +44,7 @@ def runs_of(workdir, only, t0, t1, column, need=None, ignore=()):
     return out
 
 
-def z_of(d, se):
+def z_of(d: float, se: float) -> float:
     """d / se; with no spread at all (a continuation's shared start, read seed by seed) the
     difference is exact, so 0 agrees (z 0) and anything else does not (z infinite); with one
     seed (se nan) there is no z."""

@@ -8,6 +8,8 @@ flat, no plateau in sight, T unresolved, relaxed, still relaxing (analyse())."""
 from __future__ import annotations
 
 import math
+import random
+from typing import Any, Sequence
 
 import numpy as np
 
@@ -27,12 +29,12 @@ EDGE_SHARE = 0.1
 MIN_RUNS = 3  # fewer seeds give a bootstrap of a handful of distinct draws
 
 
-def approach(s, eta_inf, b, T):
+def approach(s: np.ndarray, eta_inf: float, b: float, T: float) -> np.ndarray:
     """s is the time since the fit window's start, b the amplitude there."""
     return eta_inf - b * np.exp(-s / T)
 
 
-def linear_part(s, y, T):
+def linear_part(s: np.ndarray, y: np.ndarray, T: float) -> tuple[float, float, float]:
     """For a fixed T the model is linear in (eta_inf, b): their least-squares
     values and the residual sum of squares."""
     A = np.column_stack([np.ones_like(s), -np.exp(-s / T)])
@@ -41,7 +43,7 @@ def linear_part(s, y, T):
     return float(coef[0]), float(coef[1]), float(r @ r)
 
 
-def fit(s, y):
+def fit(s: np.ndarray, y: np.ndarray) -> tuple[float, float, float, str | None]:
     """(eta_inf, b, T, edge) of the exponential approach by least squares over
     s = t - t0 (so that b is the amplitude at the window's start and a late
     window stays well conditioned), T found by minimising the residual over a
@@ -67,7 +69,8 @@ def fit(s, y):
     return eta_inf, amp, T, edge
 
 
-def point_series(paths, column, t_from):
+def point_series(paths: Sequence[str], column: str,
+                 t_from: float) -> tuple[np.ndarray, np.ndarray, float, int]:
     """The runs' samples from t_from to the shortest run's end, on the first
     run's time grid (a run sampled on another grid is interpolated onto it),
     and the number of runs cut short."""
@@ -82,7 +85,7 @@ def point_series(paths, column, t_from):
     return grid, np.array(table), end, cut
 
 
-def readings(s, table, last_mask):
+def readings(s: np.ndarray, table: np.ndarray, last_mask: np.ndarray):
     """One fit of the runs' mean, and what it says: eta_inf, T, the fitted
     change over the window, the gap from the last third, the grid edge, and
     the amplitude b at the window's start."""
@@ -92,7 +95,8 @@ def readings(s, table, last_mask):
     return eta_inf, T, change, gap, edge, b
 
 
-def analyse(t, table, end, boots, rng, noise_floor):
+def analyse(t: np.ndarray, table: np.ndarray, end: float, boots: int, rng: random.Random,
+            noise_floor: float) -> tuple[dict[str, Any], tuple[float, float, float] | None]:
     """The point's row, and its fit (eta_inf, b, T) where the row reports one
     (else None), unrounded, for the plot."""
     n = table.shape[0]

@@ -5,18 +5,20 @@ from __future__ import annotations
 import csv
 import gzip
 import os
+from typing import Any, Mapping, Sequence
 
 from .runs import params_of
 from .stats import mean_se as stat
 
 
-def species_of(row):
+def species_of(row: Mapping[str, Any]) -> list[str]:
+    """The species a summary row has rods at rest of (its n_rest_NAME_mean columns)."""
     names = [k[len("n_rest_"):-len("_mean")] for k in row
              if k.startswith("n_rest_") and k.endswith("_mean")]
     return names
 
 
-def run_params(path):
+def run_params(path: str) -> dict[str, str] | None:
     """A run's parameters from its file name, or None for a file that is not
     a run's summary (a note, abrods-sweep's temporary file)."""
     try:
@@ -26,7 +28,7 @@ def run_params(path):
     return p if "seed" in p else None
 
 
-def window_purity(path, first, second):
+def window_purity(path: str, first: str, second: str) -> list[float | None]:
     """A run's purity over the middle and the last third of its time series
     (rods at rest summed over each third's samples), or None where a third
     held no rod at rest."""
@@ -42,7 +44,7 @@ def window_purity(path, first, second):
     return out
 
 
-def purity_drift(runs, first, second):
+def purity_drift(runs: Sequence[Mapping[str, Any]], first: str, second: str) -> dict[str, str]:
     """The purity's stationarity over the runs that kept their time series:
     the paired difference last third minus middle third, mean and SE over
     runs, and whether it is within the purity's own error bar."""

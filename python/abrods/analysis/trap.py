@@ -3,6 +3,7 @@ distances to it, and the area fraction at a threshold."""
 from __future__ import annotations
 
 import math
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 
@@ -20,7 +21,7 @@ def clip(poly, a, n):
     return out
 
 
-def area(poly):
+def area(poly: Sequence[np.ndarray]) -> float:
     if len(poly) < 3:
         return 0.0
     x = np.array([p[0] for p in poly])
@@ -55,7 +56,7 @@ def reach(outlines):
     return max(float(np.max(np.hypot(*np.vstack(pieces).T))) + rounding for pieces, rounding in outlines)
 
 
-def trap_triangle(t):
+def trap_triangle(t: Mapping[str, Any]) -> np.ndarray:
     ax = np.array(t["axis"])
     h = t["half_angle"]
     apex = np.array(t["apex"])
@@ -66,7 +67,7 @@ def trap_triangle(t):
     return [apex, apex + t["arm"] * turned(-h), apex + t["arm"] * turned(h)]  # counter-clockwise
 
 
-def in_triangle(p, tri):
+def in_triangle(p: np.ndarray, tri: np.ndarray) -> bool:
     """p inside the counter-clockwise triangle tri (trap_triangle's)."""
     return all(np.dot(inward_normal(tri[i], tri[(i + 1) % 3]), p - tri[i]) >= 0 for i in range(3))
 
@@ -104,7 +105,8 @@ def frame(t):
     return np.array(t["apex"]), math.atan2(ax[1], ax[0])
 
 
-def distance_to_triangle(p, tri):
+def distance_to_triangle(p: np.ndarray, tri: np.ndarray) -> float:
+    """The distance from p to the triangle (0 inside it)."""
     if in_triangle(p, tri):
         return 0.0
     d = []
@@ -115,5 +117,7 @@ def distance_to_triangle(p, tri):
     return min(d)
 
 
-def phi_at(theta_deg, fill, side, arm):
+def phi_at(theta_deg: float, fill: float, side: float, arm: float) -> float:
+    """The box's rod area fraction at a threshold: fill times the trap's area (arm^2 sin(theta) / 2)
+    over the box's (side^2), as the rod count is set by fill = N a / A_t."""
     return fill * arm * arm * math.sin(math.radians(theta_deg)) / 2.0 / (side * side)
