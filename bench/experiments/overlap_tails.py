@@ -28,6 +28,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from abrods.analysis.cli import only_values  # noqa: E402
 from abrods.analysis.overlaps import overlap_tail  # noqa: E402
 from abrods.analysis.runs import point_kept, point_of  # noqa: E402
+from abrods.analysis.tables import markdown  # noqa: E402
 
 
 def main():
@@ -83,15 +84,15 @@ def main():
                 g["runs"] += 1
                 g["max"] += [float(r["overlap_max[mm]"]) for r in rs]
                 g["p90"] += [float(r["overlap_p90[mm]"]) for r in rs]
-    print("| workdir | point | runs | samples | worst (mm) | samples deeper than 0.2 mm | "
-          "deeper than 0.3 mm | median p90 (mm) |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    lines = []
     for (work, point), g in sorted(groups.items()):
         if not g["max"]:
             continue
         t = overlap_tail(g["max"], g["p90"])
-        print(f"| {work} | {point} | {g['runs']} | {t.samples} | {t.worst_mm:.3f} | "
-              f"{t.deeper_than_02:.3f} | {t.deeper_than_03:.4f} | {t.median_p90_mm:.4f} |")
+        lines.append([work, point, g["runs"], t.samples, f"{t.worst_mm:.3f}", f"{t.deeper_than_02:.3f}",
+                      f"{t.deeper_than_03:.4f}", f"{t.median_p90_mm:.4f}"])
+    print(markdown(["workdir", "point", "runs", "samples", "worst (mm)", "samples deeper than 0.2 mm",
+                    "deeper than 0.3 mm", "median p90 (mm)"], lines), end="")
     return 0
 
 

@@ -43,7 +43,7 @@ from abrods.analysis.cli import only_values, workdir_labels  # noqa: E402
 from abrods.analysis.events import series_events  # noqa: E402
 from abrods.analysis.runs import params_of, point_kept, point_of, value_order as order  # noqa: E402
 from abrods.analysis.stats import fisher_exact, mean_se as stat, wilson  # noqa: E402
-from abrods.analysis.tables import write_rows  # noqa: E402
+from abrods.analysis.tables import markdown, write_rows  # noqa: E402
 
 
 def frozen_hours(row, frozen):
@@ -67,11 +67,12 @@ def print_fisher(groups, names):
     common = [pt for pt, d in by.items() if all(n in d for n in names)]
     if not common:
         sys.exit(f"plug_events: --fisher: no point is in both {names[0]} and {names[1]}")
-    print(f"| point | {names[0]}: filled at end | {names[1]}: filled at end | Fisher's exact p (two-sided) |")
-    print("| --- | --- | --- | --- |")
+    lines = []
     for pt in common:
         (k1, n1), (k2, n2) = by[pt][names[0]], by[pt][names[1]]
-        print(f"| {pt} | {k1}/{n1} | {k2}/{n2} | {fisher_exact(k1, n1, k2, n2):.3g} |")
+        lines.append([pt, f"{k1}/{n1}", f"{k2}/{n2}", f"{fisher_exact(k1, n1, k2, n2):.3g}"])
+    print(markdown(["point", f"{names[0]}: filled at end", f"{names[1]}: filled at end",
+                    "Fisher's exact p (two-sided)"], lines), end="")
     return 0
 
 

@@ -30,7 +30,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from abrods.analysis.cli import only_values  # noqa: E402
 from abrods.analysis.runs import params_of, point_kept, point_of, series_of  # noqa: E402
 from abrods.analysis.stationarity import batch_mean_se  # noqa: E402
-from abrods.analysis.tables import columns_of, write_rows  # noqa: E402
+from abrods.analysis.tables import columns_of, markdown, write_rows  # noqa: E402
 
 
 # Columns a per-run row adds to its parameters (the rest of a row is its point).
@@ -70,16 +70,16 @@ def by_point(rows, path, z_max):
         out.append(row)
     write_rows(path, out)
     fields = columns_of(out)
-    print("| point | runs | middle third | last third (± SE over seeds) | last - middle | z | "
-          "stationary | drift within error |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    lines = []
     for r in out:
         # Workdirs with different grid keys: a point names only its own.
         point = ", ".join(f"{k}={r[k]}" for k in fields
                           if k not in POINT_COLUMNS and r.get(k, "") != "")
-        print(f"| {point} | {r['runs']} | {r['mid_mean']} | {r['last_mean']} ± {r['last_se']} | "
-              f"{r['diff_mean']} ± {r['diff_se']} | {r['z']} | {r['stationary']} | "
-              f"{r['drift_within_error']} |")
+        lines.append([point, r["runs"], r["mid_mean"], f"{r['last_mean']} ± {r['last_se']}",
+                      f"{r['diff_mean']} ± {r['diff_se']}", r["z"], r["stationary"],
+                      r["drift_within_error"]])
+    print(markdown(["point", "runs", "middle third", "last third (± SE over seeds)", "last - middle", "z",
+                    "stationary", "drift within error"], lines), end="")
 
 
 def main():
