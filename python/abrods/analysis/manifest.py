@@ -127,6 +127,7 @@ class Manifest:
     tables: list[Output]
     figures: list[Output]
     own: list[str] = field(default_factory=list)  # the sweeps it defines (and runs)
+    uses: list[str] = field(default_factory=list)  # the paths of the manifests it uses
 
     @property
     def name(self) -> str:
@@ -184,8 +185,10 @@ def load(path: str, _using: tuple[str, ...] = ()) -> Manifest:
     root = os.path.dirname(os.path.dirname(os.path.abspath(path)))
     question = _get(data, "question", str, path)
     used: dict[str, Sweep] = {}
+    uses: list[str] = []
     for name in _get(data, "uses", list, path, []):
         other = os.path.join(os.path.dirname(os.path.abspath(path)), f"{name}.toml")
+        uses.append(other)
         if os.path.abspath(other) in _using + (os.path.abspath(path),):
             raise ManifestError(f"{path}: uses {name}, which uses it back")
         if not os.path.isfile(other):
@@ -242,7 +245,24 @@ def load(path: str, _using: tuple[str, ...] = ()) -> Manifest:
     names = [t.name for t in outputs["table"]]
     if len(names) != len(set(names)):
         raise ManifestError(f"{path}: a marker is given to two tables")
-    return Manifest(path, root, question, sweeps, outputs["table"], outputs["figure"], own)
+    return Manifest(path, root, question, sweeps, outputs["table"], outputs["figure"], own, uses)
+
+
+def in_order(manifests: list[Manifest]) -> list[Manifest]:
+    """The manifests, each after those it uses (whose tables may keep CSVs it reads)."""
+    by = {os.path.abspath(m.path): m for m in manifests}
+    done: list[Manifest] = []
+
+    def visit(m: Manifest) -> None:
+        if m in done:
+            return
+        for u in m.uses:
+            if u in by:
+                visit(by[u])
+        done.append(m)
+    for m in manifests:
+        visit(m)
+    return done
 
 
 def expand(command: list[str], m: Manifest, out: str, path: str = "") -> list[str] | None:

@@ -17,7 +17,7 @@ import subprocess
 import tempfile
 from dataclasses import dataclass
 
-from .manifest import DATA, Manifest, Output, expand
+from .manifest import DATA, Manifest, Output, expand, load
 from .tables import atomic_write_text, markdown
 
 NO_RUN = "_No run of this sweep has finished yet._"
@@ -79,29 +79,50 @@ class Difference:
     page: str
 
 
-def tables(m: Manifest, check: bool, only: list[str] | None = None) -> list[Difference]:
+def kept_tables(m: Manifest, out: str, done: set[str]) -> None:
+    """Runs the commands of the tables that keep their output (the CSVs other manifests' tables
+    read) of the manifests m uses, recursively, each manifest once, into out."""
+    for path in m.uses:
+        if path in done:
+            continue
+        done.add(path)
+        used = load(path)
+        kept_tables(used, out, done)
+        for t in used.tables:
+            if t.keep:
+                render(expand(t.command, used, out), t.stderr, t.keep.replace("{out}", out), used.root)
+
+
+def tables(m: Manifest, check: bool, only: list[str] | None = None,
+           scratch: str | None = None) -> list[Difference]:
     """Makes the manifest's tables (those named in only, if given) in order, and writes them
-    into their pages; with check, writes nothing (the tables' CSVs go to a scratch directory)
-    and returns the blocks that differ from what their commands print now."""
+    into their pages; with check, writes nothing (the tables' CSVs go to scratch, a temporary
+    directory unless given, where the manifests it uses keep theirs first) and returns the
+    blocks that differ from what their commands print now."""
+    if check and scratch is None:
+        with tempfile.TemporaryDirectory() as tmp:
+            kept_tables(m, tmp, set())
+            return tables(m, check, only, tmp)
+    out = scratch if check and scratch else DATA
     differ: list[Difference] = []
-    with tempfile.TemporaryDirectory() as scratch:
-        out = scratch if check else DATA
-        pages: dict[str, str] = {}
-        for t in m.tables:
-            if only and t.name not in only:
-                continue
-            page = page_of(t.name, m.root)
-            text = pages.setdefault(page, open(page, encoding="utf-8").read())
-            body = render(expand(t.command, m, out), t.stderr,
-                          t.keep.replace("{out}", out) if t.keep else None, m.root).replace(scratch, DATA)
-            new = block_pattern(t.name).sub(lambda g: g.group(1) + body + "\n" + g.group(3), text)
-            if new != text:
-                differ.append(Difference(t.name, os.path.relpath(page, m.root)))
-            pages[page] = new
-        if not check:
-            for page, text in pages.items():
-                if text != open(page, encoding="utf-8").read():
-                    atomic_write_text(page, text)
+    pages: dict[str, str] = {}
+    for t in m.tables:
+        if only and t.name not in only:
+            continue
+        page = page_of(t.name, m.root)
+        text = pages.setdefault(page, open(page, encoding="utf-8").read())
+        body = render(expand(t.command, m, out), t.stderr,
+                      t.keep.replace("{out}", out) if t.keep else None, m.root)
+        if check and scratch:
+            body = body.replace(scratch, DATA)
+        new = block_pattern(t.name).sub(lambda g: g.group(1) + body + "\n" + g.group(3), text)
+        if new != text:
+            differ.append(Difference(t.name, os.path.relpath(page, m.root)))
+        pages[page] = new
+    if not check:
+        for page, text in pages.items():
+            if text != open(page, encoding="utf-8").read():
+                atomic_write_text(page, text)
     return differ
 
 
