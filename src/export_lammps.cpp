@@ -154,10 +154,10 @@ struct Styles {
     std::vector<std::string> refused;
     // Rod-rod contacts are a setting of the engine, not a style; the deck's
     // beads of different rods always repel.
-    if (!sc.contact.rods_collide) refused.push_back("contact.rods-collide false");
+    if (!sc.contact.rods_collide) refused.emplace_back("contact.rods-collide false");
     LammpsDeck ask(sc, nullptr);
     for (const auto& e : effects)
-      if (!e->to_lammps(ask)) refused.push_back(e->name());
+      if (!e->to_lammps(ask)) refused.emplace_back(e->name());
     for (const auto& o : observers)
       if (!o->to_lammps(ask)) refused.push_back(std::string("output ") + o->name());
     if (refused.empty()) return;
@@ -275,8 +275,8 @@ LammpsExport export_lammps(const Scene& scene, const std::string& dir) {
      << "# diffusion 1/tau, trap and walls (frozen beads), periodic box.\n"
      << "# Approximated: hard Box2D contacts -> WCA beads (soft, frictionless, no\n"
      << "# restitution); overdamped -> Langevin with damping time t_d; the bath adds\n"
-     << "# translational diffusion D_r I/M; the scene's own translational diffusion\n"
-     << "# is not exported. See docs/visualization.md.\n"
+     << "# translational diffusion D_r I/M (a scene with its own is refused).\n"
+     << "# See docs/visualization.md.\n"
      << "# Run: lmp -in in.abrods [-var steps N]   (mpirun -np 8 lmp ... on a cluster)\n\n"
      << "variable steps index " << std::lround(sc.duration / dt_lmp) << "\n"
      << "variable seed index " << sc.seed % 900000000 + 1 << "\n"
