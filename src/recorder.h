@@ -33,6 +33,7 @@ class Recorder : public Observer {
   // Carried while it writes no file: LAMMPS has no counterpart of its CSVs.
   bool to_lammps(LammpsDeck& deck) const override;
   void finish(const Sim& sim) override;
+  void outputs(const Scene& sc, std::vector<OutputTarget>& out) const override;
   void save(CheckpointOut& out) const override;
   void load(CheckpointIn& in) override;
 
