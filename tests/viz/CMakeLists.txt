@@ -46,6 +46,10 @@ set_tests_properties(viz.lammps_filling.small_trap PROPERTIES LABELS viz SKIP_RE
                      TIMEOUT 900)
 set_tests_properties(viz.lammps_filling.default_scene PROPERTIES LABELS "viz;long"
                      SKIP_RETURN_CODE 77 TIMEOUT 7200)
+# One LAMMPS run at a time: each takes a whole core.
+set_tests_properties(viz.lammps_export.periodic_trap viz.lammps_export.scalloped_cell_two_species
+                     viz.lammps_filling.small_trap viz.lammps_filling.default_scene
+                     PROPERTIES RESOURCE_LOCK lammps)
 
 # A sparse walled box: no periodic images, few contacts over rod centres.
 set(SPARSE --config /dev/null --box.type square --box.side 4 --species A,RT --A.count 15

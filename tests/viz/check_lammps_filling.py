@@ -6,17 +6,20 @@ Checks: LAMMPS runs every step; in every frame of its dump (one a second)
 every rod keeps its length (first to last bead, unwrapped with the image
 flags, within 1e-3 mm of the exported chain) and stays in the plane (|z| <
 1e-11 mm: rounding keeps it below 1e-12 mm; bodies that turn out of the
-plane grow it exponentially, past 1e-9 mm in 60 s of the small trap); no two beads overlap deeper than 0.2 mm at the end (the bound
-abrods' contacts keep); and the number of rods whose centre lies in the trap's triangle,
-averaged over the second half of the run (abrods' averaging window), agrees
-with the mean of abrods' runs with seeds 1..SEEDS within
+plane grow it exponentially, past 1e-9 mm in 60 s of the small trap); no
+two beads overlap deeper than 0.2 mm at the end (the bound abrods' contacts
+keep); and the number of rods whose centre lies in the trap's triangle,
+averaged over the second half of the run (abrods' averaging window),
 
-    3 s sqrt(1 + 1/SEEDS),
+- exceeds a uniform spread's count in the triangle by three Poisson
+  standard deviations (the trap fills), and
+- agrees with the mean of abrods' runs with seeds 1..SEEDS within
+  3 s sqrt(1 + 1/SEEDS), s the seed-to-seed standard deviation of that
+  average in abrods: the deck's one run is taken as one more draw from
+  abrods' spread, and the test fails when it departs by more than three
+  standard errors of the difference.
 
-s the spread (standard deviation) of that average from seed to seed in
-abrods: the deck's one run is taken as one more draw from abrods' spread, so
-the test fails when the deck's filling departs by more than three standard
-errors of that difference. docs/visualization.md explains the choice.
+docs/visualization.md explains the choice.
 
 usage: check_lammps_filling.py ABRODS WORKDIR SEEDS TIMEOUT_S [abrods flags...]
 Exit 77 (skipped) when lmp is not installed: `scripts/deps --test` installs it.
@@ -118,6 +121,14 @@ for t in sorted({duration / 8, duration / 4, duration / 2, duration}):
 print(f"LAMMPS ran {steps} steps of {dt:.4g} s ({duration:.4g} s); worst change of a rod's length "
       f"{worst_len:.2g} mm, largest |z| {worst_z:.2g} mm")
 expect(sd_ab > 0, "abrods' runs do not differ from seed to seed: no spread to compare with")
+# That the trap fills at all: more rods than a uniform spread would put in the
+# triangle, by 3 Poisson standard deviations (the tolerance above alone is
+# wide enough to pass an empty trap when abrods' seeds spread widely).
+tri = trap[1:] - trap[0]
+uniform = len(rods.beads) * 0.5 * abs(np.cross(tri[0], tri[1])) / (rods.lx * rods.ly)
+print(f"a uniform spread puts {uniform:.1f} rods in the triangle")
+expect(late_lmp > uniform + 3 * np.sqrt(uniform),
+       f"the deck's trap holds {late_lmp:.1f} rods, not above a uniform spread's {uniform:.1f}")
 expect(abs(late_lmp - mean_ab) <= tol,
        f"the deck's trap holds {late_lmp:.1f} rods, abrods' {mean_ab:.1f} +- {tol:.1f}")
 for f_ in failures:
