@@ -8,6 +8,7 @@ import report_util
 from report_util import load, table
 import report_baseline
 import report_port
+import report_speed
 import turn_sweep
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
@@ -40,6 +41,7 @@ def write(data, out, quick=False):
           "measured steps / (rods x steps), after a warm-up, placement excluded. Speed = simulated "
           "rod-seconds per CPU-second = rods x steps x dt / CPU time, always given with the overlap "
           "it was reached at.", ""]
+    L += report_speed.section(data)
     sc, ef, fr, tr = (load(data, n) for n in ("scaling", "effects", "free_rod", "trap_accuracy"))
     lr, sw, pe, ke, hs = (load(data, n) for n in ("long_run", "sweep", "peer", "kernels", "hotspots"))
     sf = load(data, "sweep_full")

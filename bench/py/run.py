@@ -21,6 +21,7 @@ import hotspots  # noqa: E402
 import report  # noqa: E402
 import report_util  # noqa: E402
 import scaling  # noqa: E402
+import speed  # noqa: E402
 import turn_sweep  # noqa: E402
 from common import read_csv, say, write_csv  # noqa: E402
 
@@ -37,6 +38,7 @@ PARTS = {
     "sweep_full": longrun.sweep_full,
     **port.PARTS,
     "turn_sweep": turn_sweep.measure,
+    **speed.PARTS,
 }
 
 
@@ -53,8 +55,9 @@ def note_machine(data, part, started, load0):
 
 
 class Context:
-    def __init__(self, build, quick, tmp, baseline, data):
+    def __init__(self, build, quick, tmp, baseline, data, base):
         self.build, self.quick, self._tmp, self.baseline, self.data = build, quick, tmp, baseline, data
+        self.base = base
         self.log = []
 
     def bin(self, name):
@@ -78,6 +81,8 @@ def main():
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--baseline", default="/tmp/baseline/build",
                     help="build dir of the 2.4.1 baseline, commit 06ec24f (bench/README.md)")
+    ap.add_argument("--base", default="/tmp/abrods-c553049/build",
+                    help="build dir of the earlier v3 build the speed_* parts alternate with (bench/README.md)")
     ap.add_argument("--data", help="result directory [docs/data/bench]")
     ap.add_argument("--only", default="", help="comma-separated parts to run")
     ap.add_argument("--force", default="", help="comma-separated parts to run again")
@@ -95,7 +100,7 @@ def main():
             if os.path.exists(path) and name not in force and not a.quick:
                 say(f"{name}: {path} exists, skipped (--force {name} to redo)")
                 continue
-            ctx = Context(a.build, a.quick, tmp, a.baseline, data)
+            ctx = Context(a.build, a.quick, tmp, a.baseline, data, a.base)
             load0 = os.getloadavg()[0]
             t0 = time.strftime("%Y-%m-%d %H:%M:%S")
             rows = fn(ctx)
