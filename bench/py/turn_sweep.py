@@ -37,8 +37,10 @@ def one(ctx, scene, sweep):
     flags, duration = SCENES[scene]
     if ctx.quick:
         duration = 0.4
-        flags = flags + (["--count", "40", "--box.side", "3"] if scene == "dense" else
-                         ["--trap.arm", "2", "--box.side", "4"])
+        # A flag may be given once: the small scene's values replace the full one's.
+        small = {"--count": "40", "--box.side": "3"} if scene == "dense" else {"--trap.arm": "2", "--box.side": "4"}
+        flags = [small.get(flags[i - 1], f) if i % 2 else f for i, f in enumerate(flags)]
+        flags += [x for k, v in small.items() if k not in flags for x in (k, v)]
     limit, _, part = sweep.partition(" p")
     if part:
         flags = flags + ["--engine.part-substeps", part]
@@ -107,7 +109,7 @@ def section(data):
             "the samples (1 s apart) after the first third, not only the end. Two rounds, the second in "
             "reverse order; medians of the rounds; cost = the process's CPU time, relative to the same "
             f"scene unsplit. 1-minute load before the runs {min(xs):.2f}-{max(xs):.2f} (two sweeps ran "
-            "beside them: the ratios, taken within one session, are the comparison, and a ratio within "
+            "beside them: the ratios, of runs alternated back to back, are the comparison, and a ratio within "
             "~10 % of 1 where no step was split is that load's noise). \"p1\": with "
             "`--engine.part-substeps 1` (each of k parts gets ceil(24/k) substeps, as builds before the "
             "key); the other rows at its default 8, which binds only where a step has 4 or more parts. "
