@@ -25,7 +25,8 @@ def targets(tr, lr, bk):
         T.append((f"filled trap {theta} deg: >= 2x c553049's rod-s per CPU-s at the accuracy target",
                   f"{x:.2f}x at dt 0.04 s, 24 substeps (p90 {p90:.3f} mm, deepest {deep:.3f} mm at the "
                   f"end); the code alone at the old flags {code:.2f}x",
-                  "met" if x >= 2 else f"missed (a further {2 / x:.2f}x needed; the accuracy see below)"))
+                  ("2x reached" if x >= 2 else f"a further {2 / x:.2f}x needed") +
+                  "; missed at the accuracy target: over a run the contacts leave it (below)"))
     for r in lr or []:
         if r["build"] == "new-fast":
             cpu = float(r["process_cpu_s"])
@@ -55,6 +56,7 @@ def targets(tr, lr, bk):
 
 def section(data):
     tr, lr, bk = (load(data, n) for n in ("speed_trap", "speed_longrun", "speed_bulk"))
+    bk = (bk or []) + (load(data, "speed_bulk_1e5") or []) or None
     eta = {n: load(os.path.join(data, "speed_eta"), n) for n in ("trap90", "thetac130")}
     if not any((tr, lr, bk)):
         return []
@@ -63,7 +65,9 @@ def section(data):
          "alternated in one session by `bench/run --only speed_trap,speed_longrun,speed_bulk` "
          "(bench/py/speed.py). *c553049* is that build at its defaults (dt 0.02 s, 24 substeps); "
          "*new* this build at the same flags (the same trajectory, bit for bit); *new-fast* this build "
-         "at dt 0.04 s, 24 substeps, `--engine.dt-bound 1.5`.", "",
+         "at dt 0.04 s, 24 substeps, `--engine.dt-bound 1.5`. *new* is the build of commit eba2192 in "
+         "speed_trap and speed_longrun and of 713a436 (the velocity writes in body order as well) in "
+         "speed_bulk; both run c553049's trajectories bit for bit.", "",
          table(targets(tr, lr, bk), [0, 1, 2], ["target", "measured", "verdict"]), ""]
     notes = os.path.join(os.path.dirname(__file__), "notes_speed.md")
     if os.path.exists(notes):
@@ -89,13 +93,14 @@ def section(data):
     if bk:
         L += ["### Bulk scaling in N", "",
               "`bench/scenes/bulk.ini` (dt 0.01 s, 24 substeps), box side for the area fraction; N <= 1e4 two "
-              f"rounds alternating, 1e5 once per build, 1e6 this build once. {loads(bk)}.", "",
+              "rounds alternating, 1e5 once per build (phi 0.1: rounds 2-3 from the part speed_bulk_1e5), "
+              f"1e6 this build once. {loads(bk)}.", "",
               table(bk, ["n", "phi", "build", "round", "steps", "ns_cpu_per_rod_step", "rod_s_per_cpu_s",
                          "p90_overlap_mm", "max_overlap_mm", "bytes_per_rod", "rss_peak_kb", "load1_before"],
                     ["N", "phi", "build", "round", "steps", "CPU ns / rod-step", "rod-s / CPU-s",
                      "overlap p90 (mm)", "overlap max (mm)", "peak RSS / rod (B)", "peak RSS (kB)",
                      "load before"]), "",
-              *commands(data, "speed_bulk")]
+              *commands(data, "speed_bulk"), *commands(data, "speed_bulk_1e5")]
     if eta["trap90"] or eta["thetac130"]:
         L += ["### eta and the contacts at dt 0.04 s against dt 0.02 s", "",
               "`bench/py/speed_eta.py` over abrods-sweep workdirs (one run per seed; the commands are in "

@@ -10,7 +10,8 @@ this build at FAST (the measured dt bound's step, docs/performance.md).
 
 speed_trap     filled trap, 90 and 115 deg: warm-up 120 s, 20 s measured
 speed_longrun  the paper's run, --trap.theta 115 --duration 2700, whole
-speed_bulk     bulk.ini at N = 1e3, 1e4, 1e5 (phi 0.1 and 0.4), 1e6 (phi 0.1)"""
+speed_bulk     bulk.ini at N = 1e3, 1e4, 1e5 (phi 0.1 and 0.4), 1e6 (phi 0.1)
+speed_bulk_1e5 two more rounds at N = 1e5, phi 0.1"""
 import os
 
 from common import children_cpu, say
@@ -103,6 +104,22 @@ def bulk(ctx):
     return out
 
 
+def bulk_1e5(ctx):
+    """Two more rounds at N = 1e5, phi 0.1 (speed_bulk runs it once per
+    build), the builds alternating, the first round this build first."""
+    n, phi = (300, 0.1) if ctx.quick else (100000, 0.1)
+    builds = [(lab, exe) for lab, exe, _ in settings(ctx) if lab != "new-fast"]
+    out = []
+    for r in range(1 if ctx.quick else 2):
+        order = list(reversed(builds)) if r % 2 == 0 else builds
+        for label, exe in order:
+            row = step_row(ctx, exe("bench-step"), bulk_flags(ctx, n, phi) + ["--threads", "1"],
+                           0.1 if ctx.quick else 0.3, 0.1)
+            out.append(bulk_row(label, n, phi, r + 2, row))
+            say(f"speed bulk N={n} phi={phi} {label} r{r + 2}: {row['ns_cpu_per_rod_step']} ns/rod-step")
+    return out
+
+
 def bulk_row(label, n, phi, rnd, row):
     return {"build": label, "n": n, "phi": phi, "round": rnd, "steps": row["steps"],
             "ns_cpu_per_rod_step": row["ns_cpu_per_rod_step"], "rod_s_per_cpu_s": row["rod_s_per_cpu_s"],
@@ -112,4 +129,4 @@ def bulk_row(label, n, phi, rnd, row):
             "load1_before": row["load1_before"]}
 
 
-PARTS = {"speed_trap": trap, "speed_longrun": longrun, "speed_bulk": bulk}
+PARTS = {"speed_trap": trap, "speed_longrun": longrun, "speed_bulk": bulk, "speed_bulk_1e5": bulk_1e5}
