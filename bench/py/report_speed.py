@@ -62,7 +62,7 @@ def section(data):
         return []
     L = ["## Speed against c553049", "",
          "This build against c553049 (the build before this section's changes; bench/README.md), "
-         "alternated in one session by `bench/run --only speed_trap,speed_longrun,speed_bulk` "
+         "alternated back to back by `bench/run --only speed_trap,speed_longrun,speed_bulk` "
          "(bench/py/speed.py). *c553049* is that build at its defaults (dt 0.02 s, 24 substeps); "
          "*new* this build at the same flags (the same trajectory, bit for bit); *new-fast* this build "
          "at dt 0.04 s, 24 substeps, `--engine.dt-bound 1.5`. *new* is the build of commit eba2192 in "
