@@ -10,24 +10,30 @@
 #include "units.h"
 
 namespace abrods {
+namespace {
+// RodKind's names, in its order; the shape key's choice after them is the rt preset.
+constexpr const char* kKindNames[] = {"tapered", "bullet", "stepped", "rounded"};
+constexpr long long kRtChoice = 4;
+}  // namespace
 
 KeyGroup rod_shape_keys() {
   KeyGroup g("Rod outline", "rod_shape.cpp");
   g.keys = {
       // First in the table: the rt preset resets the sizes, which may follow.
-      Key::choice("shape", {"tapered", "bullet", "stepped", "rounded", "rt"}, "tapered",
+      Key::choice("shape", {kKindNames[0], kKindNames[1], kKindNames[2], kKindNames[3], "rt"},
+                  "tapered",
                   "rod outline: tapered (linear taper); bullet (full width, then a nose); "
                   "stepped; rounded (the paper's simulated rod: shrinking discs, as their "
                   "rounded hull); rt (the R&T rod: 3.5 mm, stepped)")
           .to_species(
               [](SpeciesDef& s, const KeyValue& v) {
-                if (v.text == "rt")
+                if (v.integer == kRtChoice)
                   s.shape = rt_rod_shape();
                 else
-                  s.shape.kind = v.text;
+                  s.shape.kind = static_cast<RodKind>(v.integer);
               },
               // rt is a preset: it reads back as its outline and sizes.
-              [](const SpeciesDef& s) { return s.shape.kind; }),
+              [](const SpeciesDef& s) { return std::string(kKindNames[int(s.shape.kind)]); }),
       Key::number("length", "cm", "", "rod length (unset: the shape's own, 0.45; rt 0.35)")
           .range(0.01, 10)
           .to(&SpeciesDef::shape, &RodShapeDef::length_cm),
@@ -55,7 +61,7 @@ KeyGroup rod_shape_keys() {
 
 RodShapeDef rt_rod_shape() {
   RodShapeDef d;
-  d.kind = "stepped";
+  d.kind = RodKind::kStepped;
   d.length_cm = 0.35;
   d.width_cm = 0.11;
   d.tip_width_cm = 0.06;
@@ -107,14 +113,14 @@ RodShape make_rod_shape(const RodShapeDef& def, const std::string& prefix) {
   s.length = l;
   s.width = w;
   s.min_width = t;
-  if (def.kind == "tapered") {
+  if (def.kind == RodKind::kTapered) {
     s.pieces.push_back({{x0, -0.5 * w}, {x1, -0.5 * t}, {x1, 0.5 * t}, {x0, 0.5 * w}});
-  } else if (def.kind == "stepped" || def.kind == "bullet") {
+  } else if (def.kind == RodKind::kStepped || def.kind == RodKind::kBullet) {
     if (!(def.step_fraction > 0.05 && def.step_fraction < 0.95))
       bad(prefix + "step", "0.05 < step < 0.95 (thick part's share of the length)",
           def.step_fraction);
     const double xs = x0 + def.step_fraction * l;
-    if (def.kind == "stepped") {
+    if (def.kind == RodKind::kStepped) {
       s.pieces.push_back({{x0, -0.5 * w}, {xs, -0.5 * w}, {xs, 0.5 * w}, {x0, 0.5 * w}});
       s.pieces.push_back({{xs, -0.5 * t}, {x1, -0.5 * t}, {x1, 0.5 * t}, {xs, 0.5 * t}});
     } else {  // full width behind xs, a pointed nose in front: still convex
@@ -125,7 +131,7 @@ RodShape make_rod_shape(const RodShapeDef& def, const std::string& prefix) {
                           {xs, 0.5 * w},
                           {x0, 0.5 * w}});
     }
-  } else if (def.kind == "rounded") {
+  } else if (def.kind == RodKind::kRounded) {
     // The discs' hull is the Minkowski sum of the tip disc (radius r) and the
     // hull of discs of radius R - r at the rear centre and 0 at the front
     // centre: a polygon (the rear arc at five points) rounded by r.
@@ -139,9 +145,6 @@ RodShape make_rod_shape(const RodShapeDef& def, const std::string& prefix) {
     core.push_back({xb, 0.0});
     s.pieces.push_back(core);
     s.rounding = r;
-  } else {
-    scene_fail("--" + prefix + "shape = " + def.kind +
-               " is not a shape: use tapered, bullet, stepped, rounded or rt");
   }
 
   // Recentre on the centroid so that Box2D rotates the rod about its own

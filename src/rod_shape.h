@@ -9,6 +9,10 @@
 
 namespace abrods {
 
+// The outlines, in the order of the shape key's choices (rt, a preset of
+// stepped, comes after them).
+enum class RodKind { kTapered, kBullet, kStepped, kRounded };
+
 struct RodShapeDef {
   // "tapered": blunt end of full width narrowing linearly to tip_width (type-A
   // rods). "bullet": full width over the rear share `step_fraction`, then a
@@ -17,7 +21,7 @@ struct RodShapeDef {
   // run-and-tumble rods). "rounded": the paper's simulated rod, a row of
   // overlapping discs shrinking linearly from the blunt end (diameter width)
   // to the tip (diameter tip_width), as the rounded taper that encloses them.
-  std::string kind = "tapered";
+  RodKind kind = RodKind::kTapered;
   double length_cm = 0.45;
   double width_cm = 0.11;
   double tip_width_cm = 0.035;

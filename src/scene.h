@@ -44,8 +44,10 @@ struct SpeciesDef {
   StyleConfigs configs;  // the species keys of styles that keep their own (style_config.h)
 };
 
+enum class BoxKind { kPeriodic, kSquare, kCircle };  // box/registry.cpp's order
+
 struct BoxDef {
-  std::string type;   // a kind in box/registry.cpp
+  BoxKind type{};
   double side{};      // cm (periodic, square)
   double diameter{};  // cm (circle)
   int scallops{};

@@ -9,7 +9,7 @@ namespace abrods {
 namespace {
 
 using Factory = std::unique_ptr<Box> (*)(const BoxDef&);
-// The one place that lists the kinds of box.
+// The one place that lists the kinds of box, in BoxKind's order.
 const struct {
   const char* name;
   Factory make;
@@ -18,14 +18,7 @@ const struct {
 
 }  // namespace
 
-std::unique_ptr<Box> make_box(const BoxDef& def) {
-  std::string names;
-  for (const auto& k : kKinds) {
-    if (def.type == k.name) return k.make(def);
-    names += names.empty() ? k.name : std::string(", ") + k.name;
-  }
-  throw SceneError("--box.type = " + def.type + " is not a box: use " + names);
-}
+std::unique_ptr<Box> make_box(const BoxDef& def) { return kKinds[int(def.type)].make(def); }
 
 KeyGroup box_keys() {
   std::vector<std::string> kinds;
