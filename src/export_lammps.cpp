@@ -155,6 +155,8 @@ struct Styles {
     // Rod-rod contacts are a setting of the engine, not a style; the deck's
     // beads of different rods always repel.
     if (!sc.contact.rods_collide) refused.emplace_back("contact.rods-collide false");
+    // Checkpoints are the simulation's own capability, not an observer.
+    if (!sc.output.checkpoint.empty()) refused.emplace_back("output checkpoint");
     LammpsDeck ask(sc, nullptr);
     for (const auto& e : effects)
       if (!e->to_lammps(ask)) refused.emplace_back(e->name());

@@ -54,8 +54,10 @@ void Recorder::start(const Sim& sim) {
     placeholder_.insert(placeholder_.end(), p.begin(), p.end());
     o->start(sim);
   }
-  every_ = std::max(1L, std::lround(sim.scene().output.sample_every / sim.dt()));
-  interval_ = double(every_) * sim.dt();
+  // At least every step: the time series is the run's own record.
+  trigger_ = Trigger::every(sim.scene().output.sample_every, true).and_at_end();
+  trigger_.start(sim.dt());
+  interval_ = double(trigger_.period()) * sim.dt();
 }
 
 void Recorder::sample(const Sim& sim) {

@@ -28,7 +28,7 @@ class Recorder : public Observer {
  public:
   const char* name() const override { return "timeseries"; }
   void start(const Sim& sim) override;
-  bool due(long step) const override { return every_ > 0 && step % every_ == 0; }
+  const Trigger& trigger() const override { return trigger_; }
   void observe(const Sim& sim) override { sample(sim); }
   // Carried while it writes no file: LAMMPS has no counterpart of its CSVs.
   bool to_lammps(LammpsDeck& deck) const override;
@@ -55,7 +55,7 @@ class Recorder : public Observer {
   std::vector<std::string> columns_;
   std::vector<std::optional<double>> placeholder_;  // per column (observable.h)
   std::vector<std::vector<double>> rows_;
-  long every_ = 0;
+  Trigger trigger_;
   double interval_ = 0.0;
   std::chrono::steady_clock::time_point started_;
 };

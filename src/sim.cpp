@@ -110,6 +110,8 @@ Sim::Sim(const Scene& scene)
   for (auto& o : observers_)
     if (auto* r = dynamic_cast<Recorder*>(o.get())) recorder_ = r;
   check_outputs();
+  checkpoint_trigger_ = Trigger::every(scene_.output.checkpoint_every).and_at_end().and_on_signal();
+  checkpoint_trigger_.start(scene_.dt);
   if (!scene_.resume.empty()) {
     const CheckpointScene c = read_checkpoint_scene(scene_.resume);  // its scene was read already
     CheckpointIn in(*c.state, scene_.resume);
@@ -133,6 +135,7 @@ Sim::Sim(const Scene& scene)
 void Sim::check_outputs() const {
   std::vector<OutputTarget> outputs;
   for (const auto& o : observers_) o->outputs(scene_, outputs);
+  outputs.push_back({"output.checkpoint", scene_.output.checkpoint});
   std::vector<InputPath> inputs = {{"resume", scene_.resume},
                                    {"placement-file", scene_.placement_file}};
   if (scene_.source != "<built-in default>") inputs.push_back({"config", scene_.source});
@@ -354,23 +357,26 @@ void Sim::step() {
   ++steps_;
   time_ = double(steps_) * scene_.dt;
   for (Effect* e : after_) e->after_step(*this);
-  bool restart = false;
   for (auto& o : observers_)
-    if (o->due(steps_)) {
-      o->observe(*this);
-      restart |= o->restarts_engine();
-    }
-  if (restart) rebuild_engine();
+    if (o->trigger().due(steps_)) o->observe(*this);
+  // Sim's own output, after every observer has observed (the time series'
+  // sample at this step is in it); then the engine is rebuilt from it.
+  if (checkpointing() && checkpoint_trigger_.due(steps_)) checkpoint(scene_.output.checkpoint);
 }
 
 void Sim::finish() {
   for (auto& o : observers_) o->finish(*this);
+  // The end state too, so that a finished run can be continued.
+  if (checkpointing() && checkpoint_trigger_.at_end())
+    write_checkpoint(*this, scene_.output.checkpoint);
 }
 
 std::vector<std::string> Sim::interrupt() {
   std::vector<std::string> kept;
   for (auto& o : observers_)
     for (auto& f : o->interrupted(*this)) kept.push_back(std::move(f));
+  if (checkpointing() && checkpoint_trigger_.on_signal())
+    write_checkpoint(*this, scene_.output.checkpoint);
   return kept;
 }
 

@@ -22,6 +22,7 @@
 #include "rods.h"
 #include "scene.h"
 #include "static_geometry.h"
+#include "trigger.h"
 
 namespace abrods {
 
@@ -146,6 +147,11 @@ class Sim {
   // Before any work: every output can be written, none is an input
   // (output_path.h).
   void check_outputs() const;
+  // Checkpoints are Sim's own (observables/checkpoint.h): the whole state,
+  // on this trigger, and the engine rebuilt from it so that a resumed run
+  // continues exactly.
+  bool checkpointing() const { return !scene_.output.checkpoint.empty(); }
+  Trigger checkpoint_trigger_;
   void build_species();
   EngineDef engine_def() const;
   void load_state(CheckpointIn& in);

@@ -42,6 +42,7 @@ const std::vector<KeyGroup>& scene_key_groups() {
                                                         {5, box_keys},
                                                         {7, placement_keys},
                                                         {8, timeseries_keys},
+                                                        {12, checkpoint_keys},
                                                         {13, overlap_keys},
                                                         {14, trap_flux_keys},
                                                         {15, plug_exchange_keys}},

@@ -34,6 +34,7 @@ KeyGroup engine_keys();         // engine/engine_keys.cpp
 KeyGroup contact_keys();        // engine/engine_keys.cpp
 KeyGroup box_keys();            // box/registry.cpp
 KeyGroup placement_keys();      // placement.cpp
+KeyGroup checkpoint_keys();     // observables/checkpoint.cpp (Sim writes them)
 KeyGroup timeseries_keys();     // recorder.cpp
 KeyGroup overlap_keys();        // observables/contact_overlap.cpp
 KeyGroup trap_flux_keys();      // observables/trap_flux.cpp

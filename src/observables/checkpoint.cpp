@@ -1,6 +1,7 @@
-// Checkpoints: the whole state of a run, written atomically every
-// output.checkpoint-every seconds and when the run is stopped by SIGINT or
-// SIGTERM, so that `abrods --resume FILE` continues it. A checkpoint holds
+// Checkpoints: the whole state of a run, written atomically by Sim on its
+// checkpoint trigger (every output.checkpoint-every seconds, at the end, and
+// when the run is stopped by SIGINT or SIGTERM), so that `abrods --resume
+// FILE` continues it. A checkpoint holds
 // the scene as given (INI text and settings), the step count, every rod's
 // state, each effect's per-rod state and each observer's record so far (the
 // time series, the observables' last positions).
@@ -26,7 +27,6 @@
 #include "keys/catalog.h"
 #include "observables/frame_schedule.h"
 #include "sim.h"
-#include "style.h"
 
 namespace abrods {
 namespace {
@@ -46,30 +46,6 @@ uint32_t crc32_of(const char* data, size_t n) {
   }
   return uint32_t(crc);
 }
-
-class Checkpoint : public Observer {
- public:
-  explicit Checkpoint(const OutputDef& o) : path_(o.checkpoint), every_(o.checkpoint_every) {}
-  const char* name() const override { return "checkpoint"; }
-  void start(const Sim& sim) override { schedule_.start(every_, sim.dt()); }
-  bool due(long step) const override { return schedule_.due(step); }
-  void observe(const Sim& sim) override { write_checkpoint(sim, path_); }
-  bool restarts_engine() const override { return true; }
-  std::vector<std::string> interrupted(const Sim& sim) override {
-    write_checkpoint(sim, path_);
-    return {};
-  }
-  void outputs(const Scene&, std::vector<OutputTarget>& out) const override {
-    out.push_back({"output.checkpoint", path_});
-  }
-  // The end state too, so that a finished run can be continued.
-  void finish(const Sim& sim) override { write_checkpoint(sim, path_); }
-
- private:
-  std::string path_;
-  double every_;
-  FrameSchedule schedule_;
-};
 
 }  // namespace
 
@@ -177,14 +153,5 @@ KeyGroup checkpoint_keys() {
   };
   return g;
 }
-
-std::unique_ptr<Observer> make_checkpoint(const Scene& sc) {
-  if (sc.output.checkpoint.empty()) return nullptr;
-  return std::make_unique<Checkpoint>(sc.output);
-}
-
-ABRODS_STYLE(
-    checkpoint,
-    Style{Style::Kind::kObserver, "checkpoint", 12, checkpoint_keys, {}, {}, make_checkpoint})
 
 }  // namespace abrods

@@ -9,6 +9,7 @@
 
 #include "keys/key.h"
 #include "scene.h"
+#include "trigger.h"
 
 namespace abrods {
 
@@ -27,18 +28,21 @@ inline void check_frame_interval(const Scene& sc, const char* name, double inter
                " s) to 1e6 s");
 }
 
+// A frame output's trigger (every `interval` s, and at the end) and the
+// step it last wrote, so that the last frame is not written twice.
 class FrameSchedule {
  public:
   void start(double interval, double dt) {
-    every_ = interval > 0 ? std::max(1L, std::lround(interval / dt)) : 0;
+    trigger_ = Trigger::every(interval).and_at_end();
+    trigger_.start(dt);
   }
-  bool periodic() const { return every_ > 0; }  // frames during the run, not only the last
-  bool due(long step) const { return every_ > 0 && step % every_ == 0; }
+  const Trigger& trigger() const { return trigger_; }
+  bool periodic() const { return trigger_.during_run(); }  // frames during the run too
   bool wrote_at(long step) const { return step == last_; }
   void wrote(long step) { last_ = step; }
 
  private:
-  long every_ = 0;
+  Trigger trigger_;
   long last_ = -1;
 };
 

@@ -1,15 +1,17 @@
-// An observer reads the state on a trigger (every N seconds of simulated
-// time, rounded to whole steps) and at the end of the run, and never changes
-// it. Every output is one: the time series and its summary, XYZ snapshots,
-// GSD frames, PNG frames, checkpoints, the report printed at the end. The
-// scene switches each on (observables/registry.cpp); the step loop calls
-// due() and observe() and knows none by name.
+// An observer reads the state on its trigger (trigger.h: every N seconds of
+// simulated time, rounded to whole steps, and at the end of the run), and
+// never changes it. Every output but checkpoints is one: the time series and
+// its summary, XYZ snapshots, GSD frames, PNG frames, the report printed at
+// the end; each is a style (style.h) that the scene switches on. The step
+// loop asks each trigger() and calls observe(), and knows none by name.
+// Checkpoints are Sim's own, on a trigger of its own (sim.h).
 #pragma once
 
 #include <memory>
 #include <vector>
 
 #include "output_path.h"
+#include "trigger.h"
 
 namespace abrods {
 
@@ -25,7 +27,8 @@ class Observer {
   virtual const char* name() const = 0;
   // After the rods are placed, or restored from a checkpoint.
   virtual void start(const Sim&) {}
-  virtual bool due(long step) const = 0;
+  // When it observes during the run (trigger.h); the step loop asks it.
+  virtual const Trigger& trigger() const = 0;
   virtual void observe(const Sim&) = 0;
   // End of run: write and commit files.
   virtual void finish(const Sim&) {}
@@ -34,9 +37,6 @@ class Observer {
   virtual std::vector<std::string> interrupted(const Sim&) { return {}; }
   // The files it will write, checked before the first step (output_path.h).
   virtual void outputs(const Scene&, std::vector<OutputTarget>&) const {}
-  // After this observer has observed, the engine is rebuilt from the rods'
-  // state alone (a checkpoint: the run continues from exactly what it wrote).
-  virtual bool restarts_engine() const { return false; }
   // What the observer has gathered so far, for checkpoints (the time series).
   virtual void save(CheckpointOut&) const {}
   virtual void load(CheckpointIn&) {}

@@ -28,7 +28,7 @@ class PngFrames : public Observer {
     style_.color_by_orientation = o.png_color == PngColor::kOrientation;
   }
   const char* name() const override { return "png-frames"; }
-  bool due(long step) const override { return schedule_.due(step); }
+  const Trigger& trigger() const override { return schedule_.trigger(); }
   void outputs(const Scene&, std::vector<OutputTarget>& out) const override {
     out.push_back({"output.png", frame_path(0)});
   }

@@ -20,7 +20,7 @@ class Report : public Observer {
  public:
   const char* name() const override { return "report"; }
   void start(const Sim&) override { started_ = std::chrono::steady_clock::now(); }
-  bool due(long) const override { return false; }
+  const Trigger& trigger() const override { return trigger_; }
   bool to_lammps(LammpsDeck&) const override { return true; }  // LAMMPS' log stands in
   void observe(const Sim&) override {}
   void finish(const Sim& sim) override {
@@ -70,6 +70,7 @@ class Report : public Observer {
   }
 
  private:
+  Trigger trigger_ = Trigger::never().and_at_end();  // printed at the end only
   std::chrono::steady_clock::time_point started_;
 };
 

@@ -25,7 +25,7 @@ class Snapshots : public Observer {
  public:
   explicit Snapshots(const OutputDef& o) : def_(o) {}
   const char* name() const override { return "snapshots"; }
-  bool due(long step) const override { return schedule_.due(step); }
+  const Trigger& trigger() const override { return schedule_.trigger(); }
   void outputs(const Scene&, std::vector<OutputTarget>& out) const override {
     out.push_back({"output.snapshot", def_.snapshot});
   }

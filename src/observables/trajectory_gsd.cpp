@@ -100,7 +100,7 @@ class GsdTrajectory : public Observer {
     if (!committed_ && !tmp_.empty()) std::remove(tmp_.c_str());
   }
   const char* name() const override { return "gsd-trajectory"; }
-  bool due(long step) const override { return schedule_.due(step); }
+  const Trigger& trigger() const override { return schedule_.trigger(); }
   void outputs(const Scene&, std::vector<OutputTarget>& out) const override {
     out.push_back({"output.gsd", def_.gsd, true});
   }

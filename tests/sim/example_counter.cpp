@@ -23,7 +23,7 @@ class Counter : public Observer {
   explicit Counter(CounterConfig c) : config_(std::move(c)) {}
   const char* name() const override { return "example-counter"; }
   void start(const Sim& sim) override { schedule_.start(config_.every, sim.dt()); }
-  bool due(long step) const override { return schedule_.due(step); }
+  const Trigger& trigger() const override { return schedule_.trigger(); }
   void observe(const Sim&) override { ++count_; }
   void outputs(const Scene&, std::vector<OutputTarget>& out) const override {
     out.push_back({"output.example-count", config_.path});
