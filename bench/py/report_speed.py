@@ -33,7 +33,8 @@ def targets(tr, lr, bk):
             T.append(("the paper's 2700 s run (115 deg) in <= 80 s CPU",
                       f"{cpu:.0f} s at dt 0.04 s, 24 substeps (p90 {float(r['p90_overlap_mm']):.3f} mm, "
                       f"deepest {float(r['max_overlap_mm']):.3f} mm at the end)",
-                      "met" if cpu <= 80 else f"missed ({cpu / 80:.2f}x over)"))
+                      ("met" if cpu <= 80 else f"missed ({cpu / 80:.2f}x over)") +
+                      ", at a step whose contacts leave the target over a run"))
     for phi in ("0.1", "0.4"):
         for label in ("new", "c553049"):
             big = med(bk or [], "ns_cpu_per_rod_step", n="100000", phi=phi, build=label)
