@@ -24,7 +24,7 @@ add_test(NAME viz.lammps_export.periodic_trap
 add_test(NAME viz.lammps_export.scalloped_cell_two_species
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_lammps_export.py $<TARGET_FILE:abrods>
                  ${WORK}/lammps_circle 400 --config /dev/null --box.type circle --box.diameter 6
-                 --box.scallops 20 --species A,RT --A.count 40 --RT.count 30 --tau 20 --trap.theta 60
+                 --box.scallops 20 --species A,RT --RT.shape rt --A.count 40 --RT.count 30 --tau 20 --trap.theta 60
                  --trap.arm 2)
 set_tests_properties(viz.lammps_export.periodic_trap viz.lammps_export.scalloped_cell_two_species
                      PROPERTIES LABELS viz SKIP_RETURN_CODE 77)
@@ -46,6 +46,10 @@ set_tests_properties(viz.lammps_filling.small_trap PROPERTIES LABELS viz SKIP_RE
                      TIMEOUT 900)
 set_tests_properties(viz.lammps_filling.default_scene PROPERTIES LABELS "viz;long"
                      SKIP_RETURN_CODE 77 TIMEOUT 7200)
+# One LAMMPS run at a time: each takes a whole core.
+set_tests_properties(viz.lammps_export.periodic_trap viz.lammps_export.scalloped_cell_two_species
+                     viz.lammps_filling.small_trap viz.lammps_filling.default_scene
+                     PROPERTIES RESOURCE_LOCK lammps)
 
 # A sparse walled box: no periodic images, few contacts over rod centres.
 set(SPARSE --config /dev/null --box.type square --box.side 4 --species A,RT --A.count 15

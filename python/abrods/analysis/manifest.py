@@ -4,6 +4,7 @@ with the claim it supports. Paths are relative to the repository: the directory 
 manifest's experiments/ directory.
 
     question = "Where does the trap stop filling as the kick noise grows?"
+    uses = ["kick-strength-sweep"]         # sweeps defined by other manifests, read here too
 
     [[sweep]]
     name = "thetac_eps0.7_19l"             # its workdir is docs/data/sweeps/NAME.d unless given
@@ -28,7 +29,8 @@ manifest's experiments/ directory.
     claim = "..."
     command = ["{py}", "{exp}/relaxation.py", "{workdir:thetac_eps0.7_19l}", "--plot", "{path}"]
 
-In a command, {runs:NAME} stands for the sweep's finished runs (several arguments; with
+In a command, {runs:NAME} stands for the sweep's finished runs (those of its grid and seeds,
+however many other runs its workdir holds; several arguments; with
 {runs:NAME:KEY=V1,V2;KEY2=V3} those at these values only),
 {workdir:NAME} for its workdir, {csv:NAME} for its merged CSV, {out} for the directory
 the tables' CSVs are written to (docs/data/sweeps; a scratch directory under --check),
@@ -76,6 +78,22 @@ class Sweep:
             return self.merged
         return self.workdir[:-len(".d")] + ".csv" if self.workdir.endswith(".d") else self.workdir + ".csv"
 
+    def has_run(self, path: str) -> bool:
+        """Whether the run at path (its file's name) is one of this sweep's: its grid keys at
+        one of the grid's values each, nothing else but the seed, a seed of the sweep's."""
+        p = R.params_of(path)
+        try:
+            seed = int(p.pop("seed"))
+        except (KeyError, ValueError):
+            return False
+        values = {k: set(R.grid_values(v)) for k, v in self.grid}
+        return (set(p) == set(values) and all(p[k] in vs for k, vs in values.items())
+                and self.seed0 <= seed < self.seed0 + self.seeds)
+
+    def runs(self, root: str) -> list[str]:
+        """This sweep's finished runs' summaries (its workdir may hold other sweeps' runs)."""
+        return [f for f in R.run_summaries(os.path.join(root, self.workdir)) if self.has_run(f)]
+
     def sweep_args(self) -> list[str]:
         """abrods-sweep's options for this sweep, up to and including the flags after --."""
         args = [x for k, v in self.grid for x in ("--grid", f"{k}={v}")]
@@ -105,9 +123,11 @@ class Manifest:
     path: str
     root: str
     question: str
-    sweeps: dict[str, Sweep]
+    sweeps: dict[str, Sweep]  # its own and those of the manifests it uses
     tables: list[Output]
     figures: list[Output]
+    own: list[str] = field(default_factory=list)  # the sweeps it defines (and runs)
+    uses: list[str] = field(default_factory=list)  # the paths of the manifests it uses
 
     @property
     def name(self) -> str:
@@ -139,7 +159,7 @@ def _values(v: Any, where: str) -> str:
     raise ManifestError(f"{where}: a grid value must be a number, a string or a list, not {v!r}")
 
 
-KNOWN_TOP = {"question", "sweep", "table", "figure"}
+KNOWN_TOP = {"question", "uses", "sweep", "table", "figure"}
 KNOWN_SWEEP = {"name", "workdir", "csv", "grid", "seeds", "seed0", "duration", "shards", "flags",
                "timeseries", "checkpoint_every", "keep_checkpoints"}
 KNOWN_OUTPUT = {"marker", "path", "claim", "command", "stderr", "keep"}
@@ -151,8 +171,9 @@ def _unknown(table: dict[str, Any], known: set[str], where: str) -> None:
         raise ManifestError(f"{where}: unknown key {', '.join(extra)} (known: {', '.join(sorted(known))})")
 
 
-def load(path: str) -> Manifest:
-    """Reads and checks a manifest; ManifestError names the file and the key at fault."""
+def load(path: str, _using: tuple[str, ...] = ()) -> Manifest:
+    """Reads and checks a manifest, and the sweeps of the manifests it uses (experiments/NAME.toml
+    beside it); ManifestError names the file and the key at fault."""
     try:
         with open(path, "rb") as f:
             data = tomllib.load(f)
@@ -163,14 +184,25 @@ def load(path: str) -> Manifest:
     _unknown(data, KNOWN_TOP, path)
     root = os.path.dirname(os.path.dirname(os.path.abspath(path)))
     question = _get(data, "question", str, path)
+    used: dict[str, Sweep] = {}
+    uses: list[str] = []
+    for name in _get(data, "uses", list, path, []):
+        other = os.path.join(os.path.dirname(os.path.abspath(path)), f"{name}.toml")
+        uses.append(other)
+        if os.path.abspath(other) in _using + (os.path.abspath(path),):
+            raise ManifestError(f"{path}: uses {name}, which uses it back")
+        if not os.path.isfile(other):
+            raise ManifestError(f"{path}: uses {name}, but {other} does not exist")
+        for sw in load(other, _using + (os.path.abspath(path),)).sweeps.values():
+            used.setdefault(sw.name, sw)
     sweeps: dict[str, Sweep] = {}
     for k, s in enumerate(_get(data, "sweep", list, path, [])):
         where = f"{path}: sweep {k + 1}"
         _unknown(s, KNOWN_SWEEP, where)
         name = _get(s, "name", str, where)
         where = f"{path}: sweep {name}"
-        if name in sweeps:
-            raise ManifestError(f"{where}: a second sweep of that name")
+        if name in sweeps or name in used:
+            raise ManifestError(f"{where}: a second sweep of that name (here or in a manifest it uses)")
         grid = _get(s, "grid", dict, where)
         if not grid:
             raise ManifestError(f"{where}: 'grid' names no key")
@@ -183,9 +215,16 @@ def load(path: str) -> Manifest:
                    checkpoint_every=float(_get(s, "checkpoint_every", (int, float), where, 0)),
                    keep_checkpoints=_get(s, "keep_checkpoints", bool, where, False),
                    merged=_get(s, "csv", str, where, None))
+        for key, v in sw.grid:
+            try:
+                R.grid_values(v)
+            except ValueError as e:
+                raise ManifestError(f"{where}: grid {key}: {e}") from None
         if sw.seeds < 1 or sw.shards < 1 or sw.duration <= 0:
             raise ManifestError(f"{where}: seeds and shards must be >= 1 and duration > 0")
         sweeps[name] = sw
+    own = list(sweeps)
+    sweeps.update(used)
     outputs: dict[str, list[Output]] = {"table": [], "figure": []}
     for kind, key in (("table", "marker"), ("figure", "path")):
         for k, t in enumerate(_get(data, kind, list, path, [])):
@@ -206,21 +245,43 @@ def load(path: str) -> Manifest:
     names = [t.name for t in outputs["table"]]
     if len(names) != len(set(names)):
         raise ManifestError(f"{path}: a marker is given to two tables")
-    return Manifest(path, root, question, sweeps, outputs["table"], outputs["figure"])
+    return Manifest(path, root, question, sweeps, outputs["table"], outputs["figure"], own, uses)
+
+
+def in_order(manifests: list[Manifest]) -> list[Manifest]:
+    """The manifests, each after those it uses (whose tables may keep CSVs it reads)."""
+    by = {os.path.abspath(m.path): m for m in manifests}
+    done: list[Manifest] = []
+
+    def visit(m: Manifest) -> None:
+        if m in done:
+            return
+        for u in m.uses:
+            if u in by:
+                visit(by[u])
+        done.append(m)
+    for m in manifests:
+        visit(m)
+    return done
 
 
 def expand(command: list[str], m: Manifest, out: str, path: str = "") -> list[str] | None:
-    """A command with its templates filled; None if it names a sweep that has no finished run
-    yet."""
-    for ref in re.findall(r"\{(?:runs|workdir|csv):([^{}:]+)(?::[^{}]*)?\}", " ".join(command)):
-        if not R.run_summaries(os.path.join(m.root, m.sweeps[ref].workdir)):
-            return None
+    """A command with its templates filled, a sweep with no finished run yet left out ({runs:}
+    and {workdir:} of it give no argument: a table over several sweeps shows those begun);
+    None if no sweep it names has a finished run."""
+    refs = re.findall(r"\{(?:runs|workdir|csv):([^{}:]+)(?::[^{}]*)?\}", " ".join(command))
+    begun = {ref for ref in refs if m.sweeps[ref].runs(m.root)}
+    if refs and not begun:
+        return None
     args: list[str] = []
     for tok in command:
+        empty = re.fullmatch(r"\{(?:runs|workdir):([^{}:]+)(?::[^{}]*)?\}", tok)
+        if empty and empty.group(1) not in begun:
+            continue
         whole = re.fullmatch(r"\{runs:([^{}:]+)(?::([^{}]+))?\}", tok)
         if whole:
             only = R.only_values(whole.group(2).split(";")) if whole.group(2) else {}
-            found = [f for f in R.run_summaries(os.path.join(m.root, m.sweeps[whole.group(1)].workdir))
+            found = [f for f in m.sweeps[whole.group(1)].runs(m.root)
                      if R.point_kept(R.params_of(f), only)]
             if not found:
                 return None
