@@ -86,21 +86,25 @@ struct Point {
   double x, y;
 };
 
-// Frozen beads along every edge of every static fixture, set in by half a
-// bead on the solid side, so that a rod stops where it stops in Box2D.
+// Distance from p to the segment ab.
+double segment_distance(Point p, Vec2d a, Vec2d b) {
+  const Vec2d t = b - a, d{p.x - a.x, p.y - a.y};
+  const double len2 = t.x * t.x + t.y * t.y;
+  const double s = len2 > 0 ? std::clamp((d.x * t.x + d.y * t.y) / len2, 0.0, 1.0) : 0.0;
+  return std::hypot(d.x - s * t.x, d.y - s * t.y);
+}
+
+// Frozen beads along every edge of every static fixture, their centres half
+// a bead inside the solid, so that a rod stops where it stops in Box2D. Each
+// edge's beads run between the points where its set-in line meets its
+// neighbours' (the outline set in by half a bead): at a convex corner of the
+// solid they stop short of the corner, which is rounded by half a bead, and
+// never cross the next edge into the rods' space, where a rod placed against
+// the outline would overlap them. Beads that would still come closer than
+// half a bead to an edge of their fixture are left out.
 std::vector<Point> wall_beads(const std::vector<StaticShape>& statics) {
+  const double r = 0.5 * kWallBead;
   std::vector<Point> out;
-  auto edge = [&](Vec2d a, Vec2d b, double side) {
-    const Vec2d t = b - a;
-    const double len = length(t);
-    if (len <= 0) return;
-    const double nx = -t.y / len * side, ny = t.x / len * side;  // toward the solid
-    const int n = std::max(1, int(std::ceil(len / (0.5 * kWallBead))));
-    for (int k = 0; k < n; ++k) {
-      const double s = double(k) / n;
-      out.push_back({a.x + s * t.x + 0.5 * kWallBead * nx, a.y + s * t.y + 0.5 * kWallBead * ny});
-    }
-  };
   for (const StaticShape& s : statics) {
     const auto& p = s.points;
     const size_t n = p.size();
@@ -111,7 +115,48 @@ std::vector<Point> wall_beads(const std::vector<StaticShape>& statics) {
     for (size_t k = 0; k < n; ++k) area2 += cross(p[k], p[(k + 1) % n]);
     const double left = area2 > 0.0 ? 1.0 : -1.0;
     const double side = s.loop ? -left : left;
-    for (size_t k = 0; k < n; ++k) edge(p[k], p[(k + 1) % n], side);
+    // Edge k set in: the line through o[k] along the unit vector u[k].
+    std::vector<Vec2d> o(n), u(n);
+    std::vector<double> len(n);
+    for (size_t k = 0; k < n; ++k) {
+      const Vec2d t = p[(k + 1) % n] - p[k];
+      len[k] = length(t);
+      u[k] = len[k] > 0 ? (1.0 / len[k]) * t : Vec2d{0.0, 0.0};
+      o[k] = p[k] + r * side * Vec2d{-u[k].y, u[k].x};
+    }
+    // Where the set-in line of edge k meets that of edge j, along edge k.
+    auto meet = [&](size_t k, size_t j, double fallback) {
+      const double c = cross(u[k], u[j]);
+      return std::abs(c) < 1e-9 ? fallback : cross(o[j] - o[k], u[j]) / c;
+    };
+    auto clear_of_outline = [&](Point q) {
+      for (size_t k = 0; k < n; ++k)
+        if (segment_distance(q, p[k], p[(k + 1) % n]) < r - 1e-3) return false;
+      return true;
+    };
+    const size_t before = out.size();
+    for (size_t k = 0; k < n; ++k) {
+      if (len[k] <= 0) continue;
+      const size_t prev = (k + n - 1) % n, next = (k + 1) % n;
+      const double from = meet(k, prev, 0.0), to = meet(k, next, len[k]);
+      if (to < from) continue;  // the set-in outline vanishes along this edge
+      const int m = std::max(1, int(std::ceil((to - from) / r)));
+      for (int i = 0; i < m; ++i) {
+        const Vec2d q = o[k] + (from + (to - from) * i / m) * u[k];
+        if (clear_of_outline({q.x, q.y})) out.push_back({q.x, q.y});
+      }
+    }
+    if (out.size() > before) continue;
+    // Thinner than a bead (the notch behind the apex of a trap narrower than
+    // about 80 degrees, an arm thinner than 1 mm): beads set in by half a bead
+    // from each edge, which stand out of it by up to half a bead.
+    for (size_t k = 0; k < n; ++k) {
+      const int m = std::max(1, int(std::ceil(len[k] / r)));
+      for (int i = 0; i < m; ++i) {
+        const Vec2d q = o[k] + (len[k] * i / m) * u[k];
+        out.push_back({q.x, q.y});
+      }
+    }
   }
   return out;
 }
@@ -183,6 +228,7 @@ LammpsExport export_lammps(const Scene& scene, const std::string& dir) {
   LammpsDeck parts(scene, &sim.species());
   styles.tell(parts);
 
+  const std::vector<Point> walls = wall_beads(sim.statics());  // may refuse the scene
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw std::runtime_error(dir + ": cannot create the directory (" + ec.message() + ")");
@@ -212,7 +258,6 @@ LammpsExport export_lammps(const Scene& scene, const std::string& dir) {
     sp.push_back(b);
   }
   const int wall_type = types + 1;
-  const std::vector<Point> walls = wall_beads(sim.statics());
 
   // Stiff enough that a rod's whole drive (or the bath) squeezes a contact by
   // a few per cent of the smallest bead; the step then resolves the contact's

@@ -26,7 +26,12 @@ add_test(NAME viz.lammps_export.scalloped_cell_two_species
                  ${WORK}/lammps_circle 400 --config /dev/null --box.type circle --box.diameter 6
                  --box.scallops 20 --species A,RT --A.count 40 --RT.count 30 --tau 20 --trap.theta 60
                  --trap.arm 2)
+# Seed 2 places a rod against the notch behind the trap's apex.
+add_test(NAME viz.lammps_export.small_trap_rod_at_notch
+         COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_lammps_export.py $<TARGET_FILE:abrods>
+                 ${WORK}/lammps_notch 400 --trap.arm 2 --box.side 3.9 --seed 2)
 set_tests_properties(viz.lammps_export.periodic_trap viz.lammps_export.scalloped_cell_two_species
+                     viz.lammps_export.small_trap_rod_at_notch
                      PROPERTIES LABELS viz SKIP_RETURN_CODE 77)
 # Scenes the deck cannot carry are refused before anything is written.
 add_test(NAME viz.lammps_export.refusals
@@ -48,8 +53,8 @@ set_tests_properties(viz.lammps_filling.default_scene PROPERTIES LABELS "viz;lon
                      SKIP_RETURN_CODE 77 TIMEOUT 7200)
 # One LAMMPS run at a time: each takes a whole core.
 set_tests_properties(viz.lammps_export.periodic_trap viz.lammps_export.scalloped_cell_two_species
-                     viz.lammps_filling.small_trap viz.lammps_filling.default_scene
-                     PROPERTIES RESOURCE_LOCK lammps)
+                     viz.lammps_export.small_trap_rod_at_notch viz.lammps_filling.small_trap
+                     viz.lammps_filling.default_scene PROPERTIES RESOURCE_LOCK lammps)
 
 # A sparse walled box: no periodic images, few contacts over rod centres.
 set(SPARSE --config /dev/null --box.type square --box.side 4 --species A,RT --A.count 15

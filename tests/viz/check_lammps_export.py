@@ -29,9 +29,18 @@ deck, dt, _, _ = lf.read_deck(os.path.join(workdir, "in.abrods"))
 periodic = "boundary p p p" in deck
 lx, ly = box["x"][1] - box["x"][0], box["y"][1] - box["y"][0]
 
+# As exported: no bead of a rod inside a frozen bead or another rod's bead
+# (a bead set in from one edge near a sharp corner can cross the next edge;
+# a rod placed against the outline there blows up on the first step).
+d0 = {"x": data[:, 2], "y": data[:, 3], "mol": data[:, 5], "type": data[:, 1]}
+lo = np.array([box["x"][0], box["y"][0]])
+rr0, rw0 = lf.overlaps(d0, lf.bead_diameters(deck), lo, np.array([lx, ly]), periodic)
+deepest0 = max([0.0] + [float(o.max()) for o in (rr0, rw0) if len(o)])
+failures0 = [f"beads overlap by {deepest0:g} mm as exported"] if deepest0 > 0.05 else []
+
 run = subprocess.run([lmp, "-in", "in.abrods", "-var", "steps", str(steps), "-log", "log.lammps",
                       "-echo", "none", "-screen", "none"], cwd=workdir, timeout=100)
-failures = []
+failures = failures0
 
 
 def expect(ok, what):

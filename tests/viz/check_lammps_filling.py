@@ -91,11 +91,13 @@ deepest = max([0.0] + [float(o.max()) for o in (rr, rw) if len(o)])
 expect(deepest < 0.2, f"beads overlap by {deepest:g} mm at the end, deeper than 0.2 mm")
 
 # abrods' own runs of the scene, seeds 1..SEEDS.
+other_flags = [f for k, f in enumerate(flags)  # the deck's --seed is not abrods' seeds
+               if f != "--seed" and (k == 0 or flags[k - 1] != "--seed")]
 t_ab, n_ab = None, []
 for seed in range(1, seeds + 1):
     path = os.path.join(workdir, f"abrods_seed{seed}.csv")
-    subprocess.run([abrods, "-q"] + flags + ["--seed", str(seed), "--output.timeseries", path,
-                                             "--output.report", "false"], check=True)
+    subprocess.run([abrods, "-q"] + other_flags + ["--seed", str(seed), "--output.timeseries",
+                                                   path, "--output.report", "false"], check=True)
     with open(path) as f:
         rows = list(csv.reader(f))
     head, body = rows[0], np.array([[float(v) for v in r] for r in rows[1:]])
