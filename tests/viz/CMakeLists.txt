@@ -24,7 +24,7 @@ add_test(NAME viz.lammps_export.periodic_trap
 add_test(NAME viz.lammps_export.scalloped_cell_two_species
          COMMAND ${PY} ${CMAKE_CURRENT_SOURCE_DIR}/check_lammps_export.py $<TARGET_FILE:abrods>
                  ${WORK}/lammps_circle 400 --config /dev/null --box.type circle --box.diameter 6
-                 --box.scallops 20 --species A,RT --A.count 40 --RT.count 30 --tau 20 --trap.theta 60
+                 --box.scallops 20 --species A,RT --RT.shape rt --A.count 40 --RT.count 30 --tau 20 --trap.theta 60
                  --trap.arm 2)
 # Seed 2 places a rod against the notch behind the trap's apex.
 add_test(NAME viz.lammps_export.small_trap_rod_at_notch

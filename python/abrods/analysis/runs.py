@@ -28,6 +28,39 @@ END_CHECKPOINT = ".end.ckpt"
 INPUTS = ".inputs"
 
 
+def fmt(x: float) -> str:
+    """A grid value made from a range, as it appears in a run's name (10 significant digits)."""
+    return f"{x:.10g}"
+
+
+def grid_values(text: str) -> list[str]:
+    """A grid key's values: 'a,b,c' and/or 'start:stop:step' ranges, '20:160:10,115' ->
+    ['20', '30', ..., '160', '115'] (values given as text are kept as given); ValueError on a
+    malformed range or no value."""
+    out: list[str] = []
+    for item in text.split(","):
+        item = item.strip()
+        if not item:
+            continue
+        if ":" in item:
+            parts = item.split(":")
+            if len(parts) != 3:
+                raise ValueError(f"range '{item}' must be start:stop:step")
+            try:
+                a, b, s = (float(p) for p in parts)
+            except ValueError:
+                raise ValueError(f"range '{item}' must be numbers start:stop:step") from None
+            if s <= 0 or b < a:
+                raise ValueError(f"range '{item}' needs step > 0 and stop >= start")
+            n = int(round((b - a) / s))
+            out += [fmt(a + k * s) for k in range(n + 1)]
+        else:
+            out.append(item)
+    if not out:
+        raise ValueError("no values")
+    return out
+
+
 def run_name(params: Mapping[str, str], seed: int | str) -> str:
     """The run's name: KEY=VALUE for each grid key in order, then seed=SEED, joined by commas."""
     return ",".join(f"{k}={v}" for k, v in params.items()) + f",seed={seed}"
@@ -108,6 +141,29 @@ def read_series_columns(path: str, columns: Iterable[str]) -> dict[str, list[flo
             for c in cols:
                 out[c].append(float(r[c]))
     return out
+
+
+def series_of_row(path: str, row: Mapping[str, str]) -> str | None:
+    """Where the time series of the run that a row of the CSV at path describes is kept, if it
+    is: beside a run's own summary, or, for a row of a merged sweep CSV (its parameters the
+    columns between run and seed), in the sweep's workdir (NAME.d beside NAME.csv, or
+    abrods-sweep's default NAME.csv.d)."""
+    if os.path.basename(path).startswith("tmp") or "seed" not in row:
+        return None
+    try:
+        if params_of(path).get("seed") == row["seed"]:
+            return sibling(path, SERIES)
+    except ValueError:
+        pass
+    cols = list(row)
+    if "run" not in cols or cols.index("run") > cols.index("seed"):
+        return None
+    params = {k: row[k] for k in cols[cols.index("run") + 1:cols.index("seed")]}
+    for workdir in (path[:-len(SUMMARY)] + ".d", path + ".d"):
+        series = sibling(summary_path(workdir, params, row["seed"]), SERIES)
+        if os.path.isfile(series):
+            return series
+    return None
 
 
 def workdir_name(workdir: str) -> str:
