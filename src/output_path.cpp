@@ -85,10 +85,15 @@ void check_output_paths(const std::vector<OutputTarget>& outputs,
     const fs::path parent = fs::path(target).parent_path();
     const std::string dir = parent.empty() ? "." : parent.string();
     const fs::file_status ds = fs::status(dir, ec);
-    if (!fs::exists(ds)) scene_fail(name + ": its directory " + dir + " does not exist");
-    if (!fs::is_directory(ds)) scene_fail(name + ": " + dir + " is not a directory");
+    const auto refuse = [&](const char* before, const char* after) {
+      std::string m = name;
+      m.append(before).append(dir).append(after);
+      scene_fail(m);
+    };
+    if (!fs::exists(ds)) refuse(": its directory ", " does not exist");
+    if (!fs::is_directory(ds)) refuse(": ", " is not a directory");
     if (no_write_bit(ds) || ::access(dir.c_str(), W_OK | X_OK) != 0)
-      scene_fail(name + ": its directory " + dir + " is not writable");
+      refuse(": its directory ", " is not writable");
 
     const std::string canonical = canonical_text(target);
     const auto [it, fresh] = files.emplace(canonical, &o);

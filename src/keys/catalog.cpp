@@ -19,15 +19,17 @@ struct CoreTable {
   KeyGroup (*keys)();
 };
 
-std::vector<KeyGroup> gathered(std::vector<CoreTable> core,
+std::vector<KeyGroup> gathered(const std::vector<CoreTable>& core,
                                const std::function<KeyGroup()> Style::*table) {
   std::vector<std::pair<double, std::function<KeyGroup()>>> all;
+  all.reserve(core.size() + styles().size());
   for (const CoreTable& c : core) all.emplace_back(c.order, c.keys);
   for (const Style& s : styles())
     if (s.*table) all.emplace_back(s.order, s.*table);
   std::stable_sort(all.begin(), all.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<KeyGroup> out;
+  out.reserve(all.size());
   for (const auto& [order, keys] : all) out.push_back(keys());
   return out;
 }

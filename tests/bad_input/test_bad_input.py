@@ -245,6 +245,10 @@ def test_sigint_keeps_the_frames_and_says_so(tmp_path):
 
 def test_python_run_makes_the_command_lines_checks():
     abrods = pytest.importorskip("abrods")
+    try:
+        abrods.Simulation
+    except ImportError:
+        pytest.skip("the module's extension is not built (scripts/sanitize builds none)")
     sim = abrods.Simulation(abrods.Scene(count=10))
     for bad in (1e17, 1e20, -1.0, math.nan, math.inf):
         with pytest.raises(ValueError, match="run: seconds"):

@@ -5,7 +5,6 @@ usage: check_xyz_ase.py XYZ_REFERENCE_EXE WORKDIR FRAMES [abrods flags...]
 FRAMES is the number of frames the flags must produce. Exit 77 (skipped)
 when ASE is not installed: `scripts/deps --test` installs python3-ase.
 """
-import math
 import sys
 
 try:
