@@ -793,6 +793,9 @@ def block_index(texts):
 
 def main():
     args = sys.argv[1:]
+    if args[:1] in (["--help"], ["-h"]):  # before anything runs: --help must not refill the docs
+        print(__doc__)
+        return 0
     if args[:1] == ["--cell"]:
         print(cell(args[1:]))
         return 0
