@@ -57,7 +57,7 @@ def work(tmp_path):
 
 
 # (arguments, what the one line must contain: the flag or file, then part of
-# the range or reason). Each runs with --duration 1 unless it gives one, and
+# the range or reason). Each runs with --duration 1e7 unless it gives one, and
 # with a time series to out.csv unless it gives one, so that "no output
 # written" is checked for every case.
 CASES = [
@@ -137,15 +137,14 @@ def prepare(work):
 def test_refused_before_any_work(work, args, says):
     prepare(work)
     args = list(args)
-    if "--duration" not in args and "--resume" not in args:
-        args += ["--duration", "1"]
-    elif "--resume" in args and "--duration" not in args:
-        args += ["--duration", "0.4"]
+    # A run of 1e7 s could not end within the subprocess' timeout: exit 2
+    # shows the case was refused before the first step, not after a run.
+    if "--duration" not in args:
+        args += ["--duration", "1e7"]
     if not any(a.startswith("--output.timeseries") for a in args):
         args += ["--output.timeseries", "out.csv"]
     before = snapshot(work)
-    t0 = time.monotonic()
-    r = run(["-q", *args], work, timeout=60)
+    r = run(["-q", *args], work, timeout=120)
     assert r.returncode == 2, (args, r.returncode, r.stderr)
     lines = [ln for ln in r.stderr.splitlines() if ln.strip()]
     assert len(lines) == 1, r.stderr
@@ -153,9 +152,8 @@ def test_refused_before_any_work(work, args, says):
         assert s in lines[0], (s, lines[0])
     assert len(lines[0]) < 400, lines[0]
     assert "nan" not in lines[0].lower().split(), lines[0]
-    # Nothing written, nothing touched; refused at once, not after a run.
+    # Nothing written, nothing touched.
     assert snapshot(work) == before
-    assert time.monotonic() - t0 < 20
 
 
 @pytest.mark.parametrize("duration,dt,steps", [("0.01", "0.02", 1), ("1.011", "0.02", 51)])
