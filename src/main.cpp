@@ -56,13 +56,13 @@ int main(int argc, char** argv) {
       return 0;
     }
     std::string note;
-    abrods::steps_in("--duration", scene->duration, scene->dt, note);
+    const long steps = abrods::steps_in("--duration", scene->duration, scene->dt, note);
     if (!note.empty()) std::cerr << "abrods: " << note << "\n";
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     abrods::Sim sim(*scene);
     const bool progress = !scene->output.quiet && ::isatty(STDERR_FILENO);
-    const long total = std::lround(scene->duration / scene->dt) - sim.steps();
+    const long total = steps - sim.steps();
     if (total < 0)
       throw abrods::SceneError("--duration " + abrods::number_text(scene->duration) +
                                " s: the checkpoint is at " + abrods::number_text(sim.time()) +

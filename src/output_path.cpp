@@ -60,6 +60,9 @@ bool written_in_place(const std::string& path) {
 void check_output_paths(const std::vector<OutputTarget>& outputs,
                         const std::vector<InputPath>& inputs) {
   std::map<std::string, const OutputTarget*> files;  // canonical path -> output
+  std::vector<std::string> read;                     // each input's canonical path
+  for (const InputPath& in : inputs)
+    read.push_back(in.path.empty() ? std::string() : canonical_text(output_target(in.path)));
   for (const OutputTarget& o : outputs) {
     if (o.path.empty()) continue;
     const std::string name = "--" + o.flag + " " + shown_value(o.path);
@@ -101,8 +104,9 @@ void check_output_paths(const std::vector<OutputTarget>& outputs,
       scene_fail("--" + it->second->flag + " " + shown_value(it->second->path) + " and " + name +
                  " are the same file (" + shown_value(canonical) +
                  "): give each output its own path");
-    for (const InputPath& in : inputs) {
-      if (in.path.empty() || canonical_text(output_target(in.path)) != canonical) continue;
+    for (size_t k = 0; k < inputs.size(); ++k) {
+      const InputPath& in = inputs[k];
+      if (in.path.empty() || read[k] != canonical) continue;
       // Continuing a run's checkpoint in place: the state was read whole
       // before the first step, and each new checkpoint replaces it atomically.
       if (o.flag == "output.checkpoint" && in.flag == "resume") continue;

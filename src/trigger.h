@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace abrods {
@@ -38,12 +39,8 @@ class Trigger {
 
   // Resolves the times to steps of dt: before the first due().
   void start(double dt) {
-    if (seconds_ > 0.0)
-      every_ = std::lround(seconds_ / dt);
-    else
-      every_ = 0;
+    every_ = seconds_ > 0.0 ? std::max(1L, std::lround(seconds_ / dt)) : 0;
     if (at_least_every_step_) every_ = std::max(1L, every_);
-    if (seconds_ > 0.0 && !at_least_every_step_) every_ = std::max(1L, every_);
     steps_.clear();
     for (double t : times_) steps_.push_back(std::lround(t / dt));
     std::sort(steps_.begin(), steps_.end());
