@@ -61,6 +61,7 @@ void check_output_paths(const std::vector<OutputTarget>& outputs,
                         const std::vector<InputPath>& inputs) {
   std::map<std::string, const OutputTarget*> files;  // canonical path -> output
   std::vector<std::string> read;                     // each input's canonical path
+  read.reserve(inputs.size());
   for (const InputPath& in : inputs)
     read.push_back(in.path.empty() ? std::string() : canonical_text(output_target(in.path)));
   for (const OutputTarget& o : outputs) {
